@@ -1,0 +1,3 @@
+"""bspline-editor: an interactive B-spline editor built from the book's Algorithm 3."""
+
+__version__ = "0.1.0"

@@ -1,0 +1,23 @@
+"""The mathematics of bspline-editor: pure numpy, no Qt.
+
+Knot vectors (:mod:`.knots`), basis functions by the page's Algorithm 3 and the
+book's Algorithm 4 (:mod:`.basis`), the curve value (:mod:`.curve`) and the
+span-by-span sampler the editor draws from (:mod:`.sampling`).
+"""
+
+from .basis import basis, basis_factors, basis_matrix
+from .curve import Curve
+from .knots import clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
+from .sampling import SpanSampler
+
+__all__ = [
+    "Curve",
+    "SpanSampler",
+    "basis",
+    "basis_factors",
+    "basis_matrix",
+    "clamped_uniform_knots",
+    "find_spans",
+    "multiplicities",
+    "periodic_uniform_knots",
+]
