@@ -1,20 +1,36 @@
 """Span-by-span sampling of a curve for drawing, with a cached basis and local updates.
 
 Every knot span ``[t_s, t_{s+1}]`` of the domain gets the same number ``P`` of
-parameters ``t_s + (t_{s+1} - t_s) u``, ``u = 0, 1/(P-1), .., 1``, evaluated with
-span ``s``'s own polynomial piece (an empty span, ``t_s = t_{s+1}``, repeats the
-point ``C(t_s)``). The samples of span ``s`` form block ``s - d`` of arrays shaped
-``(spans, P, ...)``, so
+parameters ``t = t_s + h u``, ``h = t_{s+1} - t_s``, ``u = 0, 1/(P-1), .., 1``,
+evaluated with span ``s``'s own polynomial piece (an empty span, ``h = 0``,
+repeats the point ``C(t_s)``). The samples of span ``s`` form block ``s - d`` of
+arrays shaped ``(spans, P, ...)``.
 
-* moving control points reuses the cached basis values: one batched product
-  ``values[s] @ [c_{s-d} .. c_s]`` per block (:meth:`SpanSampler.update`);
-* moving one knot ``t_j`` changes only the polynomial pieces of the spans
-  ``j-d .. j+d-1`` (the pieces on span ``s`` use knots ``t_{s-d+1} .. t_{s+d}``),
-  so only those blocks (and empty spans that borrow a neighbour's piece) are
-  evaluated again: the cost does not grow with the number of points.
+On a span each basis function is a polynomial of degree ``d`` in ``u``. The
+sampler evaluates the page's Algorithm 3 at ``d + 1`` Chebyshev-Lobatto nodes
+of the span and turns those values into Bezier (Bernstein) coefficients
+``Z_s`` (a well-conditioned ``(d+1) x (d+1)`` solve, condition number below 65
+for ``d <= 7``). Then
+
+* the curve piece is the Bezier curve with points ``Q_s = Z_s [c_{s-d} .. c_s]``,
+  and all samples are one product with the fixed Bernstein matrix
+  ``E[p, k] = B_{d,k}(u_p)``. The ``r``-th derivative is a polynomial of degree
+  ``d - r``: its own Bezier form comes the same way from Algorithm 4's
+  derivative values at ``d - r + 1`` nodes (differentiating the Bezier form
+  instead would lose digits at high degree);
+* moving control points reuses ``Z_s``: only ``Q_s`` and the product are redone;
+* moving one knot ``t_j`` changes only the pieces of spans ``j-d .. j+d-1``
+  (span ``s`` uses knots ``t_{s-d+1} .. t_{s+d}``), so only those blocks (and
+  empty spans that borrow a neighbour's piece) are evaluated again: the cost
+  does not grow with the number of points.
+
+A sample stands for the exact parameter ``t_s + h u_p``; ``t`` holds it rounded
+to a double, which on a very short span moves ``u`` by about ``eps |t| / h``.
 """
 
 from __future__ import annotations
+
+from math import comb
 
 import numpy as np
 
@@ -28,13 +44,32 @@ __all__ = ["SpanSampler"]
 _LOCAL_LIMIT = 8
 
 
+def bernstein_matrix(degree: int, u: np.ndarray, derivative: int = 0) -> np.ndarray:
+    """``E[p, k] = d^r/du^r B_{d,k}(u_p)``, the Bernstein polynomials of degree ``d`` (or a derivative)."""
+    d, r = degree, derivative
+    u = np.asarray(u, dtype=float)[:, None]
+    if r > d:
+        return np.zeros((u.shape[0], d + 1))
+    # d^r/du^r B_{d,k} = d!/(d-r)! sum_j (-1)^(r-j) C(r,j) B_{d-r,k-j}
+    m = d - r
+    k = np.arange(m + 1)
+    low = np.array([comb(m, i) for i in k], dtype=float) * u**k * (1.0 - u) ** (m - k)
+    out = np.zeros((u.shape[0], d + 1))
+    scale = 1.0
+    for i in range(r):
+        scale *= d - i
+    for j in range(r + 1):
+        out[:, j : j + m + 1] += (-1) ** (r - j) * comb(r, j) * low
+    return scale * out
+
+
 class SpanSampler:
     """Samples of a :class:`Curve` (and of its derivatives) at ``P`` parameters per span.
 
-    Attributes, all shaped by blocks (one block per span of the domain):
-    ``t`` ``(S, P)``, ``spans`` ``(S,)`` the span whose piece each block uses,
-    ``values`` ``(R+1, S, P, d+1)`` the non-zero basis values and ``R``
-    derivatives, ``xy`` ``(R+1, S, P, 2)`` the curve and its derivatives.
+    Attributes, shaped by blocks (one block per span of the domain):
+    ``t`` ``(S, P)`` the parameters, ``spans`` ``(S,)`` the span whose piece each
+    block uses, ``xy`` ``(R+1, S, P, 2)`` the curve and its first ``R``
+    derivatives. :meth:`basis_values` gives the non-zero basis values.
     """
 
     def __init__(self, curve: Curve, samples_per_span: int = 32, derivatives: int = 0):
@@ -45,6 +80,7 @@ class SpanSampler:
         self.samples_per_span = int(samples_per_span)
         self.derivatives = int(derivatives)
         self._u = np.linspace(0.0, 1.0, self.samples_per_span)
+        self._degree = None
         self._rebuild(curve)
 
     # -- public -------------------------------------------------------------
@@ -63,6 +99,24 @@ class SpanSampler:
     def flat_xy(self, derivative: int = 0) -> np.ndarray:
         """All samples of ``C^(r)`` as one ``(S*P, 2)`` array (a view)."""
         return self.xy[derivative].reshape(-1, 2)
+
+    def basis_values(self, lo: int = 0, hi: int | None = None, derivative: int = 0) -> np.ndarray:
+        """The non-zero basis values (or a derivative) at the samples of blocks ``lo .. hi-1``.
+
+        Shape ``(B, P, d+1)``; entry ``[b, p, k]`` is ``b_{d, spans[b]-d+k}`` at ``t[b, p]``.
+        """
+        hi = self.span_count if hi is None else hi
+        r = int(derivative)
+        d = self._degree
+        if r > d:
+            return np.zeros((hi - lo, self.samples_per_span, d + 1))
+        if r > self.derivatives:
+            raise ValueError(f"this sampler keeps derivatives up to {self.derivatives}, asked for {r}")
+        out = np.matmul(self._bernstein[r], self._bezier[r][lo:hi])
+        empty = np.flatnonzero(self._width[lo:hi] <= 0)
+        if empty.size:
+            out[empty] = self._point_values[r, lo + empty][:, None, :]
+        return out
 
     def update(self, curve: Curve) -> tuple[int, int]:
         """Follow ``curve`` with as little work as possible; return the changed block range ``(lo, hi)``.
@@ -97,14 +151,13 @@ class SpanSampler:
             ranges.append((j - 3 * d, j + d))
         for c in moved_coeffs:  # c_c multiplies the pieces of spans c .. c+d
             ranges.append((c - 2 * d, c + d + 1))
-        lo = max(0, min(r[0] for r in ranges))
-        hi = min(self.span_count, max(r[1] for r in ranges))
+        merged = _merge(ranges, self.span_count)
         if moved_knots.size:
-            for a, b in _merge(ranges, self.span_count):
+            for a, b in merged:
                 self._evaluate_blocks(a, b)
-        for a, b in _merge(ranges, self.span_count):
+        for a, b in merged:
             self._combine_blocks(a, b)
-        return lo, hi
+        return merged[0][0], merged[-1][1]
 
     # -- internals ----------------------------------------------------------
     def _rebuild(self, curve: Curve) -> None:
@@ -112,39 +165,76 @@ class SpanSampler:
         d = curve.degree
         S = len(curve.coefficients) - d
         P = self.samples_per_span
-        R = self.derivatives
+        R = min(self.derivatives, d)
+        if d != self._degree:
+            self._degree = d
+            self._nodes, self._from_nodes, self._bernstein = [], [], []
+            for r in range(R + 1):
+                m = d - r  # degree of the r-th derivative's pieces
+                nodes = _chebyshev_lobatto(m)
+                self._nodes.append(nodes)
+                self._from_nodes.append(np.linalg.inv(bernstein_matrix(m, nodes)))
+                self._bernstein.append(bernstein_matrix(m, self._u))
         self.t = np.empty((S, P))
         self.spans = np.empty(S, dtype=np.intp)
-        self.values = np.empty((R + 1, S, P, d + 1))
-        self.xy = np.empty((R + 1, S, P, 2))
+        self._width = np.empty(S)
+        # Bezier coefficients of each basis piece (and of its derivatives), per block
+        self._bezier = [np.empty((S, d - r + 1, d + 1)) for r in range(R + 1)]
+        self._point_values = np.empty((R + 1, S, d + 1))  # basis at t_s, for empty spans
+        self.xy = np.zeros((self.derivatives + 1, S, P, 2))
         self._evaluate_blocks(0, S)
         self._combine_blocks(0, S)
 
     def _evaluate_blocks(self, lo: int, hi: int) -> None:
-        """Parameters and basis values of blocks ``lo .. hi-1`` (spans ``lo+d .. hi-1+d``)."""
+        """Parameters and Bezier form of the basis on blocks ``lo .. hi-1`` (spans ``lo+d .. hi-1+d``)."""
         if hi <= lo:
             return
         curve = self._curve
         knots, d = curve.knots, curve.degree
         s = np.arange(lo, hi) + d
         left, right = knots[s], knots[s + 1]
+        width = right - left
         t = self.t[lo:hi]
-        np.multiply((right - left)[:, None], self._u, out=t)
+        np.multiply(width[:, None], self._u, out=t)
         t += left[:, None]
         t[:, -1] = right  # exactly the knot, not left + (right - left) * 1
-        empty = right <= left
+        empty = width <= 0
         spans = np.where(empty, find_spans(knots, d, left), s)
         self.spans[lo:hi] = spans
-        self.values[:, lo:hi] = basis_on_spans(knots, d, t, spans[:, None], self.derivatives)
+        self._width[lo:hi] = np.where(empty, 0.0, width)
+        for r, nodes in enumerate(self._nodes):
+            node_t = left[:, None] + width[:, None] * nodes
+            if nodes.size > 1:
+                node_t[:, -1] = right
+            at_nodes = basis_on_spans(knots, d, node_t, spans[:, None], r)[r]  # (B, nodes, d+1)
+            np.matmul(self._from_nodes[r], at_nodes, out=self._bezier[r][lo:hi])
+        if len(self._nodes) > 1 or empty.any():
+            self._point_values[:, lo:hi] = basis_on_spans(knots, d, left, spans, len(self._nodes) - 1)
 
     def _combine_blocks(self, lo: int, hi: int) -> None:
-        """``xy[r, b] = values[r, b] @ [c_{i-d} .. c_i]`` for blocks ``lo .. hi-1``."""
+        """``xy[r, b] = E_r Z_{r,b} [c_{i-d} .. c_i]`` for blocks ``lo .. hi-1``."""
         if hi <= lo:
             return
         curve = self._curve
         d = curve.degree
-        windows = curve.coefficients[self.spans[lo:hi, None] - d + np.arange(d + 1)]  # (B, d+1, 2)
-        np.matmul(self.values[:, lo:hi], windows, out=self.xy[:, lo:hi])
+        spans = self.spans[lo:hi]
+        windows = curve.coefficients[spans[:, None] - d + np.arange(d + 1)]  # (B, d+1, 2)
+        empty = np.flatnonzero(self._width[lo:hi] <= 0)
+        for r in range(len(self._nodes)):
+            out = self.xy[r, lo:hi]
+            np.matmul(self._bernstein[r], np.matmul(self._bezier[r][lo:hi], windows), out=out)
+            if empty.size:
+                point = np.einsum("bk,bkc->bc", self._point_values[r, lo + empty], windows[empty])
+                out[empty] = point[:, None, :]
+
+
+def _chebyshev_lobatto(m: int) -> np.ndarray:
+    """``m + 1`` Chebyshev-Lobatto nodes in ``[0, 1]`` (the midpoint when ``m = 0``)."""
+    if m == 0:
+        return np.array([0.5])
+    nodes = 0.5 - 0.5 * np.cos(np.pi * np.arange(m + 1) / m)
+    nodes[0], nodes[-1] = 0.0, 1.0
+    return nodes
 
 
 def _merge(ranges, limit):
