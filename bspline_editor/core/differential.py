@@ -1,0 +1,203 @@
+"""Differential geometry of a planar B-spline curve: derivatives at t, curvature, a curvature comb.
+
+The signed curvature of ``C(t) = (x(t), y(t))`` is
+
+    kappa(t) = (x' y'' - y' x'') / |C'|^3,
+
+positive where the curve turns left (counter-clockwise). ``N = (-y', x') / |C'|``
+is the left unit normal, so the centre of curvature is ``C + N / kappa``.
+
+The *curvature comb* draws at each sample a tooth from ``C(t)`` to
+
+    tip(t) = C(t) - scale * kappa(t) * N(t),
+
+i.e. away from the centre of curvature, on the convex side of the curve (the
+usual convention of CAD systems): tooth length ``scale * |kappa|``. It is built
+span by span (one block of samples per knot span, as :class:`SpanSampler`
+samples), so a curvature jump at a multiple knot shows as a break between the
+last tooth of one span and the first tooth of the next.
+
+Where ``|C'| = 0`` (a zero-length tangent, e.g. coinciding control points at a
+clamped end) the curvature is undefined: it is reported as ``0`` with the
+sample flagged in ``singular``, and no NaN or infinity leaves this module.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .curve import Curve
+from .sampling import SpanSampler
+
+__all__ = [
+    "CurvatureComb",
+    "comb_from_samples",
+    "curvature",
+    "curvature_at",
+    "curvature_comb",
+    "left_normals",
+    "second_derivative_at",
+    "singular_speed",
+    "tangent_at",
+]
+
+#: ``|C'|`` below this fraction of the curve's typical speed counts as zero.
+SINGULAR_RELATIVE_SPEED = 1e-9
+
+
+def singular_speed(curve: Curve) -> float:
+    """The speed ``|C'|`` under which a tangent counts as zero: a tiny fraction of ``size / parameter length``.
+
+    The typical speed is the control polygon's bounding-box diagonal over the
+    domain length, so the threshold scales with the curve and its parameter.
+    """
+    p = curve.points
+    size = float(np.hypot(*(p.max(axis=0) - p.min(axis=0))))
+    lo, hi = curve.domain
+    typical = size / (hi - lo) if size > 0 else 1.0
+    return SINGULAR_RELATIVE_SPEED * typical
+
+
+def curvature(first: np.ndarray, second: np.ndarray, zero_speed: float = 0.0):
+    """Signed curvature ``(x'y'' - y'x'') / |C'|^3`` of derivative samples ``(..., 2)``.
+
+    Returns ``(kappa, singular)``: ``singular`` marks samples with
+    ``|C'| <= zero_speed`` (or not finite), where ``kappa`` is set to ``0``.
+    """
+    first = np.asarray(first, dtype=float)
+    second = np.asarray(second, dtype=float)
+    cross = first[..., 0] * second[..., 1] - first[..., 1] * second[..., 0]
+    speed = np.hypot(first[..., 0], first[..., 1])
+    singular = ~(speed > zero_speed) | ~np.isfinite(cross)
+    safe = np.where(singular, 1.0, speed)
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        kappa = np.where(singular, 0.0, cross / safe**3)
+    # an almost-zero speed just above the threshold can still overflow
+    overflow = ~np.isfinite(kappa)
+    if overflow.any():
+        singular = singular | overflow
+        kappa = np.where(overflow, 0.0, kappa)
+    return kappa, singular
+
+
+def left_normals(first: np.ndarray, zero_speed: float = 0.0) -> np.ndarray:
+    """Left unit normals ``(-y', x') / |C'|`` of derivative samples ``(..., 2)``; ``(0, 0)`` where ``|C'| <= zero_speed``."""
+    first = np.asarray(first, dtype=float)
+    speed = np.hypot(first[..., 0], first[..., 1])
+    ok = speed > zero_speed
+    inv = np.where(ok, 1.0 / np.where(ok, speed, 1.0), 0.0)
+    return np.stack([-first[..., 1] * inv, first[..., 0] * inv], axis=-1)
+
+
+def _at(curve: Curve, t: float, derivative: int) -> np.ndarray:
+    if np.ndim(t) != 0:
+        raise ValueError(f"expected one parameter t, got shape {np.shape(t)}")
+    return curve.evaluate([t], derivative)[0]
+
+
+def tangent_at(curve: Curve, t: float) -> np.ndarray:
+    """The first derivative ``C'(t)`` (a ``(2,)`` vector, not normalised)."""
+    return _at(curve, t, 1)
+
+
+def second_derivative_at(curve: Curve, t: float) -> np.ndarray:
+    """The second derivative ``C''(t)`` (a ``(2,)`` vector; zero for degree 1)."""
+    return _at(curve, t, 2)
+
+
+def curvature_at(curve: Curve, t) -> tuple[np.ndarray, np.ndarray]:
+    """Signed curvature at each parameter: ``(kappa, singular)``, shapes ``(len(t),)``."""
+    first = curve.evaluate(t, 1)
+    second = curve.evaluate(t, 2)
+    return curvature(first, second, singular_speed(curve))
+
+
+@dataclass(frozen=True)
+class CurvatureComb:
+    """A curvature comb in blocks, one per non-empty knot span; arrays shaped ``(B, P, ...)``.
+
+    ``t`` parameters, ``base`` the points ``C(t)``, ``tips`` the tooth ends
+    ``C - scale * kappa * N``, ``kappa`` signed curvature, ``singular`` where
+    ``|C'| = 0`` (there ``kappa = 0`` and the tooth has length 0), ``spans`` the
+    knot span ``i`` of each block, ``scale`` the factor used.
+    """
+
+    t: np.ndarray
+    base: np.ndarray
+    tips: np.ndarray
+    kappa: np.ndarray
+    singular: np.ndarray
+    spans: np.ndarray
+    scale: float
+
+    @property
+    def lengths(self) -> np.ndarray:
+        """Tooth lengths ``|tip - base|`` = ``scale * |kappa|`` (unless clipped), shape ``(B, P)``."""
+        return np.hypot(*np.moveaxis(self.tips - self.base, -1, 0))
+
+
+def _check_scale(scale) -> float:
+    try:
+        s = float(scale)
+    except (TypeError, ValueError):
+        raise ValueError(f"comb scale must be a number, got {scale!r}") from None
+    if not np.isfinite(s):
+        raise ValueError(f"comb scale must be finite, got {scale!r}")
+    return s
+
+
+def comb_from_samples(
+    t: np.ndarray,
+    xy: np.ndarray,
+    spans: np.ndarray,
+    scale: float,
+    zero_speed: float = 0.0,
+    max_length: float | None = None,
+) -> CurvatureComb:
+    """The comb from sampled ``xy[r, b, p]`` = ``C^(r)(t[b, p])``, ``r = 0, 1, 2`` (a :class:`SpanSampler`'s ``xy``).
+
+    Blocks whose parameters are all equal (empty spans) are dropped. With
+    ``max_length`` teeth are shortened to at most that length (their direction
+    kept) so that a near-cusp does not throw the drawing to infinity.
+    """
+    scale = _check_scale(scale)
+    if xy.shape[0] < 3:
+        raise ValueError(f"the comb needs C, C' and C'' samples, got {xy.shape[0]} derivative levels")
+    keep = t[:, -1] > t[:, 0]
+    t, xy, spans = t[keep], xy[:, keep], spans[keep]
+    base = xy[0]
+    kappa, singular = curvature(xy[1], xy[2], zero_speed)
+    normals = left_normals(xy[1], zero_speed)
+    offset = (-scale * kappa)[..., None] * normals
+    if max_length is not None:
+        length = np.hypot(offset[..., 0], offset[..., 1])
+        factor = np.where(length > max_length, max_length / np.where(length > 0, length, 1.0), 1.0)
+        offset = offset * factor[..., None]
+    return CurvatureComb(t, base.copy(), base + offset, kappa, singular, spans.copy(), scale)
+
+
+def curvature_comb(
+    curve: Curve,
+    samples_per_span: int = 16,
+    scale: float = 1.0,
+    max_length: float | None = None,
+    sampler: SpanSampler | None = None,
+) -> CurvatureComb:
+    """The curvature comb of ``curve``, ``samples_per_span`` teeth per knot span, tooth = ``scale * kappa``.
+
+    Pass a ``sampler`` (``derivatives >= 2``, already following ``curve``) to
+    reuse its samples (it is updated to ``curve`` if it follows another one);
+    otherwise one is made.
+    """
+    scale = _check_scale(scale)
+    if sampler is None:
+        sampler = SpanSampler(curve, samples_per_span, derivatives=2)
+    elif sampler.derivatives < 2:
+        raise ValueError(f"the comb needs a sampler with derivatives >= 2, got {sampler.derivatives}")
+    elif sampler.curve is not curve:
+        sampler.update(curve)
+    return comb_from_samples(
+        sampler.t, sampler.xy, sampler.spans, scale, singular_speed(sampler.curve), max_length
+    )
