@@ -1,0 +1,88 @@
+"""The command line: ``bspline-editor`` / ``python -m bspline_editor``.
+
+``bspline-editor`` opens the editor on the page's example curve;
+``bspline-editor --render OUT.png`` saves a screenshot of the window without
+showing it. Unknown arguments print the usage and exit with status 2.
+
+To add an option, extend :func:`build_parser` and read it in
+:func:`make_window` (how the window is built) or :func:`main`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+__all__ = ["build_parser", "make_window", "main"]
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 1400x900, got {text!r}") from None
+    if not (100 <= w <= 10000 and 100 <= h <= 10000):
+        raise argparse.ArgumentTypeError(f"size must be between 100 and 10000 pixels each way, got {text!r}")
+    return w, h
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser (other parts add their arguments here)."""
+    parser = argparse.ArgumentParser(
+        prog="bspline-editor",
+        description="An interactive B-spline editor: drag knots in the basis plot and control points in the curve plot.",
+    )
+    parser.add_argument(
+        "--render", metavar="OUT.png", help="save a PNG of the window (both plots and the side menu) and exit"
+    )
+    parser.add_argument(
+        "--size", metavar="WxH", type=_size, default=(1400, 900), help="window size in pixels (default 1400x900)"
+    )
+    return parser
+
+
+def make_window(args: argparse.Namespace):
+    """The main window for the parsed arguments (a QApplication must exist)."""
+    from .app import MainWindow
+
+    window = MainWindow()
+    window.resize(*args.size)
+    return window
+
+
+def main(argv=None) -> int:
+    """Run the editor (or render it); returns the exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)  # exits 2 with the usage on bad arguments
+
+    if args.render:
+        from .app.render import check_writable
+
+        try:
+            check_writable(args.render)
+        except OSError as exc:
+            print(f"bspline-editor: {exc}", file=sys.stderr)
+            return 2
+        os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+    from PySide6 import QtWidgets
+
+    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
+    window = make_window(args)
+    if args.render:
+        from .app.render import render_window
+
+        try:
+            render_window(args.render, args.size, window)
+        except OSError as exc:
+            print(f"bspline-editor: {exc}", file=sys.stderr)
+            return 2
+        print(f"wrote {args.render}")
+        return 0
+    window.show()
+    return app.exec()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

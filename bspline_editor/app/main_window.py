@@ -1,0 +1,68 @@
+"""The editor's main window: the basis plot above the curve plot, the side menu
+on the right, a menu bar for other parts to fill. One :class:`Document` feeds
+every view; the views subscribe to it and redraw from ``document.curve``."""
+
+from __future__ import annotations
+
+from PySide6 import QtCore, QtWidgets
+
+from .. import examples
+from ..core import Curve
+from ..document import Document
+from .basis_view import BasisView
+from .curve_view import CurveView
+from .side_menu import SideMenu
+
+__all__ = ["MainWindow"]
+
+
+class MainWindow(QtWidgets.QMainWindow):
+    """The B-spline editor window on ``curve`` (the page's Figure 6.7 curve by default).
+
+    Attributes for tests, scripts and extensions: ``document``, ``curve``,
+    ``basis_view`` / ``curve_view`` (controllers with ``plot_widget`` and
+    ``add_item``), ``basis_plot`` / ``curve_plot`` (the two ``PlotWidget``),
+    ``side_menu`` (dock with ``add_group``), ``file_menu``, ``edit_menu``,
+    ``view_menu``.
+    """
+
+    def __init__(self, curve: Curve | None = None, parent=None):
+        super().__init__(parent)
+        self.setWindowTitle("B-spline editor")
+        self.document = Document(curve if curve is not None else examples.figure_6_7())
+        self.basis_view = BasisView(self.document, self)
+        self.curve_view = CurveView(self.document, self)
+
+        splitter = QtWidgets.QSplitter(QtCore.Qt.Orientation.Vertical)
+        splitter.setObjectName("plotSplitter")
+        splitter.addWidget(self.basis_plot)
+        splitter.addWidget(self.curve_plot)
+        splitter.setStretchFactor(0, 2)
+        splitter.setStretchFactor(1, 3)
+        self.setCentralWidget(splitter)
+        self.side_menu = SideMenu(self.document, self)
+        self.addDockWidget(QtCore.Qt.DockWidgetArea.RightDockWidgetArea, self.side_menu)
+
+        bar = self.menuBar()
+        self.file_menu = bar.addMenu("&File")
+        self.edit_menu = bar.addMenu("&Edit")
+        self.view_menu = bar.addMenu("&View")
+        fit = self.view_menu.addAction("Fit curve", self.curve_view.fit)
+        fit.setShortcut("Ctrl+0")
+        self.view_menu.addAction("Fit basis functions", self.basis_view.show_domain)
+        self.view_menu.addSeparator()
+        self.view_menu.addAction(self.side_menu.toggleViewAction())
+        self.resize(1400, 900)
+
+    @property
+    def curve(self) -> Curve:
+        """The curve being edited (``document.curve``)."""
+        return self.document.curve
+
+    @property
+    def basis_plot(self):
+        return self.basis_view.plot_widget
+
+    @property
+    def curve_plot(self):
+        return self.curve_view.plot_widget

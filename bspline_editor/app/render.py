@@ -1,0 +1,52 @@
+"""Draw the window as a user would see it into a PNG, without showing it on a screen."""
+
+from __future__ import annotations
+
+import os
+
+__all__ = ["render_window", "check_writable"]
+
+DEFAULT_SIZE = (1400, 900)
+
+
+def check_writable(path: str) -> None:
+    """Raise ``OSError`` with a clear message unless a file can be written at ``path``."""
+    path = os.fspath(path)
+    if not path:
+        raise OSError("no output path given")
+    if os.path.isdir(path):
+        raise OSError(f"cannot write {path!r}: it is a directory")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise OSError(f"cannot write {path!r}: the folder {folder!r} does not exist")
+    if os.path.exists(path) and not os.access(path, os.W_OK):
+        raise OSError(f"cannot write {path!r}: permission denied")
+    if not os.path.exists(path) and not os.access(folder, os.W_OK):
+        raise OSError(f"cannot write {path!r}: the folder {folder!r} is not writable")
+
+
+def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
+    """Save a PNG of the whole main window (both plots, the side menu) at ``size`` pixels.
+
+    Uses ``window`` if given, else a new :class:`MainWindow` on the page's
+    example. Needs a ``QApplication``; the CLI runs it on Qt's offscreen
+    platform. Raises ``OSError`` when the file cannot be written.
+    """
+    from PySide6 import QtCore, QtWidgets
+
+    from .main_window import MainWindow
+
+    check_writable(path)
+    app = QtWidgets.QApplication.instance()
+    if app is None:
+        raise RuntimeError("render_window needs a QApplication")
+    if window is None:
+        window = MainWindow()
+    window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
+    window.resize(*size)
+    window.show()
+    for _ in range(3):  # let layouts and the plots' view ranges settle
+        app.processEvents()
+    image = window.grab()
+    if not image.save(os.fspath(path), "PNG"):
+        raise OSError(f"cannot write {os.fspath(path)!r}: Qt could not save the PNG")

@@ -1,0 +1,130 @@
+"""The side menu (a dock on the right, the page's "menu at the top right"):
+degree, open/closed, uniform knots, and read-only n, d and the knot vector.
+
+Its widgets send edits to the document and follow the document's curve (after
+an undo too); :meth:`SideMenu.add_group` lets other parts add their own groups.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from PySide6 import QtCore, QtWidgets
+
+from ..core import Curve
+from ..document import Change, Document
+from ..editing.structure import degree_range, with_degree, with_kind, with_uniform_knots
+
+__all__ = ["SideMenu", "format_knots"]
+
+
+def format_knots(knots) -> str:
+    """The knot vector as the page writes it: ``{0, 0, 0, 1, 2, ..., 8, 8, 8}`` (up to 6 significant digits)."""
+    return "{" + ", ".join(f"{v:.6g}" for v in np.asarray(knots, dtype=float)) + "}"
+
+
+class SideMenu(QtWidgets.QDockWidget):
+    """Dock with a vertical layout of groups; the first is the curve's structure and facts."""
+
+    def __init__(self, document: Document, parent=None):
+        super().__init__("Curve", parent)
+        self.setObjectName("sideMenu")
+        self.setFeatures(QtWidgets.QDockWidget.DockWidgetFeature.DockWidgetMovable)
+        self.document = document
+        body = QtWidgets.QWidget()
+        self.layout_ = QtWidgets.QVBoxLayout(body)
+        self.setWidget(body)
+
+        structure = QtWidgets.QGroupBox("Curve")
+        form = QtWidgets.QFormLayout(structure)
+        self.degree_spin = QtWidgets.QSpinBox()
+        self.degree_spin.setObjectName("degreeSpin")
+        self.degree_spin.setToolTip("Polynomial degree d; the knots become uniform for the new degree")
+        form.addRow("Degree d", self.degree_spin)
+        self.closed_toggle = QtWidgets.QCheckBox("Closed")
+        self.closed_toggle.setObjectName("closedToggle")
+        self.closed_toggle.setToolTip("Closed curve (periodic knots) or open curve (clamped knots)")
+        form.addRow("", self.closed_toggle)
+        self.uniform_button = QtWidgets.QPushButton("Uniform knots")
+        self.uniform_button.setObjectName("uniformKnotsButton")
+        self.uniform_button.setToolTip("Reset the knots to the uniform vector of the current kind")
+        form.addRow("", self.uniform_button)
+        self.layout_.addWidget(structure)
+
+        facts = QtWidgets.QGroupBox("Knots and points")
+        facts_form = QtWidgets.QFormLayout(facts)
+        self.n_label = QtWidgets.QLabel()
+        self.n_label.setObjectName("nLabel")
+        self.d_label = QtWidgets.QLabel()
+        self.d_label.setObjectName("dLabel")
+        self.domain_label = QtWidgets.QLabel()
+        self.domain_label.setObjectName("domainLabel")
+        facts_form.addRow("n (points)", self.n_label)
+        facts_form.addRow("d (degree)", self.d_label)
+        facts_form.addRow("domain", self.domain_label)
+        self.knot_text = QtWidgets.QPlainTextEdit()
+        self.knot_text.setObjectName("knotVectorText")
+        self.knot_text.setReadOnly(True)
+        self.knot_text.setMinimumHeight(70)
+        self.knot_text.setMaximumHeight(140)
+        facts_form.addRow(QtWidgets.QLabel("knot vector"))
+        facts_form.addRow(self.knot_text)
+        self.layout_.addWidget(facts)
+        self.layout_.addStretch(1)
+
+        self.degree_spin.valueChanged.connect(self._degree_changed)
+        self.closed_toggle.toggled.connect(self._closed_toggled)
+        self.uniform_button.clicked.connect(self._uniform_clicked)
+        self._shown: Curve | None = None
+        self._follow(document.curve)
+        document.subscribe(self._on_change)
+
+    # -- public -------------------------------------------------------------
+    def add_group(self, widget: QtWidgets.QWidget) -> None:
+        """Append a group (e.g. a ``QGroupBox``) below the others, above the stretch."""
+        self.layout_.insertWidget(self.layout_.count() - 1, widget)
+
+    # -- widgets -> document ------------------------------------------------
+    def _apply(self, make, label: str) -> None:
+        curve = self.document.curve
+        try:
+            new = make(curve)
+        except ValueError as exc:  # never corrupt the document; show the old state again
+            QtWidgets.QToolTip.showText(self.mapToGlobal(QtCore.QPoint(0, 0)), str(exc), self)
+            self._follow(curve, force=True)
+            return
+        self.document.apply(new, label)
+
+    def _degree_changed(self, value: int) -> None:
+        if value != self.document.curve.degree:
+            self._apply(lambda c: with_degree(c, value), f"Degree {value}")
+
+    def _closed_toggled(self, checked: bool) -> None:
+        if checked != self.document.curve.closed:
+            self._apply(lambda c: with_kind(c, checked), "Close curve" if checked else "Open curve")
+
+    def _uniform_clicked(self) -> None:
+        self._apply(with_uniform_knots, "Uniform knots")
+
+    # -- document -> widgets ------------------------------------------------
+    def _on_change(self, change: Change) -> None:
+        self._follow(change.curve)
+
+    def _follow(self, curve: Curve, force: bool = False) -> None:
+        old = self._shown
+        self._shown = curve
+        if force or old is None or old.degree != curve.degree or old.closed != curve.closed or old.n != curve.n:
+            lo, hi = degree_range(curve)
+            for widget, setter in ((self.degree_spin, None), (self.closed_toggle, None)):
+                widget.blockSignals(True)
+            self.degree_spin.setRange(lo, hi)
+            self.degree_spin.setValue(curve.degree)
+            self.closed_toggle.setChecked(curve.closed)
+            self.degree_spin.blockSignals(False)
+            self.closed_toggle.blockSignals(False)
+            self.n_label.setText(str(curve.n))
+            self.d_label.setText(str(curve.degree))
+        if force or old is None or not np.array_equal(old.knots, curve.knots) or old.knots.shape != curve.knots.shape:
+            lo, hi = curve.domain
+            kind = "t_d .. t_{n+d}" if curve.closed else "t_d .. t_n"
+            self.domain_label.setText(f"[{lo:.6g}, {hi:.6g}]  ({kind})")
+            self.knot_text.setPlainText(format_knots(curve.knots))
