@@ -29,14 +29,12 @@ from PySide6.QtWidgets import QTextBrowser, QVBoxLayout, QWidget
 
 from ..core.basis import basis_factors
 from ..core.curve import Curve
+from .palette import BASIS_COLOURS
 
 __all__ = ["DEFAULT_PALETTE", "MathPanel", "MatrixForm", "default_colour", "matrix_form_at", "matrix_form_html"]
 
-#: The colours of basis functions ``b_{d,0}, b_{d,1}, ...``, repeated cyclically.
-DEFAULT_PALETTE = (
-    "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-    "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
-)  # fmt: skip
+#: The colours of basis functions ``b_{d,0}, b_{d,1}, ...``, repeated cyclically: the editor's palette.
+DEFAULT_PALETTE = tuple(QColor(*rgb).name() for rgb in BASIS_COLOURS)
 
 
 def default_colour(index: int) -> str:
@@ -269,39 +267,31 @@ def matrix_form_html(form: MatrixForm, colour_of: ColourOf = default_colour, dec
         f"(<i>t</i> {_MINUS} {_sub('t', 'j')}) / ({_sub('t', 'j+k')} {_MINUS} {_sub('t', 'j')})"
         f'<span style="color:{_MUTED}"> &nbsp; (0/0 = 0)</span></p>'
     )
+    # one row per k, one column per j: the triangle of the page's matrices
     full = d <= FULL_SUBSTITUTION_DEGREE
+    ts = _knot(form.t)
     add('<table cellspacing="0" cellpadding="2" style="margin-left:8px">')
-    for k in range(1, d + 1 if full else 3):
+    for k in range(1, d + 1):
         add(f'<tr><td style="color:{_MUTED}; padding-right:6px">{_sub("T", k)}:</td>')
+        add("<td></td>" * (d - k))
         for r, w in enumerate(form.weights[k - 1]):
             j = i - k + 1 + r
             a, b = form.weight_knots[k - 1][r]
-            sep = ";" if r < k - 1 else ""
+            expr = f"({ts} {_MINUS} {_knot(a)}) / ({_knot(b)} {_MINUS} {_knot(a)}) = " if full or k <= 2 else ""
             add(
-                f'<td style="padding-right:10px">{_sub("w", f"{k},{j}")} = ({tt} {_MINUS} {_knot(a)}) / '
-                f"({_knot(b)} {_MINUS} {_knot(a)}) = <b>{_num(w, decimals)}</b>{sep}</td>"
+                f'<td align="right" style="padding-right:12px">{_sub("w", f"{k},{j}")} = {expr}'
+                f"<b>{_num(w, decimals)}</b></td>"
             )
         add("</tr>")
     add("</table>")
-    if not full:
-        # higher k: the values only, one column per j so that the triangle of the page shows
-        add('<table cellspacing="0" cellpadding="2" style="margin-left:8px">')
-        for k in range(3, d + 1):
-            add(f'<tr><td style="color:{_MUTED}; padding-right:6px">{_sub("T", k)}:</td>')
-            add("<td></td>" * (d - k))
-            for r, w in enumerate(form.weights[k - 1]):
-                j = i - k + 1 + r
-                add(f'<td align="right" style="padding-right:10px">{_sub("w", f"{k},{j}")} = <b>{_num(w, decimals)}</b></td>')
-            add("</tr>")
-        add("</table>")
 
     # -- the matrices, each with the running product (Algorithm 3 after step k) --
     add(
-        f'<p style="margin:10px 0 2px 0"><b>Matrices</b> &nbsp; row <i>r</i> of {_sub("T", "k")}: '
+        f'<p style="margin:10px 0 0 0"><b>Matrices</b> &nbsp; row <i>r</i> of {_sub("T", "k")}: '
         f"1 {_MINUS} {_sub('w', 'k,j')} and {_sub('w', 'k,j')} in columns <i>r</i>, <i>r</i>+1, "
-        f"<i>j</i> = <i>i</i>{_MINUS}<i>k</i>+1+<i>r</i>"
-        f'<span style="color:{_MUTED}"> &nbsp; &mdash; right: the product so far '
-        f"(Algorithm 3 after step <i>k</i>), the degree-<i>k</i> basis values</span></p>"
+        f"<i>j</i> = <i>i</i>{_MINUS}<i>k</i>+1+<i>r</i></p>"
+        f'<p style="margin:0 0 2px 0; color:{_MUTED}">right: the product so far, '
+        f"{_sub('T', 1)}&#8943;{_sub('T', 'k')} (Algorithm 3 after step <i>k</i>) = the degree-<i>k</i> basis values</p>"
     )
     for k in range(1, d + 1):
         add(_matrix_row_table(form, k, colours, decimals))
