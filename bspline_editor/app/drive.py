@@ -1,0 +1,65 @@
+"""Drive the plots with real mouse events (for tests, the drag benchmark and scripts).
+
+Events go to a ``PlotWidget``'s viewport through ``QTest``, exactly as a user's
+mouse would: press, moves, release. pyqtgraph drops moves that come less than
+10 ms apart, so callers pause between moves (``pause`` below).
+"""
+
+from __future__ import annotations
+
+import time
+
+from PySide6 import QtCore, QtWidgets
+from PySide6.QtTest import QTest
+
+__all__ = ["viewport_point", "press", "move", "release", "drag", "pause"]
+
+LEFT = QtCore.Qt.MouseButton.LeftButton
+NO_MODIFIER = QtCore.Qt.KeyboardModifier.NoModifier
+
+
+def viewport_point(plot_widget, scene_pos: QtCore.QPointF) -> QtCore.QPoint:
+    """Viewport pixel of a scene position (scene: what ``item.mapToScene`` gives)."""
+    return plot_widget.mapFromScene(scene_pos)
+
+
+def pause(ms: float = 15.0) -> None:
+    """Let ``ms`` milliseconds pass while processing events (more than pyqtgraph's 10 ms move limit)."""
+    end = time.perf_counter() + ms / 1000.0
+    app = QtWidgets.QApplication.instance()
+    while True:
+        app.processEvents()
+        if time.perf_counter() >= end:
+            break
+        time.sleep(0.001)
+
+
+def press(plot_widget, point: QtCore.QPoint, button=LEFT) -> None:
+    QTest.mousePress(plot_widget.viewport(), button, NO_MODIFIER, point)
+
+
+def move(plot_widget, point: QtCore.QPoint) -> None:
+    QTest.mouseMove(plot_widget.viewport(), point)
+
+
+def release(plot_widget, point: QtCore.QPoint, button=LEFT) -> None:
+    QTest.mouseRelease(plot_widget.viewport(), button, NO_MODIFIER, point)
+
+
+def drag(plot_widget, start: QtCore.QPoint, end: QtCore.QPoint, steps: int = 8, during=None, wait_ms: float = 15.0):
+    """Press at ``start``, move in ``steps`` straight steps to ``end``, release.
+
+    ``during(i)`` (if given) is called after each move, before the release,
+    so that a test can look at the live state of the drag.
+    """
+    press(plot_widget, start)
+    pause(wait_ms)
+    for i in range(1, steps + 1):
+        f = i / steps
+        p = QtCore.QPoint(round(start.x() + (end.x() - start.x()) * f), round(start.y() + (end.y() - start.y()) * f))
+        move(plot_widget, p)
+        pause(wait_ms)
+        if during is not None:
+            during(i)
+    release(plot_widget, end)
+    pause(wait_ms)

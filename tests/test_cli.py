@@ -1,0 +1,59 @@
+"""The command line: --render writes a PNG, bad arguments and unwritable paths exit 2."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+from PySide6 import QtGui
+
+from bspline_editor.__main__ import build_parser, main
+
+
+def run(*args, timeout=120):
+    env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
+    return subprocess.run([sys.executable, "-m", "bspline_editor", *args], capture_output=True, text=True, timeout=timeout, env=env)
+
+
+def test_render_writes_a_png_of_the_window(tmp_path):
+    out = tmp_path / "window.png"
+    result = run("--render", str(out))
+    assert result.returncode == 0, result.stderr
+    image = QtGui.QImage(str(out))
+    assert (image.width(), image.height()) == (1400, 900)
+    # not blank: many distinct colours (basis functions, red knots, black polygon)
+    colours = {image.pixel(x, y) for x in range(0, 1400, 7) for y in range(0, 900, 7)}
+    assert len(colours) > 20
+
+
+def test_render_in_process(tmp_path, qapp):
+    out = tmp_path / "w.png"
+    assert main(["--render", str(out), "--size", "800x600"]) == 0
+    assert QtGui.QImage(str(out)).size().width() == 800
+
+
+def test_unknown_argument_exits_2_with_usage():
+    result = run("--no-such-option")
+    assert result.returncode == 2
+    assert "usage:" in result.stderr
+
+
+def test_unknown_positional_exits_2():
+    result = run("a", "b")
+    assert result.returncode == 2
+    assert "usage:" in result.stderr
+
+
+def test_unwritable_path_exits_2_with_message(tmp_path):
+    result = run("--render", str(tmp_path / "missing-folder" / "x.png"))
+    assert result.returncode == 2
+    assert "missing-folder" in result.stderr and "does not exist" in result.stderr
+    result = run("--render", str(tmp_path))
+    assert result.returncode == 2 and "directory" in result.stderr
+
+
+def test_parser_is_extensible():
+    parser = build_parser()
+    parser.add_argument("file", nargs="?")
+    args = parser.parse_args(["x.json", "--render", "o.png"])
+    assert args.file == "x.json" and args.render == "o.png"
