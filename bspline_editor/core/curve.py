@@ -195,3 +195,40 @@ class Curve:
     def __repr__(self):
         kind = "closed" if self._closed else "open"
         return f"Curve(n={self.n}, degree={self._degree}, {kind}, domain={self.domain})"
+
+    # -- editing operations (see :mod:`.operations`) ------------------------
+    def insert_knot(self, t, times: int = 1) -> "Curve":
+        """The same curve with knot ``t`` inserted ``times`` times (Boehm); see :func:`.operations.insert_knot`."""
+        from .operations import insert_knot
+
+        return insert_knot(self, t, times)
+
+    def elevate_degree(self) -> "Curve":
+        """The same curve one degree higher; see :func:`.operations.elevate_degree`."""
+        from .operations import elevate_degree
+
+        return elevate_degree(self)
+
+    def can_elevate_degree(self) -> tuple[bool, str]:
+        """``(True, "")`` if :meth:`elevate_degree` applies, else ``(False, reason)``."""
+        from .operations import can_elevate_degree
+
+        return can_elevate_degree(self)
+
+    def remove_knot(self, index: int) -> "Curve":
+        """The curve with knot ``index`` removed (Tiller); see :func:`.operations.remove_knot`."""
+        from .operations import remove_knot
+
+        return remove_knot(self, index)
+
+    def delete_point(self, index: int) -> "Curve":
+        """The curve without control point ``index``; see :func:`.operations.delete_point`."""
+        from .operations import delete_point
+
+        return delete_point(self, index)
+
+    def add_point(self, xy) -> "Curve":
+        """The curve with a new control point at ``xy``; see :func:`.operations.add_point`."""
+        from .operations import add_point
+
+        return add_point(self, xy)
