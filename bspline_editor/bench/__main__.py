@@ -1,0 +1,21 @@
+"""``python -m bspline_editor.bench``: the core benchmark, or with ``--drag`` the window's drag benchmark."""
+
+from __future__ import annotations
+
+import sys
+
+
+def main(argv=None) -> int:
+    """Dispatch: ``--drag`` goes to :func:`.drag.main` (imported lazily: it needs Qt), anything else to :func:`.core.main`."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if "--drag" in argv:
+        from . import drag
+
+        return drag.main([a for a in argv if a != "--drag"])
+    from . import core
+
+    return core.main(argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
