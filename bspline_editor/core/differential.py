@@ -40,6 +40,7 @@ __all__ = [
     "left_normals",
     "second_derivative_at",
     "singular_speed",
+    "suggested_comb_scale",
     "tangent_at",
 ]
 
@@ -201,3 +202,16 @@ def curvature_comb(
     return comb_from_samples(
         sampler.t, sampler.xy, sampler.spans, scale, singular_speed(sampler.curve), max_length
     )
+
+
+def suggested_comb_scale(comb: CurvatureComb, size: float, fraction: float = 0.08) -> float:
+    """A comb scale that makes most teeth at most ``fraction * size`` long.
+
+    Uses the 95th percentile of ``|kappa|`` (one sharp bend does not shrink the
+    whole comb); a straight curve gets the scale ``size``.
+    """
+    k = np.abs(comb.kappa[~comb.singular])
+    big = float(np.percentile(k, 95)) if k.size else 0.0
+    if not np.isfinite(big) or big <= 0.0 or not size > 0.0:
+        return float(size) if size > 0 else 1.0
+    return fraction * float(size) / big

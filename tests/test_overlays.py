@@ -1,0 +1,413 @@
+"""The overlay items on bare pyqtgraph plots (offscreen): their data, and a real-mouse drag of the cursor."""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+import pytest
+from PySide6 import QtCore, QtGui
+from PySide6.QtTest import QTest
+
+from bspline_editor.app.overlays import (
+    CurvatureComb,
+    DerivativeArrows,
+    LinkedHighlight,
+    ParameterCursor,
+    PointMarker,
+    basis_function_under,
+    basis_functions_of_point,
+    comb_line_data,
+    support_samples,
+)
+from bspline_editor.core import Curve, basis_matrix
+from bspline_editor.core.basis import basis_on_spans
+from bspline_editor.core.differential import curvature_at, curvature_comb
+from bspline_editor.examples import figure_6_7, wave
+
+LEFT = QtCore.Qt.MouseButton.LeftButton
+NONE = QtCore.Qt.KeyboardModifier.NoModifier
+
+
+@pytest.fixture
+def plot(qtbot):
+    widget = pg.PlotWidget(background="w")
+    qtbot.addWidget(widget)
+    widget.resize(800, 400)
+    widget.show()
+    qtbot.waitExposed(widget)
+    return widget
+
+
+def to_viewport(widget: pg.PlotWidget, x: float, y: float) -> QtCore.QPoint:
+    scene = widget.getViewBox().mapViewToScene(QtCore.QPointF(x, y))
+    return widget.mapFromScene(scene)
+
+
+class Recorder:
+    def __init__(self, signal):
+        self.values = []
+        signal.connect(self.values.append)
+
+
+# -- ParameterCursor ----------------------------------------------------------------
+
+
+def test_cursor_follows_the_curve_domain_and_labels_t(plot, qtbot):
+    curve = figure_6_7()  # domain [0, 8]
+    cursor = ParameterCursor(curve)
+    plot.addItem(cursor)
+    assert cursor.t == 4.0 and cursor.label_text == "t = 4.0000"
+    moved = Recorder(cursor.sigMoved)
+    cursor.set_t(2.5)
+    assert moved.values == [2.5] and cursor.label_text == "t = 2.5000"
+    cursor.set_t(99.0)
+    assert cursor.t == 8.0 and moved.values[-1] == 8.0
+    cursor.set_t(-3.0)
+    assert cursor.t == 0.0 and moved.values[-1] == 0.0
+    cursor.set_t(1.25, emit=False)
+    assert cursor.t == 1.25 and moved.values[-1] == 0.0 and cursor.label_text == "t = 1.2500"
+    # a new curve with a shorter domain clamps t and says so once
+    count = len(moved.values)
+    cursor.set_t(0.9, emit=False)
+    cursor.set_curve(figure_6_7().with_knots(np.array([0, 0, 0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.8, 0.8])))
+    assert cursor.t == pytest.approx(0.8) and moved.values[count:] == [pytest.approx(0.8)]
+    # keeping t inside the domain is silent
+    count = len(moved.values)
+    cursor.set_curve(figure_6_7().with_knots(np.array([0, 0, 0, 0.2, 0.3, 0.35, 0.4, 0.5, 0.6, 0.7, 0.8, 0.8, 0.8])))
+    assert len(moved.values) == count
+    with pytest.raises(ValueError, match="finite"):
+        cursor.set_t(float("nan"))
+
+
+def test_cursor_drag_with_the_real_mouse(plot, qtbot):
+    curve = figure_6_7()
+    cursor = ParameterCursor(curve, t=2.0)
+    plot.addItem(cursor)
+    plot.getViewBox().setRange(xRange=(-0.5, 8.5), yRange=(0, 1), padding=0)
+    qtbot.wait(20)
+    moved = Recorder(cursor.sigMoved)
+    viewport = plot.viewport()
+    start = to_viewport(plot, 2.0, 0.5)
+    QTest.mouseMove(viewport, start)  # hover first: the line claims the drag
+    qtbot.wait(15)
+    QTest.mousePress(viewport, LEFT, NONE, start)
+    qtbot.wait(15)
+    targets = [2.5, 3.0, 3.5, 4.0, 4.5, 5.0]
+    seen = []
+    for t in targets:
+        QTest.mouseMove(viewport, to_viewport(plot, t, 0.55))
+        qtbot.wait(15)
+        seen.append(cursor.t)
+    QTest.mouseRelease(viewport, LEFT, NONE, to_viewport(plot, 5.0, 0.55))
+    qtbot.wait(15)
+    pixel = plot.getViewBox().viewPixelSize()[0]
+    assert cursor.t == pytest.approx(5.0, abs=2 * pixel)
+    assert len(moved.values) >= len(targets) - 1  # every move reported (the first may start the drag)
+    assert moved.values[-1] == cursor.t
+    assert np.all(np.diff(seen) > 0)  # it followed the mouse, step by step
+    assert cursor.label_text == f"t = {cursor.t:.4f}"
+
+    # dragging past the end of the domain stops at t_N
+    start = to_viewport(plot, cursor.t, 0.5)
+    QTest.mouseMove(viewport, start)
+    qtbot.wait(15)
+    QTest.mousePress(viewport, LEFT, NONE, start)
+    qtbot.wait(15)
+    for t in (6.0, 7.0, 8.0, 8.3):
+        QTest.mouseMove(viewport, to_viewport(plot, t, 0.5))
+        qtbot.wait(15)
+    QTest.mouseRelease(viewport, LEFT, NONE, to_viewport(plot, 8.3, 0.5))
+    qtbot.wait(15)
+    assert cursor.t == 8.0 and moved.values[-1] == 8.0
+
+
+def test_cursor_can_follow_the_hovering_mouse(plot, qtbot):
+    curve = figure_6_7()
+    cursor = ParameterCursor(curve, t=1.0)
+    plot.addItem(cursor)
+    plot.getViewBox().setRange(xRange=(-0.5, 8.5), yRange=(0, 1), padding=0)
+    qtbot.wait(20)
+    cursor.follow_mouse(plot.getViewBox())
+    pixel = plot.getViewBox().viewPixelSize()[0]
+    for t in (3.0, 3.7, 6.2):
+        QTest.mouseMove(plot.viewport(), to_viewport(plot, t, 0.3))
+        qtbot.wait(15)
+        assert cursor.t == pytest.approx(t, abs=2 * pixel)
+    cursor.follow_mouse(None)
+    QTest.mouseMove(plot.viewport(), to_viewport(plot, 2.0, 0.3))
+    qtbot.wait(15)
+    assert cursor.t == pytest.approx(6.2, abs=2 * pixel)
+
+
+# -- PointMarker and DerivativeArrows ---------------------------------------------------
+
+
+def test_point_marker_sits_on_the_curve(plot):
+    curve = figure_6_7()
+    marker = PointMarker()
+    plot.addItem(marker)
+    marker.set_curve(curve)
+    marker.set_t(3.4)
+    x, y = marker.getData()
+    np.testing.assert_allclose([x[0], y[0]], curve.evaluate([3.4])[0])
+    np.testing.assert_allclose(marker.point, curve.evaluate([3.4])[0])
+    moved = curve.with_point(4, (4.0, 3.0))
+    marker.set_curve(moved)  # keeps t, follows the curve
+    np.testing.assert_allclose(marker.point, moved.evaluate([3.4])[0])
+    marker.set_t(50.0)  # an open curve: clamped to the end
+    np.testing.assert_allclose(marker.point, moved.points[-1])
+    closed = wave(7, 3, closed=True)
+    marker.set_curve(closed)
+    marker.set_t(closed.domain[1] + 1.5)  # a closed curve wraps
+    np.testing.assert_allclose(marker.point, closed.evaluate([closed.domain[0] + 1.5])[0], atol=1e-12)
+
+
+def test_derivative_arrows_are_the_taylor_terms(plot):
+    curve = wave(9, 3)  # uniform clamped knots: h = 1
+    arrows = DerivativeArrows()
+    plot.addItem(arrows)
+    plot.getViewBox().setAspectLocked(True)
+    arrows.set_curve(curve)
+    arrows.set_t(2.7)
+    d1, d2 = curve.evaluate([2.7], 1)[0], curve.evaluate([2.7], 2)[0]
+    np.testing.assert_allclose(arrows.tangent, d1)
+    np.testing.assert_allclose(arrows.second_derivative, d2)
+    np.testing.assert_allclose(arrows.tangent_vector, 1.0 * d1)
+    np.testing.assert_allclose(arrows.second_vector, 0.5 * d2)
+    base = curve.evaluate([2.7])[0]
+    for k, vector in enumerate((arrows.tangent_vector, arrows.second_vector)):
+        x, y = arrows.shafts[k].getData()
+        np.testing.assert_allclose(np.column_stack([x, y]), [base, base + vector])
+        head = arrows.heads[k].pos()
+        np.testing.assert_allclose([head.x(), head.y()], base + vector)
+    arrows.set_scale(2.0, second_factor=3.0)
+    np.testing.assert_allclose(arrows.tangent_vector, 2.0 * d1)
+    np.testing.assert_allclose(arrows.second_vector, 2.0 * 3.0 * 0.5 * d2)
+    arrows.set_show_second(False)
+    assert not arrows.shafts[1].isVisible() and arrows.shafts[0].isVisible()
+    for bad in (0.0, -1.0, float("inf"), "x"):
+        with pytest.raises(ValueError, match="positive"):
+            arrows.set_scale(bad)
+
+
+def test_arrow_heads_point_along_the_vector(plot, qtbot):
+    line = Curve([(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (3.0, 1.0)], 2)
+    arrows = DerivativeArrows()
+    plot.addItem(arrows)
+    plot.getViewBox().setAspectLocked(True)
+    plot.getViewBox().setRange(xRange=(-1, 4), yRange=(-1, 2))
+    qtbot.wait(20)
+    arrows.set_curve(line)
+    arrows.set_t(0.0)  # C'(0) points along +x; ArrowItem angle 0 points left
+    assert arrows.heads[0].opts["angle"] == pytest.approx(180.0)
+    up = Curve([(0.0, 0.0), (0.0, 1.0), (0.0, 2.0)], 2)
+    arrows.set_curve(up)
+    arrows.set_t(0.5)
+    assert arrows.heads[0].opts["angle"] == pytest.approx(90.0)
+
+
+def test_degree_one_has_no_second_derivative_arrow(plot):
+    polyline = Curve([(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)], 1)
+    arrows = DerivativeArrows()
+    plot.addItem(arrows)
+    arrows.set_curve(polyline)
+    arrows.set_t(0.5)
+    assert arrows.shafts[0].isVisible() and not arrows.shafts[1].isVisible()
+    np.testing.assert_allclose(arrows.second_vector, 0.0)
+
+
+# -- CurvatureComb ------------------------------------------------------------------------
+
+
+def comb_segments(item):
+    """The comb item's teeth ``(base, tip)`` and envelope segments, from what is drawn."""
+    x, y = item.getData()
+    connect = item.opts["connect"]
+    points = np.column_stack([x, y])
+    return points, np.asarray(connect, dtype=bool)
+
+
+def test_comb_item_draws_the_cores_teeth(plot):
+    curve = figure_6_7()
+    comb = CurvatureComb(samples_per_span=12, scale=0.4)
+    plot.addItem(comb)
+    comb.set_curve(curve)
+    points, connect = comb_segments(comb)
+    B, P = 8, 12
+    assert points.shape == (B * 3 * P, 2)
+    blocks = points.reshape(B, 3 * P, 2)
+    base, tips = blocks[:, 0 : 2 * P : 2], blocks[:, 1 : 2 * P : 2]
+    t, spans = comb.comb.t, comb.comb.spans
+    # each span with its own polynomial piece, also at its right end (the left limit there)
+    values = basis_on_spans(curve.knots, 2, t, spans[:, None], 2)
+    c0, c1, c2 = (curve.combine(np.broadcast_to(spans[:, None], t.shape), values[r]) for r in range(3))
+    np.testing.assert_allclose(base, c0, atol=1e-12)
+    kappa = (c1[..., 0] * c2[..., 1] - c1[..., 1] * c2[..., 0]) / np.hypot(c1[..., 0], c1[..., 1]) ** 3
+    inside = curvature_at(curve, t[:, :-1].ravel())[0].reshape(B, P - 1)
+    np.testing.assert_allclose(kappa[:, :-1], inside, rtol=1e-10)
+    np.testing.assert_allclose(np.hypot(*np.moveaxis(tips - base, -1, 0)), 0.4 * np.abs(kappa), rtol=1e-10)
+    np.testing.assert_allclose(blocks[:, 2 * P :], tips)  # the envelope joins the tips
+    c = connect.reshape(B, 3 * P)
+    assert np.all(c[:, 0 : 2 * P : 2]) and not np.any(c[:, 1 : 2 * P : 2])  # teeth, and no line tip -> next base
+    assert np.all(c[:, 2 * P : 3 * P - 1]) and not np.any(c[:, -1])  # one envelope per span, broken between spans
+    # degree 2 is only C^1 at the knots: the curvature jumps, so the envelope has a visible step there
+    assert np.all(np.abs(kappa[:-1, -1] - kappa[1:, 0]) > 1e-3)
+
+
+def test_comb_scale_and_edits(plot):
+    curve = figure_6_7()
+    comb = CurvatureComb(samples_per_span=10)
+    plot.addItem(comb)
+    comb.set_curve(curve)
+    automatic = comb.scale
+    assert automatic > 0
+    lengths = comb.comb.lengths.copy()
+    comb.set_scale(2 * automatic)
+    np.testing.assert_allclose(comb.comb.lengths, np.minimum(2 * lengths, comb.comb.lengths.max()), rtol=1e-9)
+    moved = curve.with_point(5, (5.0, 4.0))
+    comb.set_curve(moved)
+    assert comb.scale == 2 * automatic  # kept while editing
+    fresh = curvature_comb(moved, samples_per_span=10, scale=2 * automatic, max_length=2 * np.hypot(9.0, 5.2))
+    np.testing.assert_allclose(comb.comb.tips, fresh.tips, atol=1e-12)
+    comb.reset_scale()
+    assert comb.scale != 2 * automatic
+    with pytest.raises(ValueError, match="finite"):
+        comb.set_scale(float("inf"))
+
+
+def test_comb_line_data_layout():
+    base = np.arange(2 * 3 * 2, dtype=float).reshape(2, 3, 2)
+    tips = base + 100
+    x, y, connect = comb_line_data(base, tips)
+    assert len(x) == len(connect) == 2 * 9
+    np.testing.assert_array_equal(x[:6], [0, 100, 2, 102, 4, 104])
+    np.testing.assert_array_equal(x[6:9], [100, 102, 104])
+    np.testing.assert_array_equal(connect[:9], [1, 0, 1, 0, 1, 0, 1, 1, 0])
+
+
+# -- LinkedHighlight --------------------------------------------------------------------------
+
+
+def test_support_samples_are_the_basis_function_and_the_curve():
+    curve = wave(9, 3)
+    for j in range(curve.n):
+        t, values, xy = support_samples(curve, j, 16)
+        lo, hi = curve.domain
+        assert t[0] == max(curve.knots[j], lo) and t[-1] == min(curve.knots[j + 4], hi)
+        np.testing.assert_allclose(values, basis_matrix(curve.knots, 3, t)[:, j], atol=1e-14)
+        np.testing.assert_allclose(xy, curve.evaluate(t), atol=1e-12)
+
+
+def test_highlight_of_a_point_and_its_function(plot, qtbot):
+    curve = wave(9, 3)
+    basis_plot = plot
+    curve_plot = pg.PlotWidget()
+    qtbot.addWidget(curve_plot)
+    colours = {}
+
+    def colour_of(k):
+        colours[k] = QtGui.QColor(20 * k, 100, 50)
+        return colours[k]
+
+    highlight = LinkedHighlight(colour_of)
+    basis_plot.addItem(highlight.basis_item)
+    curve_plot.addItem(highlight.curve_item)
+    curve_plot.addItem(highlight.point_item)
+    highlight.set_curve(curve)
+    assert not highlight.basis_item.isVisible()
+    highlight.set_index(4)
+    assert highlight.functions == [4]
+    x, y = highlight.fills[0].getData()
+    assert (x[0], x[-1]) == (curve.knots[4], curve.knots[8])  # [t_i, t_{i+d+1}]
+    np.testing.assert_allclose(y, basis_matrix(curve.knots, 3, x)[:, 4], atol=1e-14)
+    assert highlight.fills[0].opts["fillLevel"] == 0.0
+    assert highlight.fills[0].opts["brush"].color().alpha() < 255  # translucent fill
+    assert highlight.fills[0].opts["pen"].isCosmetic() and highlight.fills[0].opts["pen"].widthF() == 1.0
+    cx, cy = highlight.curve_item.getData()
+    np.testing.assert_allclose(np.column_stack([cx, cy]), curve.evaluate(x), atol=1e-12)
+    assert highlight.curve_item.opts["pen"].color() == colours[4]
+    px, py = highlight.point_item.getData()
+    np.testing.assert_allclose([px[0], py[0]], curve.points[4])
+    assert highlight.colour() == colours[4]
+    # at the clamped ends the support is cut to the domain
+    highlight.set_index(0)
+    x, _ = highlight.fills[0].getData()
+    assert (x[0], x[-1]) == (0.0, 1.0)
+    highlight.set_basis_index(8)
+    assert highlight.index == 8
+    highlight.set_index(None)
+    assert not highlight.curve_item.isVisible() and not highlight.point_item.isVisible()
+    with pytest.raises(ValueError, match="out of range"):
+        highlight.set_index(9)
+    # a curve with fewer points drops a highlight that no longer exists
+    highlight.set_index(8)
+    highlight.set_curve(wave(6, 3))
+    assert highlight.index is None
+
+
+def test_closed_curve_point_has_two_functions(plot):
+    curve = wave(7, 3, closed=True)  # b_{3,j}, j < 10; p_1 multiplies b_1 and b_8
+    assert basis_functions_of_point(curve, 1) == [1, 8]
+    assert basis_functions_of_point(curve, 5) == [5]
+    highlight = LinkedHighlight()
+    plot.addItem(highlight.basis_item)
+    highlight.set_curve(curve)
+    highlight.set_index(1)
+    assert highlight.functions == [1, 8]
+    lo, hi = curve.domain
+    first = highlight.fills[0].getData()[0]
+    second = highlight.fills[1].getData()[0]
+    assert (first[0], first[-1]) == (lo, curve.knots[5])
+    assert (second[0], second[-1]) == (curve.knots[8], hi)
+    connect = highlight.curve_item.opts["connect"]
+    assert np.count_nonzero(~np.asarray(connect, bool)) == 2  # two pieces, not joined across the domain
+    highlight.set_basis_index(8)
+    assert highlight.index == 1
+
+
+def test_basis_function_under_the_mouse():
+    curve = figure_6_7()
+    # b_{2,4} has its maximum 0.75 at t = 3.5
+    assert basis_function_under(curve, 3.5, 0.74, 0.03) == 4
+    assert basis_function_under(curve, 3.5, 0.3, 0.03) is None
+    assert basis_function_under(curve, 3.5, 0.125, 0.01) in (3, 5)  # the two neighbours cross there
+    assert basis_function_under(curve, -1.0, 0.5, 0.1) is None
+    assert basis_function_under(curve, 3.5, float("nan"), 0.1) is None
+    assert basis_function_under(curve, 0.0, 1.0, 0.01) == 0
+
+
+# -- all on, closed degree 5 ----------------------------------------------------------------
+
+
+def test_everything_on_for_a_closed_degree_five_curve(plot, qtbot):
+    curve = wave(9, 5, closed=True)
+    curve_plot = pg.PlotWidget()
+    qtbot.addWidget(curve_plot)
+    curve_plot.resize(600, 600)
+    curve_plot.show()
+    cursor = ParameterCursor(curve)
+    marker, arrows, comb, highlight = PointMarker(), DerivativeArrows(), CurvatureComb(), LinkedHighlight()
+    plot.addItem(cursor)
+    plot.addItem(highlight.basis_item)
+    for item in (marker, arrows, comb, highlight.curve_item, highlight.point_item):
+        curve_plot.addItem(item)
+    for item in (marker, arrows, comb, highlight):
+        item.set_curve(curve)
+    cursor.sigMoved.connect(marker.set_t)
+    cursor.sigMoved.connect(arrows.set_t)
+    lo, hi = curve.domain
+    for k, t in enumerate(np.linspace(lo, hi, 23)):
+        cursor.set_t(t)
+        highlight.set_index(k % curve.n)
+        np.testing.assert_allclose(marker.point, curve.evaluate([t])[0], atol=1e-12)
+        assert np.all(np.isfinite(arrows.tangent_vector)) and np.all(np.isfinite(arrows.second_vector))
+    x, y = comb.getData()
+    assert np.all(np.isfinite(x)) and np.all(np.isfinite(y))
+    assert comb.comb.base.shape == (9, 24, 2)
+    moved = curve.with_point(3, (0.5, 0.5))
+    for item in (marker, arrows, comb, highlight):
+        item.set_curve(moved)
+    cursor.set_curve(moved)
+    qtbot.wait(20)
+    plot.grab()
+    curve_plot.grab()  # paints without error
