@@ -69,6 +69,7 @@ def main(argv=None) -> int:
     from PySide6 import QtWidgets
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
+    app.setApplicationName("bspline-editor")
     window = make_window(args)
     if args.render:
         from .app.render import render_window

@@ -26,6 +26,8 @@ __all__ = ["BasisView"]
 
 #: Height between the dots of a stack of equal knots (basis values are in [0, 1]).
 STACK_STEP = 0.055
+#: Antialiased lines up to this many drawn points (more would cost a frame's time in a drag).
+ANTIALIAS_LIMIT = 8000
 #: A knot stops this many pixels short of a neighbour it may not join.
 FULL_STACK_GAP_PX = 4.0
 
@@ -131,14 +133,24 @@ class BasisView(QtCore.QObject):
                 self.sampler.update(curve)
             self._relayout(force=True)
             self._draw_knots(curve)
+            self._set_title(curve)
             return
-        knots_moved = not np.array_equal(curve.knots, self.sampler.curve.knots)
-        lo, hi = self.sampler.update(curve)
-        if not knots_moved:
+        moved = np.flatnonzero(curve.knots != self.sampler.curve.knots)
+        self.sampler.update(curve)
+        if moved.size == 0:
             return
         if not self._relayout():
-            self._draw_colours(self._colours_of_blocks(lo, hi))
+            self._draw_colours(self._colours_of_knots(moved))
         self._draw_knots(curve)
+
+    def _set_title(self, curve: Curve) -> None:
+        d, N = curve.degree, len(curve.coefficients)
+        share = f", b<sub>{d},i</sub> and b<sub>{d},i+{curve.n}</sub> share a colour" if curve.closed else ""
+        self.plot_widget.getPlotItem().setTitle(
+            f"Basis functions b<sub>{d},i</sub>(t), i = 0..{N - 1}{share}; knots (red), domain "
+            f"[t<sub>{d}</sub>, t<sub>{N}</sub>] (shaded)",
+            color="k",
+        )
 
     def _desired_counts(self) -> np.ndarray:
         """Samples per span from its on-screen width (2 for spans out of view)."""
@@ -160,7 +172,7 @@ class BasisView(QtCore.QObject):
         if not force and len(counts) == len(desired):
             if not (np.any(desired > counts) or np.any(counts > 3 * desired + 4)):
                 return False
-        self.sampler.set_counts(np.ceil(desired * 1.25).astype(np.int64) + 1)
+        self.sampler.set_counts(_with_headroom(desired))
         self._build_groups()
         self._draw_colours(range(len(self.colour_items)))
         return True
@@ -195,17 +207,20 @@ class BasisView(QtCore.QObject):
                 connect[piece_end[-1]] = False
             self._groups.append((samples, values, connect))
 
-    def _colours_of_blocks(self, lo: int, hi: int):
-        """Colours of the functions ``b_{lo} .. b_{hi-1+d}`` whose pieces lie in blocks ``lo .. hi-1``."""
-        if hi <= lo:
-            return []
+    def _colours_of_knots(self, moved: np.ndarray):
+        """Colours of the functions that a move of knots ``moved`` changes: ``b_{j-d-1} .. b_j`` for each ``j``."""
         d = self.sampler.curve.degree
-        return np.unique(self.function_colour[lo : hi + d])
+        N = len(self.function_colour)
+        functions = (moved[:, None] + np.arange(-d - 1, 1)).ravel()
+        functions = functions[(functions >= 0) & (functions < N)]
+        return np.unique(self.function_colour[functions])
 
     def _draw_colours(self, colours) -> None:
         t = self.sampler.t
         values = self.sampler.values.reshape(-1)
+        smooth = values.size <= ANTIALIAS_LIMIT
         for c in colours:
+            self.colour_items[c].opts["antialias"] = smooth
             samples, vidx, connect = self._groups[c]
             self.colour_items[c].setData(t[samples], values[vidx], connect=connect, skipFiniteCheck=True)
 
@@ -257,6 +272,11 @@ class BasisView(QtCore.QObject):
         self._drag_index = None
         self.drag_label.hide()
         self.document.end_gesture()
+
+
+def _with_headroom(desired: np.ndarray) -> np.ndarray:
+    """Counts a little above ``desired`` so that a span growing under a drag does not re-lay out at once."""
+    return np.where(desired <= 2, 2, np.ceil(desired * 1.25).astype(np.int64) + 1)
 
 
 def _subscript(i: int) -> str:

@@ -41,8 +41,8 @@ class CurveView(QtCore.QObject):
         self.view_box = self.plot_widget.getPlotItem().getViewBox()
         self.view_box.setAspectLocked(True, ratio=1.0)
 
-        self.curve_item = pg.PlotCurveItem(pen=cosmetic_pen(CURVE_COLOUR), skipFiniteCheck=True)
-        self.polygon_item = pg.PlotCurveItem(pen=cosmetic_pen("k"), skipFiniteCheck=True)
+        self.curve_item = pg.PlotCurveItem(pen=cosmetic_pen(CURVE_COLOUR), skipFiniteCheck=True, antialias=True)
+        self.polygon_item = pg.PlotCurveItem(pen=cosmetic_pen("k"), skipFiniteCheck=True, antialias=True)
         self.knot_markers = pg.ScatterPlotItem(symbol="o", size=8, pen=pg.mkPen(None), brush=pg.mkBrush(*KNOT_RED))
         self.point_markers = DraggableMarkers(symbol="p", size=13, pen=pg.mkPen(None), brush=pg.mkBrush("k"))
         for z, item in enumerate([self.polygon_item, self.curve_item, self.knot_markers, self.point_markers]):
@@ -56,6 +56,7 @@ class CurveView(QtCore.QObject):
 
         self.sampler = LodSampler(document.curve, with_points=True)
         self._draw_points(document.curve)
+        self._set_title(document.curve)
         self.fit()
         self._relayout(force=True)
         self.view_box.sigRangeChanged.connect(self._view_changed)
@@ -92,12 +93,24 @@ class CurveView(QtCore.QObject):
         if not (points_moved or knots_moved or curve.degree != old.degree):
             return
         lo, hi = self.sampler.update(curve)
+        if curve.degree != old.degree or curve.closed != old.closed or curve.n != old.n:
+            self._set_title(curve)
         if points_moved:
             self._draw_points(curve)
         if change.kind == "replace":
             self.fit()
         if not self._relayout(force=lo == 0 and hi == self.sampler.span_count):
             self._draw_curve()
+
+    def _set_title(self, curve: Curve) -> None:
+        d, n = curve.degree, curve.n
+        if curve.closed:
+            formula = f"C(t) = &Sigma;<sub>i=0..{n + d - 1}</sub> p<sub>i mod {n}</sub> b<sub>{d},i</sub>(t), closed"
+        else:
+            formula = f"C(t) = &Sigma;<sub>i=0..{n - 1}</sub> p<sub>i</sub> b<sub>{d},i</sub>(t), open"
+        self.plot_widget.getPlotItem().setTitle(
+            f"{formula}: control points p<sub>i</sub> (pentagons), C(t<sub>j</sub>) at the knots (red)", color="k"
+        )
 
     def _draw_points(self, curve: Curve) -> None:
         p = curve.points
@@ -146,7 +159,7 @@ class CurveView(QtCore.QObject):
         if not force and len(counts) == len(desired):
             if not (np.any(desired > counts) or np.any(counts > 3 * desired + 4)):
                 return False
-        self.sampler.set_counts(np.ceil(desired * 1.25).astype(np.int64) + 1)
+        self.sampler.set_counts(np.where(desired <= 2, 2, np.ceil(desired * 1.25).astype(np.int64) + 1))
         self._draw_curve()
         return True
 

@@ -32,8 +32,10 @@ def counts_for_lengths(length_px: np.ndarray, px_per_segment: float = 3.0, most:
 class LodSampler:
     """Parameters ``t`` (M,), basis values ``values`` (M, d+1) and, if wanted, points ``xy`` (M, 2).
 
-    ``block[m]`` is the block of sample ``m``, ``spans[b]`` the span whose
-    piece block ``b`` uses, ``values[m, k]`` is ``b_{d, spans[block[m]] - d + k}(t[m])``.
+    ``block[m]`` is the block of sample ``m``, ``spans[b] = b + d`` its span, and
+    ``values[m, k]`` is ``b_{d, b + k}(t[m])`` with ``b = block[m]``, also in an
+    empty span (the functions that are zero there get 0), so that a view can
+    draw function ``i`` from column ``i - b`` of blocks ``i-d .. i``.
     """
 
     def __init__(self, curve: Curve, counts=None, with_points: bool = True, default_count: int = 16):
@@ -135,13 +137,24 @@ class LodSampler:
         s = np.arange(lo, hi) + d
         left, right = knots[s], knots[s + 1]
         empty = right <= left
-        self.spans[lo:hi] = np.where(empty, find_spans(knots, d, left), s)
+        piece = np.where(empty, find_spans(knots, d, left), s)  # an empty span borrows its neighbour's piece
+        self.spans[lo:hi] = s
         sl = self.block_samples(lo, hi)
         local = self.block[sl] - lo
         t = left[local] + (right - left)[local] * self.u[sl]
         t[self._last[lo:hi] - sl.start] = right  # exactly the knot, not left + (right - left) * 1
         self.t[sl] = t
-        self.values[sl] = basis_on_spans(knots, d, t, self.spans[self.block[sl]], 0)[0]
+        values = basis_on_spans(knots, d, t, piece[local], 0)[0]
+        if np.any(empty):
+            # keep column k = b_{s-d+k} in every block: shift the borrowed piece's
+            # columns by (piece - s); functions that end or start at the knot are 0 there
+            at = np.flatnonzero(empty[local])
+            shift = (piece - s)[local[at]]
+            cols = np.arange(d + 1) - shift[:, None]
+            inside = (cols >= 0) & (cols <= d)
+            moved = np.take_along_axis(values[at], np.clip(cols, 0, d), axis=1)
+            values[at] = np.where(inside, moved, 0.0)
+        self.values[sl] = values
 
     def _combine(self, lo: int, hi: int) -> None:
         """``xy[m] = sum_k values[m, k] c_{i-d+k}``, ``i = spans[block[m]]``, for blocks ``lo .. hi-1``."""

@@ -16,6 +16,10 @@ from ..editing.structure import degree_range, with_degree, with_kind, with_unifo
 
 __all__ = ["SideMenu", "format_knots"]
 
+#: During a drag the knot vector text is refreshed at most this often (setting
+#: a long text costs milliseconds; the dragged value is shown in the plot).
+TEXT_DELAY_MS = 100
+
 
 def format_knots(knots) -> str:
     """The knot vector as the page writes it: ``{0, 0, 0, 1, 2, ..., 8, 8, 8}`` (up to 6 significant digits)."""
@@ -26,7 +30,7 @@ class SideMenu(QtWidgets.QDockWidget):
     """Dock with a vertical layout of groups; the first is the curve's structure and facts."""
 
     def __init__(self, document: Document, parent=None):
-        super().__init__("Curve", parent)
+        super().__init__("Menu", parent)
         self.setObjectName("sideMenu")
         self.setFeatures(QtWidgets.QDockWidget.DockWidgetFeature.DockWidgetMovable)
         self.document = document
@@ -64,8 +68,8 @@ class SideMenu(QtWidgets.QDockWidget):
         self.knot_text = QtWidgets.QPlainTextEdit()
         self.knot_text.setObjectName("knotVectorText")
         self.knot_text.setReadOnly(True)
-        self.knot_text.setMinimumHeight(70)
-        self.knot_text.setMaximumHeight(140)
+        self.knot_text.setMinimumHeight(60)
+        self.knot_text.setMaximumHeight(110)
         facts_form.addRow(QtWidgets.QLabel("knot vector"))
         facts_form.addRow(self.knot_text)
         self.layout_.addWidget(facts)
@@ -75,6 +79,10 @@ class SideMenu(QtWidgets.QDockWidget):
         self.closed_toggle.toggled.connect(self._closed_toggled)
         self.uniform_button.clicked.connect(self._uniform_clicked)
         self._shown: Curve | None = None
+        self._text_timer = QtCore.QTimer(self)
+        self._text_timer.setSingleShot(True)
+        self._text_timer.setInterval(TEXT_DELAY_MS)
+        self._text_timer.timeout.connect(self._follow_document)
         self._follow(document.curve)
         document.subscribe(self._on_change)
 
@@ -107,7 +115,16 @@ class SideMenu(QtWidgets.QDockWidget):
 
     # -- document -> widgets ------------------------------------------------
     def _on_change(self, change: Change) -> None:
+        if change.kind == "preview":
+            # during a drag the text follows at most every TEXT_DELAY_MS (the plots follow every move)
+            if not self._text_timer.isActive():
+                self._text_timer.start()
+            return
+        self._text_timer.stop()
         self._follow(change.curve)
+
+    def _follow_document(self) -> None:
+        self._follow(self.document.curve)
 
     def _follow(self, curve: Curve, force: bool = False) -> None:
         old = self._shown

@@ -1,0 +1,193 @@
+"""The drag benchmark (issue 3, item 11): the real window offscreen, 200 mouse-move
+steps of a control-point drag and of a knot drag for n = 10, 100 and 1000
+control points, degree 3. A step's cost is everything a user waits for: the
+mouse event, the model update, the plot update and a forced repaint of both
+plots and the side menu.
+
+``python -m bspline_editor.bench --drag [--json]`` (or ``python -m
+bspline_editor.bench.drag``) prints median and 95th percentile per step; with
+``--json`` one JSON object with ``point_drag_p95_ms``, ``knot_drag_p95_ms`` (n =
+1000) and ``knot_drag_growth`` (knot drag p95 at n = 1000 over n = 10).
+
+Between steps the benchmark waits (untimed) until 11 ms have passed since the
+previous move began, because pyqtgraph drops mouse moves closer than 10 ms.
+For the knot drag the basis plot shows about 20 spans around the knot, as a
+user zoomed in to grab one knot among a thousand would; the curve plot shows
+the whole curve.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+__all__ = ["main", "run"]
+
+SIZES = (10, 100, 1000)
+DEGREE = 3
+STEPS = 200
+
+
+def _window(n: int):
+    from PySide6 import QtCore
+
+    from .. import examples
+    from ..app import MainWindow
+
+    window = MainWindow(examples.wave(n, DEGREE))
+    window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
+    window.resize(1400, 900)
+    window.show()
+    _settle()
+    return window
+
+
+def _settle(ms: float = 30.0) -> None:
+    from ..app.drive import pause
+
+    pause(ms)
+
+
+def _repaint(window) -> None:
+    window.basis_plot.viewport().repaint()
+    window.curve_plot.viewport().repaint()
+    window.side_menu.widget().repaint()
+
+
+def _timed_steps(window, widget, start, offsets):
+    """Press at ``start``, then one timed step per offset (move + forced repaint); release."""
+    from PySide6 import QtCore
+
+    from ..app import drive
+
+    times, changed = [], 0
+    drive.press(widget, start)
+    _settle(15)
+    # the first moves start pyqtgraph's drag; they are not timed
+    for dx in (3, 6):
+        drive.move(widget, QtCore.QPoint(start.x() + dx, start.y()))
+        _settle(15)
+    last = time.perf_counter()
+    for dx, dy in offsets:
+        while time.perf_counter() - last < 0.011:
+            time.sleep(0.0005)
+        before = window.curve
+        last = t0 = time.perf_counter()
+        drive.move(widget, QtCore.QPoint(start.x() + dx, start.y() + dy))
+        _repaint(window)
+        times.append(time.perf_counter() - t0)
+        changed += window.curve is not before
+    drive.release(widget, start)
+    _settle(15)
+    return times, changed
+
+
+def _point_drag(window):
+    from ..app.drive import viewport_point
+
+    n = window.curve.n
+    index = n // 2
+    start = viewport_point(window.curve_plot, window.curve_view.point_scene_position(index))
+    offsets = [
+        (round(6 + 30 * math.cos(2 * math.pi * i / 40)), round(30 * math.sin(2 * math.pi * i / 40)))
+        for i in range(STEPS)
+    ]
+    return _timed_steps(window, window.curve_plot, start, offsets)
+
+
+def _knot_drag(window):
+    from ..app.drive import viewport_point
+
+    curve = window.curve
+    d = curve.degree
+    index = (len(curve.knots)) // 2
+    k = curve.knots
+    view = window.basis_view
+    lo, hi = float(k[max(d, index - 10)]), float(k[min(len(k) - d - 1, index + 10)])
+    view.view_box.setRange(xRange=(lo, hi), padding=0.0)
+    _settle()
+    start = viewport_point(window.basis_plot, view.knot_scene_position(index))
+    spacing_px = (k[index + 1] - k[index]) / view.view_box.viewPixelSize()[0]
+    amplitude = max(4, int(0.35 * spacing_px))
+    offsets = [(6 + _triangle(i, amplitude, 2), 0) for i in range(STEPS)]
+    return _timed_steps(window, window.basis_plot, start, offsets)
+
+
+def _triangle(i: int, amplitude: int, step: int) -> int:
+    """A zigzag -amplitude .. amplitude in ``step`` pixel steps: every step moves the mouse."""
+    phase = (i * step) % (4 * amplitude)
+    return phase if phase <= amplitude else (2 * amplitude - phase if phase <= 3 * amplitude else phase - 4 * amplitude)
+
+
+def _stats(times):
+    import numpy as np
+
+    ms = np.asarray(times) * 1000.0
+    return float(np.median(ms)), float(np.percentile(ms, 95))
+
+
+def run(sizes=SIZES) -> dict:
+    """Run both drags for each ``n``; returns ``{n: {"point": (median, p95, changed), "knot": ...}}``."""
+    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+    from PySide6 import QtWidgets
+
+    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
+    results = {}
+    for n in sizes:
+        window = _window(n)
+        point_times, point_changed = _point_drag(window)
+        knot_times, knot_changed = _knot_drag(window)
+        results[n] = {
+            "point": (*_stats(point_times), point_changed),
+            "knot": (*_stats(knot_times), knot_changed),
+        }
+        window.close()
+        window.deleteLater()
+        app.processEvents()
+    return results
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m bspline_editor.bench --drag", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--drag", action="store_true", help="(accepted for the bench dispatcher)")
+    parser.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    args = parser.parse_args(argv)
+    results = run()
+    big, small = max(results), min(results)
+    summary = {
+        "point_drag_p95_ms": round(results[big]["point"][1], 3),
+        "knot_drag_p95_ms": round(results[big]["knot"][1], 3),
+        "knot_drag_growth": round(results[big]["knot"][1] / results[small]["knot"][1], 3),
+        "steps": STEPS,
+        "degree": DEGREE,
+        "per_n": {
+            str(n): {
+                "point_drag_median_ms": round(r["point"][0], 3),
+                "point_drag_p95_ms": round(r["point"][1], 3),
+                "knot_drag_median_ms": round(r["knot"][0], 3),
+                "knot_drag_p95_ms": round(r["knot"][1], 3),
+                "point_steps_changed": r["point"][2],
+                "knot_steps_changed": r["knot"][2],
+            }
+            for n, r in results.items()
+        },
+    }
+    if args.json:
+        print(json.dumps(summary))
+        return 0
+    print(f"drag benchmark: {STEPS} mouse-move steps per drag, degree {DEGREE}, repaint forced each step")
+    print(f"{'n':>6}  {'point median':>12}  {'point p95':>9}  {'knot median':>11}  {'knot p95':>8}   (ms per step)")
+    for n, r in results.items():
+        print(f"{n:>6}  {r['point'][0]:>12.2f}  {r['point'][1]:>9.2f}  {r['knot'][0]:>11.2f}  {r['knot'][1]:>8.2f}")
+    print(f"knot drag growth (p95 at n={big} / n={small}): {summary['knot_drag_growth']:.2f}")
+    changed = [(n, r["point"][2], r["knot"][2]) for n, r in results.items()]
+    print("steps that changed the curve (point, knot): " + ", ".join(f"n={n}: {p}, {k}" for n, p, k in changed))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
