@@ -173,7 +173,9 @@ def _elevate_piece(U: np.ndarray, C: np.ndarray, d: int):
         below = (first - l + d) // (d + 1)  # removed indices < first
         q = first - below + pre - 1
         out += Cl[q]
-    return u, out / (d + 1)
+    out /= d + 1
+    out[0], out[-1] = C[0], C[-1]  # the clamped ends: P(a, .., a) = C(a) = c_0, exactly
+    return u, out
 
 
 def _elevate_clamped(U: np.ndarray, C: np.ndarray, d: int):
@@ -240,6 +242,9 @@ def _unroll(curve: Curve, periods: int | None = None):
     for _ in range(periods):
         K = np.concatenate([K[:n] - T, K, K[-n:] + T])
     o = periods * n
+    # rounding in K[j] -/+ T must not make the vector decrease next to equal knots
+    K[: o + 1] = np.minimum.accumulate(K[: o + 1][::-1])[::-1]
+    K[o + len(t) - 1 :] = np.maximum.accumulate(K[o + len(t) - 1 :])
     C = curve.points[np.arange(-o, len(K) - d - 1 - o) % n]
     return K, C, o
 
