@@ -19,20 +19,21 @@ __all__ = [
 ]
 
 #: Strong, mutually distinct colours that read well on white; no red (the knots
-#: are red) and no black or grey (the control polygon is black).
+#: are red) and no black or grey (the control polygon is black). Neighbours in
+#: the list (overlapping functions) differ in hue.
 BASIS_COLOURS = [
     (31, 119, 180),   # blue
-    (44, 160, 44),    # green
     (255, 127, 14),   # orange
+    (44, 160, 44),    # green
     (148, 103, 189),  # purple
-    (23, 190, 207),   # cyan
     (188, 189, 34),   # olive
-    (227, 119, 194),  # pink
+    (23, 190, 207),   # cyan
     (140, 86, 75),    # brown
-    (0, 0, 160),      # navy
+    (227, 119, 194),  # pink
     (0, 120, 110),    # teal
-    (200, 150, 0),    # ochre
     (120, 0, 140),    # violet
+    (200, 150, 0),    # gold
+    (0, 0, 150),      # navy
 ]
 
 KNOT_RED = (220, 0, 0)

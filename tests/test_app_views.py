@@ -1,0 +1,81 @@
+"""The views' level of detail and linking: drawn points bounded by the screen, resampled on zoom."""
+
+import numpy as np
+import pytest
+from PySide6 import QtCore
+
+from bspline_editor import examples
+from bspline_editor.app import MainWindow
+
+
+def make(qtbot, curve=None):
+    w = MainWindow(curve)
+    qtbot.addWidget(w)
+    w.resize(1400, 900)
+    w.show()
+    qtbot.waitExposed(w)
+    qtbot.wait(20)
+    return w
+
+
+def drawn_points(window):
+    basis = sum(len(item.getData()[0] if item.getData()[0] is not None else []) for item in window.basis_view.colour_items)
+    return basis, len(window.curve_view.curve_item.getData()[0])
+
+
+def test_drawn_points_are_bounded_by_the_screen_not_by_n(qtbot):
+    small = drawn_points(make(qtbot, examples.wave(10, 3)))
+    big = drawn_points(make(qtbot, examples.wave(1000, 3)))
+    # 1000 functions of 4 pieces each, but about one span per pixel: a few points per piece
+    assert big[0] < 40 * 1400 and big[1] < 20 * 1400
+    assert small[0] > 1000  # a few spans: many samples each, smooth
+
+
+def test_zooming_resamples_the_visible_spans(qtbot):
+    w = make(qtbot)
+    view = w.curve_view
+    before = view.sampler.counts.copy()
+    view.view_box.setRange(xRange=(2.8, 3.2), yRange=(1.5, 1.9), padding=0)
+    qtbot.wait(20)
+    after = view.sampler.counts
+    assert after.max() > before.max()
+    x, y = view.curve_item.getData()
+    assert np.allclose(np.column_stack([x, y]), w.curve.evaluate(view.sampler.t), atol=1e-12)
+    # spans far outside the view get the minimum
+    assert after[-1] == 2
+
+
+def test_zooming_the_t_axis_resamples_the_basis(qtbot):
+    w = make(qtbot, examples.wave(200, 3))
+    view = w.basis_view
+    total_before = view.sampler.sample_count
+    view.view_box.setRange(xRange=(100, 104), padding=0)
+    qtbot.wait(20)
+    counts = view.sampler.counts
+    assert counts[100] > 20 and counts[0] == 2
+    assert view.sampler.sample_count < total_before + 2000
+
+
+def test_one_document_feeds_both_plots(qtbot):
+    w = make(qtbot)
+    k = np.array(w.curve.knots)
+    k[6] = 4.5
+    basis_before = [np.array(i.getData()[1]) for i in w.basis_view.colour_items[:10]]
+    curve_before = np.array(w.curve_view.curve_item.getData()[1])
+    w.document.apply(w.curve.with_knots(k), "test")  # no event loop turn in between
+    assert w.basis_view.knot_dots.data["x"][6] == 4.5
+    assert any(not np.array_equal(b, np.array(i.getData()[1])) for b, i in zip(basis_before, w.basis_view.colour_items))
+    assert not np.array_equal(curve_before, np.array(w.curve_view.curve_item.getData()[1]))
+    w.document.undo()
+    assert w.basis_view.knot_dots.data["x"][6] == 4.0
+    assert np.array_equal(curve_before, np.array(w.curve_view.curve_item.getData()[1]))
+
+
+def test_replace_rebuilds_and_fits(qtbot):
+    w = make(qtbot)
+    w.document.replace(examples.wave(30, 3, closed=True))
+    assert len(w.basis_view.knot_dots.data) == 30 + 2 * 3 + 1
+    assert len(w.curve_view.point_markers.data) == 30
+    (x0, x1), _ = w.curve_view.view_box.viewRange()
+    assert x0 < -4 and x1 > 4
+    assert w.side_menu.degree_spin.value() == 3 and w.side_menu.closed_toggle.isChecked()
