@@ -19,15 +19,13 @@ from ..document import Change, Document
 from ..editing import drag_knot, movable_knot_mask, resolve_stack_index, stack_levels
 from .draggable import DraggableMarkers
 from .lod_sampler import LodSampler, counts_for_lengths
-from .palette import BASIS_COLOURS, KNOT_RED, cosmetic_pen, function_colours
+from .palette import ANTIALIAS_LIMIT, BASIS_COLOURS, KNOT_RED, cosmetic_pen, function_colours
 from .plot_style import book_plot
 
 __all__ = ["BasisView"]
 
 #: Height between the dots of a stack of equal knots (basis values are in [0, 1]).
 STACK_STEP = 0.055
-#: Antialiased lines up to this many drawn points (more would cost a frame's time in a drag).
-ANTIALIAS_LIMIT = 8000
 #: A knot stops this many pixels short of a neighbour it may not join.
 FULL_STACK_GAP_PX = 4.0
 
@@ -218,7 +216,7 @@ class BasisView(QtCore.QObject):
     def _draw_colours(self, colours) -> None:
         t = self.sampler.t
         values = self.sampler.values.reshape(-1)
-        smooth = values.size <= ANTIALIAS_LIMIT
+        smooth = values.size <= 2 * ANTIALIAS_LIMIT  # all colours together
         for c in colours:
             self.colour_items[c].opts["antialias"] = smooth
             samples, vidx, connect = self._groups[c]

@@ -19,7 +19,7 @@ from ..document import Change, Document
 from ..editing import drag_point, dragged_position
 from .draggable import DraggableMarkers
 from .lod_sampler import LodSampler, counts_for_lengths
-from .palette import KNOT_RED, cosmetic_pen
+from .palette import ANTIALIAS_LIMIT, KNOT_RED, cosmetic_pen
 from .plot_style import book_plot
 
 __all__ = ["CurveView"]
@@ -116,10 +116,12 @@ class CurveView(QtCore.QObject):
         p = curve.points
         self.point_markers.set_positions(p[:, 0], p[:, 1])
         polygon = np.vstack([p, p[:1]]) if curve.closed else p
+        self.polygon_item.opts["antialias"] = len(polygon) <= ANTIALIAS_LIMIT // 4
         self.polygon_item.setData(polygon[:, 0], polygon[:, 1], skipFiniteCheck=True)
 
     def _draw_curve(self) -> None:
         xy = self.sampler.xy
+        self.curve_item.opts["antialias"] = len(xy) <= ANTIALIAS_LIMIT
         self.curve_item.setData(xy[:, 0], xy[:, 1], skipFiniteCheck=True)
         knot_xy = self.sampler.knot_points()
         if self.curve.closed:

@@ -38,6 +38,7 @@ class DraggableMarkers(pg.ScatterPlotItem):
         self.pickable = None  #: optional boolean mask: markers that may be dragged
         self.dragging: int | None = None
         self._press_y = 0.0
+        self._hovering = False
 
     # -- data ---------------------------------------------------------------
     def set_positions(self, x, y) -> None:
@@ -103,6 +104,15 @@ class DraggableMarkers(pg.ScatterPlotItem):
             self.dragFinished.emit(index)
 
     def hoverEvent(self, ev):
-        # claim left-button drags near a marker, so that the view box does not pan instead
-        if not ev.isExit() and self.marker_near(ev.scenePos()) is not None:
+        # claim left-button drags near a marker, so that the view box does not pan
+        # instead, and show by the cursor that the marker can be moved (and how)
+        near = not ev.isExit() and self.marker_near(ev.scenePos()) is not None
+        if near:
             ev.acceptDrags(QtCore.Qt.MouseButton.LeftButton)
+        if near != self._hovering:
+            self._hovering = near
+            if near:
+                shape = QtCore.Qt.CursorShape.SizeHorCursor if self.horizontal_only else QtCore.Qt.CursorShape.OpenHandCursor
+                self.setCursor(shape)
+            else:
+                self.unsetCursor()

@@ -11,6 +11,7 @@ import numpy as np
 import pyqtgraph as pg
 
 __all__ = [
+    "ANTIALIAS_LIMIT",
     "BASIS_COLOURS",
     "KNOT_RED",
     "background",
@@ -37,6 +38,10 @@ BASIS_COLOURS = [
 ]
 
 KNOT_RED = (220, 0, 0)
+
+#: Lines are antialiased up to this many drawn points per item (level of detail:
+#: more would cost a good part of a frame in a drag, and is dense anyway).
+ANTIALIAS_LIMIT = 4000
 background = "w"
 
 
