@@ -132,12 +132,37 @@ def _remove_once(U: np.ndarray, C: np.ndarray, d: int, j: int):
     return V, P, residual
 
 
+def _boehm_many(U: np.ndarray, C: np.ndarray, d: int, values: np.ndarray, spans: np.ndarray):
+    """Boehm's insertion of several knots at once, each into its span of ``U``.
+
+    The spans must be more than ``d`` apart, so that no insertion touches the
+    points or knots another one reads; then all are one numpy expression.
+    """
+    i = spans[:, None] - d + 1 + np.arange(d)  # (B, d): the points each insertion changes
+    width = U[i + d] - U[i]
+    a = np.where(width > 0, (values[:, None] - U[i]) / np.where(width > 0, width, 1.0), 0.0)[..., None]
+    blended = (1.0 - a) * C[i - 1] + a * C[i]  # (B, d, 2)
+    C2 = np.insert(C, spans, 0.0, axis=0)
+    shift = np.arange(len(spans))[:, None]  # insertions before each one
+    C2[i + shift] = blended
+    return np.insert(U, spans + 1, values), C2
+
+
 def _refine(U: np.ndarray, C: np.ndarray, d: int, new_knots: np.ndarray):
-    """The coefficients on ``U`` plus ``new_knots`` (sorted, inside the domain): Boehm, one knot at a time."""
-    for x in new_knots:
-        k = int(np.searchsorted(U, x, "right")) - 1
-        k = min(k, int(np.searchsorted(U, U[-1], "left")) - 1)
-        U, C = _boehm(U, C, d, float(x), k)
+    """The coefficients on ``U`` plus ``new_knots`` (sorted, inside the domain, each in its own span).
+
+    Boehm's algorithm (convex combinations only), in ``d + 1`` vectorised rounds:
+    every ``(d+1)``-th new knot per round, so the insertions of a round are
+    independent.
+    """
+    last = int(np.searchsorted(U, U[len(U) - d - 1], "left")) - 1
+    for r in range(d + 1):
+        values = new_knots[r :: d + 1]
+        if values.size == 0:
+            continue
+        spans = np.minimum(np.searchsorted(U, values, "right") - 1, last)
+        U, C = _boehm_many(U, C, d, values, spans)
+        last += int(values.size)
     return U, C
 
 
@@ -396,7 +421,8 @@ def elevate_degree(curve: Curve) -> Curve:
     d = curve.degree
     if curve.closed:
         n = curve.n
-        K, C, o = _unroll(curve)
+        # margin for the cut-out period: its n' + 2d + 3 knots and the padding's reach of d + 2
+        K, C, o = _unroll(curve, -(-(2 * d + 4) // n) + 1)
         K2, C2, new_index = _elevate_any(K, C, d)
         start = new_index(o + d, +1)
         t = curve.knots
