@@ -9,6 +9,8 @@ from PySide6 import QtCore, QtGui
 from PySide6.QtTest import QTest
 
 from bspline_editor.app.overlays import (
+    BasisDerivativeCurves,
+    HoverLink,
     CurvatureComb,
     DerivativeArrows,
     LinkedHighlight,
@@ -411,3 +413,107 @@ def test_everything_on_for_a_closed_degree_five_curve(plot, qtbot):
     qtbot.wait(20)
     plot.grab()
     curve_plot.grab()  # paints without error
+
+
+# -- BasisDerivativeCurves -----------------------------------------------------------------
+
+
+@pytest.mark.parametrize("closed", [False, True])
+def test_basis_derivative_curves_are_the_cores_derivatives(plot, closed):
+    curve = wave(8, 3, closed=closed)
+    item = BasisDerivativeCurves(derivative=1, samples_per_span=9)
+    plot.addItem(item)
+    item.set_curve(curve)
+    t, values, functions = item.data
+    h = 1.0  # uniform knots
+    assert item.scale == h
+    dense = basis_matrix(curve.knots, 3, t.ravel(), derivative=1)
+    expected = dense[np.arange(t.size), np.repeat(functions, t.shape[1])].reshape(t.shape)
+    # pieces end at knots where scipy-like dense evaluation takes the right piece: compare inside
+    np.testing.assert_allclose(values[:, :-1], expected[:, :-1], atol=1e-12)
+    # every function on every span it lives on, in order
+    N = len(curve.coefficients)
+    for j in range(N):
+        rows = np.flatnonzero(functions == j)
+        assert np.all(np.diff(rows) == 1)
+        assert np.all(np.diff(t[rows, 0]) > 0)
+    # drawn: one item per colour; all samples of that colour
+    drawn = sum(len(it.getData()[0]) for it in item.items.values() if it.isVisible())
+    assert drawn == t.size
+    item.set_derivative(2)
+    t2, values2, _ = item.data
+    np.testing.assert_allclose(
+        values2[:, 1:-1],
+        basis_matrix(curve.knots, 3, t2.ravel(), derivative=2)[np.arange(t2.size), np.repeat(item.data[2], t2.shape[1])]
+        .reshape(t2.shape)[:, 1:-1],
+        atol=1e-11,
+    )
+    with pytest.raises(ValueError, match="derivative"):
+        item.set_derivative(0)
+
+
+def test_basis_derivative_items_break_between_functions(plot):
+    curve = wave(6, 2)
+    item = BasisDerivativeCurves(colour_of=lambda j: "#336699", samples_per_span=5)  # one colour for all
+    plot.addItem(item)
+    item.set_curve(curve)
+    (only,) = [it for it in item.items.values() if it.isVisible()]
+    connect = np.asarray(only.opts["connect"], bool)
+    t, values, functions = item.data
+    assert np.count_nonzero(~connect) == len(np.unique(functions))  # one break after each function
+
+
+# -- HoverLink: real mouse moves ------------------------------------------------------------
+
+
+def test_hovering_links_points_and_functions(plot, qtbot):
+    curve = figure_6_7()
+    basis_plot = plot
+    basis_plot.getViewBox().setRange(xRange=(-0.5, 8.5), yRange=(-0.05, 1.05), padding=0)
+    curve_plot = pg.PlotWidget()
+    qtbot.addWidget(curve_plot)
+    curve_plot.resize(800, 400)
+    basis_plot.move(0, 0)
+    curve_plot.move(0, 450)  # not on top of the basis plot: mouse events go to the window under the pointer
+    curve_plot.show()
+    qtbot.waitExposed(curve_plot)
+    curve_plot.getViewBox().setRange(xRange=(-0.5, 9.5), yRange=(-2, 3), padding=0)
+    highlight = LinkedHighlight()
+    basis_plot.addItem(highlight.basis_item)
+    curve_plot.addItem(highlight.curve_item)
+    curve_plot.addItem(highlight.point_item)
+    highlight.set_curve(curve)
+    link = HoverLink(highlight, basis_plot.getViewBox(), curve_plot.getViewBox())
+    reported = Recorder(link.sigIndexChanged)
+    qtbot.wait(20)
+
+    # over the peak of b_{2,4} (0.75 at t = 3.5)
+    QTest.mouseMove(basis_plot.viewport(), to_viewport(basis_plot, 3.0, 0.3))
+    qtbot.wait(15)
+    QTest.mouseMove(basis_plot.viewport(), to_viewport(basis_plot, 3.5, 0.75))
+    qtbot.wait(15)
+    assert highlight.index == 4 and reported.values[-1] == 4
+    x, _ = highlight.fills[0].getData()
+    assert (x[0], x[-1]) == (curve.knots[4], curve.knots[7])
+    assert highlight.point_item.isVisible()
+    # away from every graph: nothing
+    QTest.mouseMove(basis_plot.viewport(), to_viewport(basis_plot, 3.5, 0.45))
+    qtbot.wait(15)
+    assert highlight.index is None and reported.values[-1] is None
+
+    # near control point p_6 on the curve plot
+    p6 = curve.points[6]
+    QTest.mouseMove(curve_plot.viewport(), to_viewport(curve_plot, p6[0] + 0.6, p6[1] + 0.6))
+    qtbot.wait(15)
+    assert highlight.index is None
+    QTest.mouseMove(curve_plot.viewport(), to_viewport(curve_plot, p6[0] + 0.02, p6[1]))
+    qtbot.wait(15)
+    assert highlight.index == 6
+    x, y = highlight.fills[0].getData()
+    np.testing.assert_allclose(y, basis_matrix(curve.knots, 2, x)[:, 6], atol=1e-14)
+
+    link.set_enabled(False)
+    assert highlight.index is None
+    QTest.mouseMove(curve_plot.viewport(), to_viewport(curve_plot, p6[0], p6[1]))
+    qtbot.wait(15)
+    assert highlight.index is None

@@ -29,13 +29,16 @@ from ..core.differential import comb_from_samples, singular_speed, suggested_com
 from .palette import BASIS_COLOURS
 
 __all__ = [
+    "BasisDerivativeCurves",
     "CurvatureComb",
+    "HoverLink",
     "DerivativeArrows",
     "LinkedHighlight",
     "ParameterCursor",
     "PointMarker",
     "basis_function_under",
     "basis_functions_of_point",
+    "basis_pieces",
     "comb_line_data",
     "support_samples",
 ]
@@ -87,7 +90,7 @@ class ParameterCursor(pg.InfiniteLine):
             pen=_pen(colour),
             hoverPen=_pen((220, 0, 0)),
             label=f"t = {{value:.{self.decimals}f}}",
-            labelOpts=dict(position=0.96, color=(30, 30, 30), fill=(255, 255, 255, 220), anchors=[(0, 1), (0, 1)]),
+            labelOpts=dict(position=0.97, color=(30, 30, 30), fill=(255, 255, 255, 220), anchors=[(0, 0), (0, 0)]),
         )
         self.setZValue(30)
         self._quiet = False
@@ -240,6 +243,7 @@ class DerivativeArrows(pg.ItemGroup):
         self.second_vector = np.zeros(2)  #: what is drawn for C''(t)
         self.first_scale = 1.0
         self.second_scale = 1.0
+        self.show_first = True
         self.show_second = True
         self.shafts, self.heads, self.labels = [], [], []
         for colour, name in ((tangent_colour, "C'(t)"), (second_colour, "C''(t)")):
@@ -267,6 +271,11 @@ class DerivativeArrows(pg.ItemGroup):
         self.scale = float(scale)
         if second_factor is not None:
             self.second_factor = float(second_factor)
+        self._redraw()
+
+    def set_show_first(self, shown: bool) -> None:
+        """Show or hide the tangent arrow."""
+        self.show_first = bool(shown)
         self._redraw()
 
     def set_show_second(self, shown: bool) -> None:
@@ -302,7 +311,7 @@ class DerivativeArrows(pg.ItemGroup):
             return
         self.tangent_vector = self.scale * self.first_scale * self.tangent
         self.second_vector = self.scale * self.second_factor * self.second_scale * self.second_derivative
-        shown = [True, self.show_second and self._curve.degree > 1]
+        shown = [self.show_first, self.show_second and self._curve.degree > 1]
         for k, vector in enumerate((self.tangent_vector, self.second_vector)):
             tip = self.point + vector
             visible = shown[k] and bool(np.hypot(*vector) > 0)
@@ -600,3 +609,172 @@ class LinkedHighlight(QtCore.QObject):
         self.point_item.setData(x=[p[0]], y=[p[1]], pen=_pen(colour))
         for item in (self.basis_item, self.curve_item, self.point_item):
             item.setVisible(True)
+
+
+# -- derivatives of the basis functions ----------------------------------------------
+
+
+def basis_pieces(curve: Curve, samples_per_span: int = 24, derivative: int = 0):
+    """Every basis function's polynomial pieces over the domain, ordered function by function.
+
+    Returns ``(t, values, functions)``: ``t`` and ``values`` of shape ``(M, P)``, one
+    row per piece (function ``functions[m]`` on one non-empty span), rows of the
+    same function consecutive and in span order; ``values`` is the
+    ``derivative``-th derivative, each span with its own piece.
+    """
+    d, knots = curve.degree, curve.knots
+    spans = np.arange(d, len(curve.coefficients))
+    spans = spans[knots[spans + 1] > knots[spans]]
+    u = np.linspace(0.0, 1.0, int(samples_per_span))
+    left, right = knots[spans], knots[spans + 1]
+    t = left[:, None] + (right - left)[:, None] * u
+    t[:, -1] = right
+    values = basis_on_spans(knots, d, t, spans[:, None], derivative)[derivative]  # (S, P, d+1)
+    S, P = t.shape
+    functions = (spans[:, None] - d + np.arange(d + 1)).reshape(-1)  # piece (s, k) belongs to b_{d, s-d+k}
+    span_of = np.repeat(np.arange(S), d + 1)
+    order = np.lexsort((span_of, functions))
+    t_pieces = t[span_of[order]]
+    v_pieces = np.moveaxis(values, 2, 1).reshape(S * (d + 1), P)[order]
+    return t_pieces, v_pieces, functions[order]
+
+
+class BasisDerivativeCurves(pg.ItemGroup):
+    """The derivatives ``b^(r)_{d,j}(t)`` of all basis functions, in their colours, for the basis plot.
+
+    Drawn as ``h^r b^(r)_{d,j}(t)``, ``h`` the mean width of the non-empty spans:
+    on uniform knots ``h b'_{d,j} = b_{d-1,j} - b_{d-1,j+1}`` lies in ``[-1, 1]``,
+    so the curves share the plot with the basis functions. One 1-px item per
+    colour (a connect array breaks it between functions); pieces of one
+    function join at the knots, so a jump of the derivative shows as a vertical step.
+    """
+
+    def __init__(self, colour_of: ColourOf | None = None, derivative: int = 1, samples_per_span: int = 24):
+        super().__init__()
+        self.setZValue(-1)
+        self.colour_of = colour_of or _default_colour_of
+        self.samples_per_span = int(samples_per_span)
+        self.derivative = self._check_derivative(derivative)
+        self.scale = 1.0
+        self._curve: Curve | None = None
+        self.items: dict[str, pg.PlotCurveItem] = {}
+        self.data: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  #: (t, drawn values, functions) of the pieces
+
+    @staticmethod
+    def _check_derivative(r) -> int:
+        if isinstance(r, bool) or not isinstance(r, (int, np.integer)) or r < 1:
+            raise ValueError(f"derivative must be an integer >= 1, got {r!r}")
+        return int(r)
+
+    def set_derivative(self, r: int) -> None:
+        self.derivative = self._check_derivative(r)
+        self._redraw()
+
+    def set_colour_function(self, colour_of: ColourOf | None) -> None:
+        self.colour_of = colour_of or _default_colour_of
+        self._redraw()
+
+    def set_curve(self, curve: Curve) -> None:
+        self._curve = curve
+        self._redraw()
+
+    def _redraw(self) -> None:
+        curve = self._curve
+        if curve is None:
+            return
+        r = self.derivative
+        t, values, functions = basis_pieces(curve, self.samples_per_span, r)
+        inner = np.diff(curve.knot_values_in_domain())
+        h = float(np.mean(inner[inner > 0]))
+        self.scale = h**r
+        values = values * self.scale
+        self.data = (t, values, functions)
+        names = np.array([QtGui.QColor(self.colour_of(int(j))).name() for j in range(len(curve.coefficients))])
+        piece_colour = names[functions]
+        P = t.shape[1]
+        used = set()
+        for name in np.unique(piece_colour):
+            rows = np.flatnonzero(piece_colour == name)
+            connect = np.ones((len(rows), P), dtype=bool)
+            last_of_function = np.append(functions[rows][1:] != functions[rows][:-1], True)
+            connect[last_of_function, -1] = False
+            item = self.items.get(name)
+            if item is None:
+                item = pg.PlotCurveItem(pen=_pen(name), skipFiniteCheck=True)
+                item.setParentItem(self)
+                self.items[name] = item
+            item.setData(t[rows].reshape(-1), values[rows].reshape(-1), connect=connect.reshape(-1))
+            item.setVisible(True)
+            used.add(name)
+        for name, item in self.items.items():
+            if name not in used:
+                item.setData([], [])
+                item.setVisible(False)
+
+
+# -- hover wiring -------------------------------------------------------------------------
+
+
+class HoverLink(QtCore.QObject):
+    """Hovering links the plots: a basis function under the mouse, or a control point near it, drives a :class:`LinkedHighlight`.
+
+    Listens to the mouse moves of the two plots' scenes (no button pressed;
+    during a drag the highlight stays). Over the basis plot the function
+    whose graph is within ``radius_px`` of the mouse (:func:`basis_function_under`)
+    is highlighted with its point; over the curve plot the control point within
+    ``radius_px``. ``sigIndexChanged(index or None)`` reports the point.
+    """
+
+    sigIndexChanged = QtCore.Signal(object)
+
+    def __init__(self, highlight: LinkedHighlight, basis_view_box=None, curve_view_box=None, radius_px: float = 8.0):
+        super().__init__()
+        self.highlight = highlight
+        self.radius_px = float(radius_px)
+        self.enabled = True
+        self.basis_box = basis_view_box
+        self.curve_box = curve_view_box
+        for box, slot in ((basis_view_box, self._basis_moved), (curve_view_box, self._curve_moved)):
+            if box is not None:
+                box.scene().sigMouseMoved.connect(slot)
+
+    @property
+    def curve(self) -> Curve | None:
+        return self.highlight.curve
+
+    def set_enabled(self, enabled: bool) -> None:
+        """Turn hovering on or off (off clears the highlight)."""
+        self.enabled = bool(enabled)
+        if not self.enabled:
+            self._set(None)
+
+    def _busy(self) -> bool:
+        return not self.enabled or self.curve is None or (
+            QtGui.QGuiApplication.mouseButtons() != QtCore.Qt.MouseButton.NoButton
+        )
+
+    def _set(self, index) -> None:
+        if index != self.highlight.index:
+            self.highlight.set_index(index)
+            self.sigIndexChanged.emit(index)
+
+    def _basis_moved(self, scene_pos) -> None:
+        box = self.basis_box
+        if self._busy() or not box.sceneBoundingRect().contains(scene_pos):
+            return
+        p = box.mapSceneToView(scene_pos)
+        tolerance = self.radius_px * box.viewPixelSize()[1]
+        j = basis_function_under(self.curve, p.x(), p.y(), tolerance)
+        self._set(None if j is None else j % self.curve.n)
+
+    def _curve_moved(self, scene_pos) -> None:
+        box = self.curve_box
+        if self._busy() or not box.sceneBoundingRect().contains(scene_pos):
+            return
+        points = self.curve.points
+        tr = box.childGroup.sceneTransform()
+        sx = tr.m11() * points[:, 0] + tr.m21() * points[:, 1] + tr.m31()
+        sy = tr.m12() * points[:, 0] + tr.m22() * points[:, 1] + tr.m32()
+        dist = np.hypot(sx - scene_pos.x(), sy - scene_pos.y())
+        k = int(np.argmin(dist))
+        self._set(k if dist[k] <= self.radius_px else None)
