@@ -366,3 +366,44 @@ def test_point_operations_make_valid_curves(curve, index, x, y):
     else:
         with pytest.raises(ValueError, match="needs at least"):
             curve.delete_point(index % curve.n)
+
+
+@settings(max_examples=150, deadline=None)
+@given(curves, st.integers(0, 10**6))
+def test_remove_knot_on_random_curves(curve, pick):
+    """Any allowed removal gives a valid curve with one point fewer on the same domain (open) or period (closed)."""
+    d, n = curve.degree, curve.n
+    if n - 1 < d + 1:
+        with pytest.raises(ValueError, match=f"at least {d + 1}"):
+            curve.remove_knot(pick % len(curve.knots))
+        return
+    if curve.closed:
+        index = pick % len(curve.knots)
+    else:
+        index = d + 1 + pick % (n - d - 1)
+    new = curve.remove_knot(index)
+    assert new.n == n - 1 and new.degree == d and new.closed == curve.closed
+    assert len(new.knots) == len(curve.knots) - 1
+    if curve.closed:
+        assert new.period == pytest.approx(curve.period, rel=1e-9)
+    else:
+        assert new.domain == curve.domain
+    assert ops.removal_error(curve, index) >= 0.0
+
+
+def test_remove_one_copy_of_a_break_joins_the_pieces():
+    knots = [0, 0, 0, 1, 2, 2, 2, 3, 4, 4, 4]
+    points = np.array([[0, 0], [1, 2], [2, 0], [3, 1], [5, 5], [6, 3], [7, 4], [8, 0]], dtype=float)
+    curve = Curve(points, 2, knots)
+    assert ops.removal_error(curve, 5) == pytest.approx(np.max(np.abs(points[4] - points[3])) / 2)
+    new = curve.remove_knot(5)
+    np.testing.assert_array_equal(new.knots, [0, 0, 0, 1, 2, 2, 3, 4, 4, 4])
+    np.testing.assert_array_equal(new.points[3], [4.0, 3.0])  # the midpoint of the jump
+    np.testing.assert_array_equal(np.delete(new.points, 3, axis=0), np.delete(points, [3, 4], axis=0))
+
+
+def test_added_point_index_tells_where_the_point_went():
+    for curve in (figure_6_7(), wave(7, 3, closed=True)):
+        for xy in [(-2.0, 0.0), (10.0, 1.0), (0.0, 4.5), (4.0, -1.0)]:
+            new = curve.add_point(xy)
+            np.testing.assert_array_equal(new.points[ops.added_point_index(curve, xy)], xy)

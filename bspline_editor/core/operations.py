@@ -40,6 +40,7 @@ __all__ = [
     "remove_knot",
     "delete_point",
     "add_point",
+    "added_point_index",
     "removal_error",
 ]
 
@@ -119,6 +120,12 @@ def _remove_once(U: np.ndarray, C: np.ndarray, d: int, j: int):
     least-squares sense; ``residual`` is the largest misfit, zero (to rounding)
     when the curve is unchanged by the removal.
     """
+    lo, hi = _cluster(U, j)
+    if hi - lo == d + 1:  # a break: the curve's two end points there merge into their midpoint
+        V = np.delete(U, hi - 1)
+        mid = 0.5 * (C[lo - 1] + C[lo])
+        P = np.concatenate([C[: lo - 1], mid[None], C[lo + 1 :]])
+        return V, P, float(np.max(np.abs(C[lo] - C[lo - 1]))) / 2
     V, k, s, A, b = _removal_system(U, C, d, j)
     m = d - s
     if m > 0:
@@ -479,7 +486,11 @@ def remove_knot(curve: Curve, index: int) -> Curve:
     produced are found by least squares, ``d - s`` of them for a knot of
     multiplicity ``s``; the other points stay. Where the curve allows it (the
     knot is redundant) the shape is unchanged to rounding error, otherwise the
-    change is local to the knot's ``d + 1`` spans. Open curves: only interior
+    change is local to the supports of the changed points. A knot of
+    multiplicity ``d + 1`` (where the curve may jump) loses one copy by merging
+    the two points on either side of the jump into their midpoint.
+    On a closed curve, removing the knot that starts the domain moves the domain
+    to start at the next knot (the period stays). Open curves: only interior
     knots ``t_{d+1} .. t_{n-1}``. Closed curves: any index, all its periodic
     copies go. Refused when fewer than ``d + 1`` points would remain.
     """
@@ -566,6 +577,16 @@ def _segment_distances(xy: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarr
     return np.hypot(*(xy - foot).T)
 
 
+def added_point_index(curve: Curve, xy) -> int:
+    """The index the point ``xy`` gets in :func:`add_point`'s result (to select it afterwards)."""
+    curve = _check_curve(curve)
+    p = _check_xy(xy)
+    P = curve.points
+    if not curve.closed:
+        return 0 if np.hypot(*(p - P[0])) < np.hypot(*(p - P[-1])) else curve.n
+    return int(np.argmin(_segment_distances(p, P, np.roll(P, -1, axis=0)))) + 1
+
+
 def add_point(curve: Curve, xy) -> Curve:
     """The curve with a new control point at ``xy`` and one knot more.
 
@@ -574,7 +595,10 @@ def add_point(curve: Curve, xy) -> Curve:
     the mean span length at that end; a clamped end stays clamped, the other
     knots stay where they are. Closed curve: the point goes into the nearest leg
     ``p_i p_{i+1}`` of the polygon and a knot splits the span in the middle of
-    its support (with its periodic copies), so the period is unchanged.
+    its support (with its periodic copies), so the period is unchanged; the
+    other points keep their order (if the new knot falls before the domain's
+    start, the domain starts there). :func:`added_point_index` says where the
+    new point is.
     """
     curve = _check_curve(curve)
     p = _check_xy(xy)
@@ -584,7 +608,7 @@ def add_point(curve: Curve, xy) -> Curve:
         lo, hi = curve.domain
         spans = int(np.count_nonzero(np.diff(U[d : n + 1]) > 0))
         h = (hi - lo) / spans
-        at_start = np.hypot(*(p - P[0])) < np.hypot(*(p - P[-1]))
+        at_start = added_point_index(curve, p) == 0
         if at_start:
             clamped = _multiplicity(U, U[0]) == d + 1
             knots = (
@@ -594,8 +618,7 @@ def add_point(curve: Curve, xy) -> Curve:
         clamped = _multiplicity(U, U[-1]) == d + 1
         knots = np.concatenate([U[: n + 1], np.full(d + 1, hi + h)]) if clamped else np.concatenate([U, [U[-1] + h]])
         return Curve(np.vstack([P, p]), d, knots)
-    leg = int(np.argmin(_segment_distances(p, P, np.roll(P, -1, axis=0))))
-    q = leg + 1  # index of the new point
+    q = added_point_index(curve, p)  # after p_{q-1}, on the nearest leg
     K, C, o = _unroll(curve)
     # knot interval (K[a], K[a+1]) to split: the middle of the new point's support, non-empty
     a0 = o + q + (d + 2) // 2 - 1
