@@ -48,22 +48,20 @@ def _weights(knots: np.ndarray, spans: np.ndarray, t: np.ndarray, k: int):
 
     ``spans`` broadcasts against ``t``: per-sample spans, or one span per row of
     a block of samples (the sampler's case, which gathers far fewer knots).
+    A zero width becomes infinite, so ``0/0 = 0`` as the book has it.
     """
-    offsets = np.arange(k)
-    idx = spans[..., None] + offsets
+    idx = spans[..., None] + np.arange(k)
     left = knots[idx - (k - 1)]
     width = knots[idx + 1] - left
-    with np.errstate(divide="ignore"):
-        inv = np.where(width > 0, 1.0 / np.where(width > 0, width, 1.0), 0.0)
-    w = (t[..., None] - left) * inv
-    return w, inv
+    width[width <= 0] = np.inf
+    return (t[..., None] - left) / width, 1.0 / width
 
 
 def _apply(b: np.ndarray, a: np.ndarray, c: np.ndarray) -> np.ndarray:
     """Row vector ``b`` (..., k) times a ``k x (k+1)`` two-diagonal matrix with ``a`` on the diagonal, ``c`` above."""
-    shape = np.broadcast_shapes(b.shape[:-1], a.shape[:-1])
-    out = np.empty(shape + (b.shape[-1] + 1,))
-    out[..., :-1] = b * a
+    ba = b * a
+    out = np.empty(ba.shape[:-1] + (ba.shape[-1] + 1,))
+    out[..., :-1] = ba
     out[..., -1] = 0.0
     out[..., 1:] += b * c
     return out

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numbers
+
 import numpy as np
 
 from .basis import basis_on_spans, check_parameters, _check_derivatives
@@ -64,6 +66,11 @@ class Curve:
             k = periodic_uniform_knots(n, d) if closed else clamped_uniform_knots(n, d)
             k.setflags(write=False)
         else:
+            if closed and np.size(knots) != n + 2 * d + 1:
+                raise ValueError(
+                    f"a closed curve of {n} points and degree {d} needs n + 2d + 1 = {n + 2 * d + 1} "
+                    f"periodic knots, got {np.size(knots)}"
+                )
             k = check_knots(knots, d, n + d if closed else n)
         if closed:
             self._period = check_periodic(k, d, n)
@@ -166,6 +173,8 @@ class Curve:
 
     def with_point(self, index: int, xy) -> "Curve":
         """A copy with control point ``index`` moved to ``xy``."""
+        if isinstance(index, (bool, np.bool_)) or not isinstance(index, numbers.Integral):
+            raise ValueError(f"point index must be an integer, got {index!r}")
         if not -self.n <= index < self.n:
             raise ValueError(f"point index {index} is out of range for {self.n} points")
         p = np.array(self._points)

@@ -96,17 +96,29 @@ def check_knots(knots, degree: int, n_coefficients: int | None = None) -> np.nda
         )
     if k.size < 2 * d + 2:
         raise ValueError(f"a degree-{d} knot vector needs at least {2 * d + 2} knots, got {k.size}")
-    dec = np.flatnonzero(np.diff(k) < 0)
+    with np.errstate(over="ignore"):
+        gaps = np.diff(k)
+        total = k[-1] - k[0]
+    dec = np.flatnonzero(gaps < 0)
     if dec.size:
         j = dec[0]
         raise ValueError(f"knots must be non-decreasing, but knot {j + 1} ({k[j + 1]}) < knot {j} ({k[j]})")
-    values, first, counts = np.unique(k, return_index=True, return_counts=True)
-    over = np.flatnonzero(counts > d + 1)
+    # sorted, so a value repeated more than d+1 times has k[j] == k[j+d+1] somewhere
+    over = np.flatnonzero(k[d + 1 :] == k[: -(d + 1)])
     if over.size:
-        j = over[0]
+        j = int(over[0])
+        count = int(np.searchsorted(k, k[j], side="right") - j)
         raise ValueError(
-            f"knot {values[j]} is repeated {counts[j]} times (from index {first[j]}); "
+            f"knot {k[j]} is repeated {count} times (from index {j}); "
             f"at most degree + 1 = {d + 1} is allowed"
+        )
+    if not np.isfinite(total):
+        raise ValueError(f"the knots span [{k[0]}, {k[-1]}], too wide to subtract in floating point")
+    tiny = np.flatnonzero((gaps > 0) & (gaps < np.finfo(float).tiny))
+    if tiny.size:
+        j = int(tiny[0])
+        raise ValueError(
+            f"knots {j} and {j + 1} differ by {gaps[j]:.3g}, too little to divide by; make them equal or move them apart"
         )
     N = k.size - d - 1
     if not k[d] < k[N]:

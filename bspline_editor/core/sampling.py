@@ -30,6 +30,7 @@ to a double, which on a very short span moves ``u`` by about ``eps |t| / h``.
 
 from __future__ import annotations
 
+import numbers
 from math import comb
 
 import numpy as np
@@ -63,25 +64,38 @@ def bernstein_matrix(degree: int, u: np.ndarray, derivative: int = 0) -> np.ndar
     return scale * out
 
 
+def _count(name: str, value, minimum: int) -> int:
+    """``value`` as an int >= ``minimum``, or a ``ValueError`` naming ``name``."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral,)):
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    if value < minimum:
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {value}")
+    return int(value)
+
+
+def _check_curve(curve) -> Curve:
+    if not isinstance(curve, Curve):
+        raise ValueError(f"expected a Curve, got {type(curve).__name__}")
+    return curve
+
+
 class SpanSampler:
     """Samples of a :class:`Curve` (and of its derivatives) at ``P`` parameters per span.
 
     Attributes, shaped by blocks (one block per span of the domain):
     ``t`` ``(S, P)`` the parameters, ``spans`` ``(S,)`` the span whose piece each
     block uses, ``xy`` ``(R+1, S, P, 2)`` the curve and its first ``R``
-    derivatives. :meth:`basis_values` gives the non-zero basis values.
+    derivatives (a view of ``planes``, ``(R+1, 2, S, P)``, where x and y are
+    each contiguous, as plotting wants them). :meth:`basis_values` gives the
+    non-zero basis values.
     """
 
     def __init__(self, curve: Curve, samples_per_span: int = 32, derivatives: int = 0):
-        if int(samples_per_span) < 2:
-            raise ValueError(f"samples_per_span must be at least 2, got {samples_per_span}")
-        if int(derivatives) < 0:
-            raise ValueError(f"derivatives must be >= 0, got {derivatives}")
-        self.samples_per_span = int(samples_per_span)
-        self.derivatives = int(derivatives)
+        self.samples_per_span = _count("samples_per_span", samples_per_span, 2)
+        self.derivatives = _count("derivatives", derivatives, 0)
         self._u = np.linspace(0.0, 1.0, self.samples_per_span)
         self._degree = None
-        self._rebuild(curve)
+        self._rebuild(_check_curve(curve))
 
     # -- public -------------------------------------------------------------
     @property
@@ -92,26 +106,47 @@ class SpanSampler:
     def span_count(self) -> int:
         return self.t.shape[0]
 
+    @property
+    def xy(self) -> np.ndarray:
+        """``(R+1, S, P, 2)``: ``xy[r, b, p]`` is ``C^(r)(t[b, p])``."""
+        return self.planes.transpose(0, 2, 3, 1)
+
     def flat_t(self) -> np.ndarray:
         """All sample parameters as one ``(S*P,)`` array (a view)."""
         return self.t.reshape(-1)
 
+    def _check_derivative(self, derivative) -> int:
+        r = _count("derivative", derivative, 0)
+        if r > self.derivatives:
+            raise ValueError(f"this sampler keeps derivatives up to {self.derivatives}, asked for {r}")
+        return r
+
     def flat_xy(self, derivative: int = 0) -> np.ndarray:
-        """All samples of ``C^(r)`` as one ``(S*P, 2)`` array (a view)."""
-        return self.xy[derivative].reshape(-1, 2)
+        """All samples of ``C^(r)`` as one ``(S*P, 2)`` array (a copy)."""
+        r = self._check_derivative(derivative)
+        return self.planes[r].reshape(2, -1).T.copy()
+
+    def flat_x(self, derivative: int = 0) -> np.ndarray:
+        """All x coordinates of ``C^(r)`` samples, ``(S*P,)`` (a contiguous view)."""
+        return self.planes[self._check_derivative(derivative), 0].reshape(-1)
+
+    def flat_y(self, derivative: int = 0) -> np.ndarray:
+        """All y coordinates of ``C^(r)`` samples, ``(S*P,)`` (a contiguous view)."""
+        return self.planes[self._check_derivative(derivative), 1].reshape(-1)
 
     def basis_values(self, lo: int = 0, hi: int | None = None, derivative: int = 0) -> np.ndarray:
         """The non-zero basis values (or a derivative) at the samples of blocks ``lo .. hi-1``.
 
         Shape ``(B, P, d+1)``; entry ``[b, p, k]`` is ``b_{d, spans[b]-d+k}`` at ``t[b, p]``.
         """
-        hi = self.span_count if hi is None else hi
-        r = int(derivative)
+        S = self.span_count
+        hi = S if hi is None else hi
+        if not (0 <= lo <= hi <= S):
+            raise ValueError(f"block range {lo}..{hi} is outside 0..{S}")
+        r = self._check_derivative(derivative)
         d = self._degree
         if r > d:
             return np.zeros((hi - lo, self.samples_per_span, d + 1))
-        if r > self.derivatives:
-            raise ValueError(f"this sampler keeps derivatives up to {self.derivatives}, asked for {r}")
         out = np.matmul(self._bernstein[r], self._bezier[r][lo:hi])
         empty = np.flatnonzero(self._width[lo:hi] <= 0)
         if empty.size:
@@ -121,10 +156,13 @@ class SpanSampler:
     def update(self, curve: Curve) -> tuple[int, int]:
         """Follow ``curve`` with as little work as possible; return the changed block range ``(lo, hi)``.
 
-        Same degree, kind and size: only the blocks that depend on changed
-        knots or points are recomputed. Anything else rebuilds everything.
+        Same degree, kind and size: only the blocks whose polynomial piece
+        depends on a changed knot or point are recomputed (``2d`` blocks for
+        one knot, ``d + 1`` for one point, away from empty spans). Anything
+        else rebuilds everything.
         """
         old = self._curve
+        curve = _check_curve(curve)
         if (
             curve.degree != old.degree
             or curve.closed != old.closed
@@ -139,27 +177,43 @@ class SpanSampler:
         moved_coeffs = np.flatnonzero(np.any(curve.coefficients != old.coefficients, axis=1))
         if moved_knots.size == 0 and moved_coeffs.size == 0:
             return 0, 0
+        S = self.span_count
         if moved_knots.size > _LOCAL_LIMIT or moved_coeffs.size > _LOCAL_LIMIT:
             if moved_knots.size:
-                self._evaluate_blocks(0, self.span_count)
-            self._combine_blocks(0, self.span_count)
-            return 0, self.span_count
-        ranges = []
-        # knot j reaches the pieces of spans j-d .. j+d-1, and empty spans up to d
-        # away borrow a neighbour's piece: spans j-2d .. j+2d-1, blocks = spans - d
-        for j in moved_knots:
-            ranges.append((j - 3 * d, j + d))
-        for c in moved_coeffs:  # c_c multiplies the pieces of spans c .. c+d
-            ranges.append((c - 2 * d, c + d + 1))
-        merged = _merge(ranges, self.span_count)
+                self._evaluate_blocks(0, S)
+            self._combine_blocks(0, S)
+            return 0, S
+        # the piece on span s uses knots t_{s-d+1} .. t_{s+d} and points c_{s-d} .. c_s
+        knot_pieces = [(j - d, j + d - 1) for j in moved_knots]
+        point_pieces = [(c, c + d) for c in moved_coeffs]
+        changed = self._blocks_of(knot_pieces + point_pieces)
         if moved_knots.size:
-            for a, b in merged:
+            for a, b in self._blocks_of(knot_pieces):
                 self._evaluate_blocks(a, b)
-        for a, b in merged:
+        for a, b in changed:
             self._combine_blocks(a, b)
-        return merged[0][0], merged[-1][1]
+        if not changed:
+            return 0, 0
+        return changed[0][0], changed[-1][1]
 
     # -- internals ----------------------------------------------------------
+    def _blocks_of(self, pieces):
+        """Merged block ranges of the spans in ``pieces`` (inclusive span ranges), plus every
+        span within ``d`` of them that is empty now or was before: an empty span borrows a
+        neighbour's piece (at most ``d`` spans away), so it follows that piece."""
+        d, S = self._degree, self.span_count
+        knots = self._curve.knots
+        blocks = []
+        for first, last in pieces:
+            blocks.append((max(0, first - d), min(S, last - d + 1)))
+            lo, hi = max(0, first - 2 * d), min(S, last + 1)
+            if lo >= hi:
+                continue
+            window = np.arange(lo, hi)
+            empty = (self._width[window] <= 0) | (knots[window + d + 1] <= knots[window + d])
+            blocks.extend((int(b), int(b) + 1) for b in window[empty])
+        return _merge(blocks, S)
+
     def _rebuild(self, curve: Curve) -> None:
         self._curve = curve
         d = curve.degree
@@ -175,13 +229,14 @@ class SpanSampler:
                 self._nodes.append(nodes)
                 self._from_nodes.append(np.linalg.inv(bernstein_matrix(m, nodes)))
                 self._bernstein.append(bernstein_matrix(m, self._u))
+            self._bernstein_t = [np.ascontiguousarray(E.T) for E in self._bernstein]
         self.t = np.empty((S, P))
         self.spans = np.empty(S, dtype=np.intp)
         self._width = np.empty(S)
         # Bezier coefficients of each basis piece (and of its derivatives), per block
         self._bezier = [np.empty((S, d - r + 1, d + 1)) for r in range(R + 1)]
         self._point_values = np.empty((R + 1, S, d + 1))  # basis at t_s, for empty spans
-        self.xy = np.zeros((self.derivatives + 1, S, P, 2))
+        self.planes = np.zeros((self.derivatives + 1, 2, S, P))
         self._evaluate_blocks(0, S)
         self._combine_blocks(0, S)
 
@@ -212,7 +267,7 @@ class SpanSampler:
             self._point_values[:, lo:hi] = basis_on_spans(knots, d, left, spans, len(self._nodes) - 1)
 
     def _combine_blocks(self, lo: int, hi: int) -> None:
-        """``xy[r, b] = E_r Z_{r,b} [c_{i-d} .. c_i]`` for blocks ``lo .. hi-1``."""
+        """``xy[r, b] = E_r Z_{r,b} [c_{i-d} .. c_i]`` for blocks ``lo .. hi-1``: one GEMM per coordinate."""
         if hi <= lo:
             return
         curve = self._curve
@@ -221,11 +276,12 @@ class SpanSampler:
         windows = curve.coefficients[spans[:, None] - d + np.arange(d + 1)]  # (B, d+1, 2)
         empty = np.flatnonzero(self._width[lo:hi] <= 0)
         for r in range(len(self._nodes)):
-            out = self.xy[r, lo:hi]
-            np.matmul(self._bernstein[r], np.matmul(self._bezier[r][lo:hi], windows), out=out)
-            if empty.size:
-                point = np.einsum("bk,bkc->bc", self._point_values[r, lo + empty], windows[empty])
-                out[empty] = point[:, None, :]
+            bezier_points = np.matmul(self._bezier[r][lo:hi], windows)  # (B, m+1, 2)
+            for c in range(2):
+                out = self.planes[r, c, lo:hi]
+                np.matmul(bezier_points[:, :, c], self._bernstein_t[r], out=out)
+                if empty.size:
+                    out[empty] = np.einsum("bk,bk->b", self._point_values[r, lo + empty], windows[empty, :, c])[:, None]
 
 
 def _chebyshev_lobatto(m: int) -> np.ndarray:
