@@ -211,6 +211,8 @@ def loads(text: str) -> Curve:
         raise DocumentError(f"not valid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}") from None
     except RecursionError:
         raise DocumentError("not a document: the JSON is nested too deeply") from None
+    except ValueError as exc:  # e.g. an integer with more digits than Python converts
+        raise DocumentError(f"not a valid document: {exc}") from None
     return curve_from_dict(data)
 
 

@@ -150,6 +150,8 @@ BAD_DOCUMENTS = [
     (modified(knots=[0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 8]), ["wrong number of knots", "needs 13", "has 12"]),
     (modified(knots=[0, 0, 0, 1, 2, 5, 4, 5, 6, 7, 8, 8, 8]), ["must not decrease", "knots[6] = 4", "knots[5] = 5"]),
     (json.dumps(good_document()).replace("8.0]", "1e400]", 1), ["knots[12] must be a finite number", "inf"]),
+    (json.dumps(good_document()).replace("8.0]", "1" + "0" * 400 + "]", 1), ["knots[12] is too large"]),
+    (json.dumps(good_document()).replace("8.0]", "1" + "0" * 5000 + "]", 1), ["not a valid document", "digits"]),
     (modified(knots=[0, 0, 0, 1, 2, 3, 3, 3, 3, 7, 8, 8, 8]), ["not a valid curve", "repeated 4 times"]),
     (modified(points=KeyError), ['missing field "points"']),
     (modified(points={"x": 1}), ['"points" must be a list of [x, y] pairs', "object"]),

@@ -149,9 +149,11 @@ def test_insert_knot_refusals():
         curve.insert_knot(float("nan"))
     with pytest.raises(ValueError, match="must be a number"):
         curve.insert_knot("x")
-    closed = wave(6, 2, closed=True)
-    with pytest.raises(ValueError, match="outside the domain"):
-        closed.insert_knot(7.0)
+    closed = wave(6, 2, closed=True)  # domain [0, 6], period 6: any t is its copy in the domain
+    np.testing.assert_array_equal(closed.insert_knot(7.5).knots, closed.insert_knot(1.5).knots)
+    assert closed.insert_knot(-4.5) == closed.insert_knot(1.5)
+    with pytest.raises(ValueError, match="must be finite"):
+        closed.insert_knot(float("inf"))
 
 
 # --------------------------------------------------------------------------

@@ -7,9 +7,10 @@ Shape-preserving (the curve is the same to rounding error):
   ``q_i = (1 - a_i) p_{i-1} + a_i p_i`` with ``a_i = (t - t_i) / (t_{i+d} - t_i)``
   and adds one point.
 * :func:`elevate_degree` -- degree ``d + 1`` with every knot's multiplicity one
-  higher: split into Bezier pieces, raise each piece
-  (``q_i = i/(d+1) p_{i-1} + (1 - i/(d+1)) p_i``), then remove the knots that the
-  splitting added (exactly, since the curve lies in the smaller space).
+  higher, by Prautzsch's averaging: each new point is the mean of ``d + 1``
+  points of the curve on refined knot vectors (the degree-``d + 1`` blossom is
+  the mean of the degree-``d`` blossoms that leave out one argument), so only
+  knot insertion and averaging are needed: exact to rounding, no error growth.
 
 Shape-changing (what the user asked for, as locally as possible):
 
@@ -320,6 +321,7 @@ def _check_index(name: str, index, size: int) -> int:
 
 
 def _check_parameter(curve: Curve, t) -> float:
+    """``t`` as a float in the domain; a closed curve's ``t`` is first reduced modulo the period."""
     try:
         value = float(t)
     except (TypeError, ValueError):
@@ -327,6 +329,8 @@ def _check_parameter(curve: Curve, t) -> float:
     if not math.isfinite(value):
         raise ValueError(f"knot value must be finite, got {value}")
     lo, hi = curve.domain
+    if curve.closed:
+        value = float(curve.reduce_parameters([value])[0])
     if not lo <= value <= hi:
         raise ValueError(f"cannot insert a knot at t = {value}: it is outside the domain [{lo}, {hi}]")
     return value
@@ -345,8 +349,8 @@ def insert_knot(curve: Curve, t, times: int = 1) -> Curve:
     Each insertion adds one control point; the curve is unchanged to rounding
     error. ``t`` must lie in the domain and the knot's multiplicity stay at most
     the degree (a clamped end already has ``d + 1``, so nothing can be inserted
-    there). On a closed curve the periodic copies ``t + kT`` are inserted too
-    and the domain's right end counts as its left end.
+    there). On a closed curve the periodic copies ``t + kT`` are inserted too,
+    any ``t`` counts as its copy in the domain (the right end as the left end).
     """
     curve = _check_curve(curve)
     if isinstance(times, bool) or not isinstance(times, numbers.Integral) or times < 1:
