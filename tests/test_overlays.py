@@ -517,3 +517,17 @@ def test_hovering_links_points_and_functions(plot, qtbot):
     QTest.mouseMove(curve_plot.viewport(), to_viewport(curve_plot, p6[0], p6[1]))
     qtbot.wait(15)
     assert highlight.index is None
+
+
+def test_basis_derivatives_ignore_point_moves(plot):
+    curve = wave(8, 3)
+    item = BasisDerivativeCurves()
+    plot.addItem(item)
+    item.set_curve(curve)
+    data = item.data
+    item.set_curve(curve.with_point(3, (1.0, 7.0)))
+    assert item.data is data  # nothing to redo: the basis depends on the knots only
+    knots = np.array(curve.knots)
+    knots[5] += 0.3
+    item.set_curve(curve.with_knots(knots))
+    assert item.data is not data

@@ -675,7 +675,18 @@ class BasisDerivativeCurves(pg.ItemGroup):
         self._redraw()
 
     def set_curve(self, curve: Curve) -> None:
+        """Follow ``curve``; a move of control points only changes nothing here (the basis depends on the knots)."""
+        old = self._curve
         self._curve = curve
+        if (
+            old is not None
+            and self.data is not None
+            and old.degree == curve.degree
+            and old.closed == curve.closed
+            and old.n == curve.n
+            and np.array_equal(old.knots, curve.knots)
+        ):
+            return
         self._redraw()
 
     def _redraw(self) -> None:
