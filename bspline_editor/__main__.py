@@ -2,7 +2,9 @@
 
 ``bspline-editor`` opens the editor on the page's example curve;
 ``bspline-editor --render OUT.png`` saves a screenshot of the window without
-showing it. Unknown arguments print the usage and exit with status 2.
+showing it; ``bspline-editor [--render OUT.png] FILE`` opens (renders) the
+document FILE, and a bad FILE prints its error and exits with status 2.
+Unknown arguments print the usage and exit with status 2.
 
 To add an option, extend :func:`build_parser` and read it in
 :func:`make_window` (how the window is built) or :func:`main`.
@@ -36,6 +38,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--render", metavar="OUT.png", help="save a PNG of the window (both plots and the side menu) and exit"
     )
+    parser.add_argument("file", nargs="?", metavar="FILE", help="a .bspline.json document to open (or render)")
     parser.add_argument(
         "--size", metavar="WxH", type=_size, default=(1400, 900), help="window size in pixels (default 1400x900)"
     )
@@ -48,6 +51,8 @@ def make_window(args: argparse.Namespace):
 
     window = MainWindow()
     window.resize(*args.size)
+    if getattr(args, "file", None):
+        window.file_actions.load(args.file)
     return window
 
 
@@ -55,6 +60,14 @@ def main(argv=None) -> int:
     """Run the editor (or render it); returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)  # exits 2 with the usage on bad arguments
+    if args.file:
+        from . import io
+
+        try:
+            io.load(args.file)  # a bad document: its error on stderr, exit 2, before any window
+        except io.DocumentError as exc:
+            print(f"bspline-editor: {exc}", file=sys.stderr)
+            return 2
 
     if args.render:
         from .app.render import check_writable
@@ -81,7 +94,13 @@ def main(argv=None) -> int:
             return 2
         print(f"wrote {args.render}")
         return 0
+    from PySide6 import QtCore
+
+    from .app.autosave import Autosave
+
+    window.autosave = Autosave(window)  # unsaved work every 30 s to a recovery file; offered after a crash
     window.show()
+    QtCore.QTimer.singleShot(0, window.autosave.offer_recovery)
     return app.exec()
 
 

@@ -11,6 +11,9 @@ from ..core import Curve
 from ..document import Document
 from .basis_view import BasisView
 from .curve_view import CurveView
+from .edit_actions import EditActions
+from .edit_gestures import EditGestures
+from .file_actions import FileActions
 from .side_menu import SideMenu
 
 __all__ = ["MainWindow"]
@@ -52,6 +55,11 @@ class MainWindow(QtWidgets.QMainWindow):
         self.view_menu.addAction("Fit basis functions", self.basis_view.show_domain)
         self.view_menu.addSeparator()
         self.view_menu.addAction(self.side_menu.toggleViewAction())
+        # File and Edit menus, click gestures on the plots, the status bar for their messages
+        self.edit_gestures = EditGestures(self)
+        self.file_actions = FileActions(self)
+        self.edit_actions = EditActions(self, self.edit_gestures)
+        self.statusBar()
         self.resize(1400, 900)
 
     @property
@@ -66,3 +74,7 @@ class MainWindow(QtWidgets.QMainWindow):
     @property
     def curve_plot(self):
         return self.curve_view.plot_widget
+
+    def closeEvent(self, event):
+        """Closing asks about unsaved changes (see :meth:`FileActions.handle_close`)."""
+        self.file_actions.handle_close(event)

@@ -1,0 +1,122 @@
+"""The Edit menu: Undo / Redo (named after the step, enabled as the document
+allows), Insert knot at..., Elevate degree (the same curve, one degree higher),
+Delete selected (the Delete key).
+
+Each action changes the curve through ``document.apply``, so it is one undo step;
+the labels and enabled states follow the document after every change.
+"""
+
+from __future__ import annotations
+
+from PySide6 import QtCore, QtGui, QtWidgets
+
+from ..document import Change
+
+__all__ = ["EditActions"]
+
+
+def _shortcuts(key: QtGui.QKeySequence.StandardKey, *extra: str) -> list:
+    """The platform's keys for ``key`` plus ``extra`` ones (e.g. Ctrl+Shift+Z for Redo everywhere)."""
+    keys = list(QtGui.QKeySequence.keyBindings(key))
+    for text in extra:
+        seq = QtGui.QKeySequence(text)
+        if seq not in keys:
+            keys.insert(0, seq)
+    return keys
+
+
+class EditActions(QtCore.QObject):
+    """The Edit menu of ``window``; ``gestures`` (an :class:`EditGestures`) owns the selection that Delete removes."""
+
+    def __init__(self, window, gestures):
+        super().__init__(window)
+        self.window = window
+        self.document = window.document
+        self.gestures = gestures
+        menu = window.edit_menu
+        menu.setToolTipsVisible(True)
+        S = QtGui.QKeySequence.StandardKey
+
+        def action(text, slot, shortcuts=(), tip=""):
+            act = QtGui.QAction(text, window)
+            if shortcuts:
+                act.setShortcuts(list(shortcuts))
+            act.setToolTip(tip)
+            act.setStatusTip(tip)
+            act.triggered.connect(lambda checked=False: slot())
+            menu.addAction(act)
+            return act
+
+        self.undo_action = action("&Undo", self.document.undo, _shortcuts(S.Undo, "Ctrl+Z"))
+        self.redo_action = action("&Redo", self.document.redo, _shortcuts(S.Redo, "Ctrl+Shift+Z"))
+        menu.addSeparator()
+        self.insert_knot_action = action(
+            "&Insert knot at…", self.insert_knot, ["Ctrl+K"],
+            "Insert a knot at a value of t (Boehm's algorithm): one more control point, the same curve",
+        )
+        self.elevate_action = action(
+            "&Elevate degree", self.elevate_degree, ["Ctrl+Shift+D"],
+            "Raise the degree by one keeping the curve exactly: every knot's multiplicity grows by one",
+        )
+        menu.addSeparator()
+        self.delete_action = action(
+            "&Delete selected", self.gestures.delete_selected, _shortcuts(S.Delete, "Delete"),
+            "Remove the selected control point or knot (click one to select it)",
+        )
+        menu.addSeparator()
+        hint = menu.addAction("Gestures: double-click the t axis or the curve to insert a knot; Ctrl+click to add a point")
+        hint.setEnabled(False)
+        self.document.subscribe(self._on_change)
+        gestures.selectionChanged.connect(self._update)
+        self._update()
+
+    # -- hooks --------------------------------------------------------------
+    def ask_knot_value(self, lo: float, hi: float, suggested: float) -> float | None:
+        value, ok = QtWidgets.QInputDialog.getDouble(
+            self.window, "Insert knot", f"Knot value t in the domain [{lo:.6g}, {hi:.6g}]:", suggested, lo, hi, 6
+        )
+        return value if ok else None
+
+    # -- actions ------------------------------------------------------------
+    def insert_knot(self, t: float | None = None):
+        """Insert a knot at ``t`` (asked for when ``None``); refusals go to the status bar."""
+        if t is None:
+            lo, hi = self.document.curve.domain
+            t = self.ask_knot_value(lo, hi, 0.5 * (lo + hi))
+            if t is None:
+                return None
+        return self.gestures.insert_knot(t)
+
+    def elevate_degree(self):
+        """Replace the curve by the same curve of degree ``d + 1`` (one undo step)."""
+        curve = self.document.curve
+        ok, reason = curve.can_elevate_degree()
+        if not ok:
+            self.gestures.show_status(f"Cannot elevate the degree: {reason}")
+            return None
+        d = curve.degree
+        return self.gestures._apply(
+            lambda c: c.elevate_degree(),
+            f"Elevate degree to {d + 1}",
+            f"Degree {d} → {d + 1}: the same curve, n = {{curve.n}} control points",
+        )
+
+    # -- state --------------------------------------------------------------
+    def _on_change(self, change: Change) -> None:
+        if change.kind != "preview":
+            self._update()
+        elif self.undo_action.isEnabled():  # a gesture started: undo waits for its end
+            self._update()
+
+    def _update(self) -> None:
+        doc = self.document
+        undo, redo = doc.can_undo(), doc.can_redo()
+        self.undo_action.setEnabled(undo)
+        self.redo_action.setEnabled(redo)
+        self.undo_action.setText(f"&Undo {doc.undo_label()}" if undo else "&Undo")
+        self.redo_action.setText(f"&Redo {doc.redo_label()}" if redo else "&Redo")
+        ok, reason = doc.curve.can_elevate_degree()
+        self.elevate_action.setEnabled(ok)
+        base = "Raise the degree by one keeping the curve exactly: every knot's multiplicity grows by one"
+        self.elevate_action.setToolTip(base if ok else f"Not available: {reason}")
+        self.delete_action.setEnabled(self.gestures.can_delete())
