@@ -31,8 +31,8 @@ def test_multiplicity_cap_is_degree(page):
     assert double.knots[5] == double.knots[6] == 4.0
     stopped = drag_knot(double, 4, 4.0, min_gap=0.1)
     assert stopped.knots[4] == pytest.approx(3.9)
-    tiny = drag_knot(double, 4, 4.0)  # no gap given: at least one ulp short
-    assert tiny.knots[4] < 4.0 and multiplicities(tiny.knots).max() == 3
+    tiny = drag_knot(double, 4, 4.0)  # no gap given: a tiny but safe distance short
+    assert 4.0 - 1e-6 < tiny.knots[4] < 4.0 and multiplicities(tiny.knots).max() == 3
 
 
 def test_interior_knot_cannot_join_the_full_end_stack(page):
@@ -121,7 +121,7 @@ def test_random_drags_keep_a_valid_vector(n, d, closed, moves):
         j = j % len(c.knots)
         if not movable_knot_mask(c)[j]:
             continue
-        c = drag_knot(c, j, target, min_gap=1e-3)
+        c = drag_knot(c, j, target, min_gap=[0.0, 1e-3][j % 2])
         assert np.all(np.diff(c.knots) >= 0)
         lo, hi = c.knot_values_in_domain()[[0, -1]]
         inner = multiplicities(c.knots)[d + 1 : len(c.coefficients)]

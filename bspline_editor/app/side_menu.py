@@ -20,6 +20,12 @@ __all__ = ["SideMenu", "format_knots"]
 #: a long text costs milliseconds; the dragged value is shown in the plot).
 TEXT_DELAY_MS = 100
 
+MOUSE_HELP = (
+    "<b>Mouse</b> (left button): drag a red knot dot left or right; drag a black "
+    "pentagon (control point) anywhere. Drag the background to pan, turn the wheel "
+    "to zoom, right-click for the view menu."
+)
+
 
 def format_knots(knots) -> str:
     """The knot vector as the page writes it: ``{0, 0, 0, 1, 2, ..., 8, 8, 8}`` (up to 6 significant digits)."""
@@ -74,6 +80,11 @@ class SideMenu(QtWidgets.QDockWidget):
         facts_form.addRow(self.knot_text)
         self.layout_.addWidget(facts)
         self.layout_.addStretch(1)
+        self.mouse_help = QtWidgets.QLabel(MOUSE_HELP)
+        self.mouse_help.setObjectName("mouseHelp")
+        self.mouse_help.setWordWrap(True)
+        self.mouse_help.setStyleSheet("color: #444;")
+        self.layout_.addWidget(self.mouse_help)
 
         self.degree_spin.valueChanged.connect(self._degree_changed)
         self.closed_toggle.toggled.connect(self._closed_toggled)

@@ -21,7 +21,12 @@ import numpy as np
 
 from ..core import Curve
 
-__all__ = ["drag_knot", "knot_stack", "movable_knot_mask", "resolve_stack_index", "stack_levels"]
+__all__ = ["drag_knot", "knot_stack", "movable_knot_mask", "resolve_stack_index", "stack_levels", "SAFE_GAP"]
+
+#: A knot stopped short of a full neighbour stays at least this fraction of the
+#: domain away from it: far above rounding, so periodic copies cannot cross, and
+#: far from the subnormal gaps ``check_knots`` rejects.
+SAFE_GAP = 1e-9
 
 
 def movable_knot_mask(curve: Curve) -> np.ndarray:
@@ -80,13 +85,20 @@ def _value(curve: Curve, i: int) -> float:
 
 
 def _run_length(curve: Curve, start: int, step: int, value: float) -> int:
-    """How many consecutive knots from ``start`` (going by ``step``) equal ``value``."""
+    """How many consecutive knots from ``start`` (going by ``step``) equal ``value``.
+
+    Beyond the stored vector of a closed curve the values ``t_r + kT`` carry
+    rounding, so there "equal" means within a millionth of the safe gap.
+    """
     count, i = 0, start
     limit = len(curve.knots) if not curve.closed else curve.n
+    lo, hi = curve.domain
+    tol = 1e-6 * SAFE_GAP * (hi - lo)
     while count < limit:
         if not curve.closed and not 0 <= i < len(curve.knots):
             break
-        if _value(curve, i) != value:
+        inside = 0 <= i < len(curve.knots)
+        if (_value(curve, i) != value) if inside else abs(_value(curve, i) - value) > tol:
             break
         count += 1
         i += step
@@ -98,7 +110,10 @@ def drag_knot(curve: Curve, index: int, target: float, min_gap: float = 0.0) -> 
 
     ``target`` is clamped to ``[t_{index-1}, t_{index+1}]``; landing on a
     neighbour is allowed while the resulting multiplicity stays ``<= degree``,
-    otherwise the knot stops ``min_gap`` (at least one ulp) short of it.
+    otherwise the knot stops ``min_gap`` (at least ``SAFE_GAP`` times the
+    domain's length) short of it. A target closer to a neighbour than that
+    joins the neighbour (or stops short of it), so no gap is ever too small to
+    divide by.
     Returns ``curve`` itself when the knot cannot move. Raises ``ValueError``
     for an index out of range, a fixed end knot of an open curve, or a target
     that is not a finite number.
@@ -126,11 +141,19 @@ def drag_knot(curve: Curve, index: int, target: float, min_gap: float = 0.0) -> 
     left, right = _value(curve, index - 1), _value(curve, index + 1)
     left_full = _run_length(curve, index - 1, -1, left) + 1 > d
     right_full = _run_length(curve, index + 1, +1, right) + 1 > d
-    lo = max(left + min_gap, math.nextafter(left, math.inf)) if left_full else left
-    hi = min(right - min_gap, math.nextafter(right, -math.inf)) if right_full else right
+    lo_domain, hi_domain = curve.domain
+    gap = max(min_gap, SAFE_GAP * (hi_domain - lo_domain))
+    lo = left + gap if left_full else left
+    hi = right - gap if right_full else right
     if lo > hi:
         return curve
     new = min(max(target, lo), hi)
+    # a knot closer to a neighbour than the safe gap joins it (a full one is >= gap away already)
+    if left < new < right:
+        if new - left < gap:
+            new = lo
+        elif right - new < gap:
+            new = hi
     if new == current:
         return curve
 
@@ -142,10 +165,11 @@ def drag_knot(curve: Curve, index: int, target: float, min_gap: float = 0.0) -> 
     # neighbour takes that neighbour's stored value exactly, so stacks stay exact
     n, delta = curve.n, new - current
     for j in range(index % n, len(k), n):
+        below, above = _periodic_value(curve, j - 1), _periodic_value(curve, j + 1)
         if new == left:
-            knots[j] = _periodic_value(curve, j - 1)
+            knots[j] = below
         elif new == right:
-            knots[j] = _periodic_value(curve, j + 1)
-        else:
-            knots[j] = k[j] + delta
+            knots[j] = above
+        else:  # the copy's own neighbours bound it too (rounding of + delta)
+            knots[j] = min(max(k[j] + delta, below), above)
     return curve.with_knots(knots)
