@@ -227,7 +227,7 @@ def test_remove_inserted_knot_gives_the_curve_back(curve, where):
         return
     bigger = curve.insert_knot(t)
     index = int(np.searchsorted(bigger.knots, t, "left"))
-    assert ops.removal_error(bigger, index) < 1e-9 * size(bigger)
+    assert ops.removal_error(bigger, index) < 1e-12 * size(bigger)
     back = bigger.remove_knot(index)
     assert back.n == curve.n
     assert shape_error(curve, back) < 1e-12
@@ -242,8 +242,10 @@ def test_remove_knot_that_changes_the_shape_is_local(degree, closed):
     d = degree
     j = d + 4
     u = curve.knots[j]
-    assert ops.removal_error(curve, j) > 1e-3
     new = curve.remove_knot(j)
+    t = dense(curve)
+    moved = np.max(np.hypot(*(curve.evaluate(t) - new.evaluate(t)).T))
+    assert ops.removal_error(curve, j) == pytest.approx(moved, rel=0.05)  # the sampled distance
     assert new.n == curve.n - 1 and new.closed == closed and new.degree == d
     assert u not in new.knot_values_in_domain()
     # unchanged outside the supports of the points that change: [t_{j-d-1}, t_{j+d+1}]
@@ -397,7 +399,7 @@ def test_remove_one_copy_of_a_break_joins_the_pieces():
     knots = [0, 0, 0, 1, 2, 2, 2, 3, 4, 4, 4]
     points = np.array([[0, 0], [1, 2], [2, 0], [3, 1], [5, 5], [6, 3], [7, 4], [8, 0]], dtype=float)
     curve = Curve(points, 2, knots)
-    assert ops.removal_error(curve, 5) == pytest.approx(np.max(np.abs(points[4] - points[3])) / 2)
+    assert ops.removal_error(curve, 5) >= np.hypot(*(points[4] - points[3])) / 2 - 1e-12  # the jump closes halfway
     new = curve.remove_knot(5)
     np.testing.assert_array_equal(new.knots, [0, 0, 0, 1, 2, 2, 3, 4, 4, 4])
     np.testing.assert_array_equal(new.points[3], [4.0, 3.0])  # the midpoint of the jump

@@ -449,15 +449,22 @@ def elevate_degree(curve: Curve) -> Curve:
 # --------------------------------------------------------------------------
 # knot removal
 # --------------------------------------------------------------------------
-def removal_error(curve: Curve, index: int) -> float:
-    """How far the control points must move to remove knot ``index`` (0 when removal is exact).
+def removal_error(curve: Curve, index: int, samples_per_span: int = 32) -> float:
+    """How far the curve moves when :func:`remove_knot` removes knot ``index``.
 
-    The largest misfit of the least-squares removal equations, in the units of
-    the points; useful to tell the user whether :func:`remove_knot` keeps the shape.
+    The largest distance between the curve before and after, sampled at
+    ``samples_per_span`` parameters per span and at every knot; zero to rounding
+    when the knot is redundant. Raises ``ValueError`` where ``remove_knot`` would.
     """
     curve = _check_curve(curve)
-    U, C, j, _ = _removal_setup(curve, index)
-    return _remove_once(U, C, curve.degree, j)[2]
+    new = remove_knot(curve, index)
+    edges = np.unique(np.concatenate([curve.knot_values_in_domain(), new.knot_values_in_domain()]))
+    if curve.closed:
+        lo, hi = curve.domain
+        edges = np.unique(np.concatenate([edges[(edges >= lo) & (edges <= hi)], [lo, hi]]))
+    s = np.arange(samples_per_span) / samples_per_span
+    t = np.concatenate([(edges[:-1, None] + s * np.diff(edges)[:, None]).reshape(-1), edges[-1:]])
+    return float(np.max(np.hypot(*(curve.evaluate(t) - new.evaluate(t)).T)))
 
 
 def _removal_setup(curve: Curve, index):
