@@ -54,6 +54,11 @@ def test_unwritable_path_exits_2_with_message(tmp_path):
 
 def test_parser_is_extensible():
     parser = build_parser()
-    parser.add_argument("file", nargs="?")
-    args = parser.parse_args(["x.json", "--render", "o.png"])
-    assert args.file == "x.json" and args.render == "o.png"
+    parser.add_argument("--extra-option")
+    args = parser.parse_args(["--extra-option", "v", "--render", "o.png", "--size", "800x600"])
+    assert args.extra_option == "v" and args.render == "o.png" and args.size == (800, 600)
+
+
+def test_bad_size_exits_2():
+    result = run("--render", "x.png", "--size", "huge")
+    assert result.returncode == 2 and "size" in result.stderr
