@@ -88,7 +88,7 @@ def _removal_system(U: np.ndarray, C: np.ndarray, d: int, j: int):
     ``U[j]``'s run of ``s`` equal knots), inserting ``u = U[j]`` into ``V`` gives
     back ``C`` from the unknown ``P``:  ``C_i = P_i`` (``i <= k-d``),
     ``C_i = (1 - a_i) P_{i-1} + a_i P_i`` (``k-d < i <= k-s+1``), ``C_i = P_{i-1}``
-    beyond.  Returns ``(V, k, s, A, b, fixed)``: the ``d - s + 1`` by ``d - s``
+    beyond.  Returns ``(V, k, s, A, b)``: the ``d - s + 1`` by ``d - s``
     least-squares system ``A x = b`` for ``P_{k-d+1} .. P_{k-s}``.
     """
     lo, hi = _cluster(U, j)
