@@ -25,6 +25,19 @@ def check_writable(path: str) -> None:
         raise OSError(f"cannot write {path!r}: the folder {folder!r} is not writable")
 
 
+def _quiet_offscreen_warnings() -> None:
+    """Drop Qt's "This plugin does not support propagateSizeHints()" notice of the offscreen platform."""
+    import sys
+
+    from PySide6 import QtCore
+
+    def handler(mode, context, message):
+        if "propagateSizeHints" not in message:
+            print(message, file=sys.stderr)
+
+    QtCore.qInstallMessageHandler(handler)
+
+
 def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
     """Save a PNG of the whole main window (both plots, the side menu) at ``size`` pixels.
 
@@ -37,6 +50,7 @@ def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
     from .main_window import MainWindow
 
     check_writable(path)
+    _quiet_offscreen_warnings()
     app = QtWidgets.QApplication.instance()
     if app is None:
         raise RuntimeError("render_window needs a QApplication")

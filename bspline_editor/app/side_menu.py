@@ -16,9 +16,9 @@ from ..editing.structure import degree_range, with_degree, with_kind, with_unifo
 
 __all__ = ["SideMenu", "format_knots"]
 
-#: During a drag the knot vector text is refreshed at most this often (setting
-#: a long text costs milliseconds; the dragged value is shown in the plot).
-TEXT_DELAY_MS = 100
+#: During a drag the knot vector text follows every move up to this many knots;
+#: a longer one (whose text costs milliseconds to set) follows on release.
+LIVE_TEXT_LIMIT = 120
 
 MOUSE_HELP = (
     "<b>Mouse</b> (left button): drag a red knot dot left or right; drag a black "
@@ -90,10 +90,6 @@ class SideMenu(QtWidgets.QDockWidget):
         self.closed_toggle.toggled.connect(self._closed_toggled)
         self.uniform_button.clicked.connect(self._uniform_clicked)
         self._shown: Curve | None = None
-        self._text_timer = QtCore.QTimer(self)
-        self._text_timer.setSingleShot(True)
-        self._text_timer.setInterval(TEXT_DELAY_MS)
-        self._text_timer.timeout.connect(self._follow_document)
         self._follow(document.curve)
         document.subscribe(self._on_change)
 
@@ -126,16 +122,9 @@ class SideMenu(QtWidgets.QDockWidget):
 
     # -- document -> widgets ------------------------------------------------
     def _on_change(self, change: Change) -> None:
-        if change.kind == "preview":
-            # during a drag the text follows at most every TEXT_DELAY_MS (the plots follow every move)
-            if not self._text_timer.isActive():
-                self._text_timer.start()
-            return
-        self._text_timer.stop()
+        if change.kind == "preview" and len(change.curve.knots) > LIVE_TEXT_LIMIT:
+            return  # a long knot vector's text follows on release (the plot shows the dragged value)
         self._follow(change.curve)
-
-    def _follow_document(self) -> None:
-        self._follow(self.document.curve)
 
     def _follow(self, curve: Curve, force: bool = False) -> None:
         old = self._shown

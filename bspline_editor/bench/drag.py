@@ -1,15 +1,15 @@
 """The drag benchmark (issue 3, item 11): the real window offscreen, 200 mouse-move
 steps of a control-point drag and of a knot drag for n = 10, 100 and 1000
 control points, degree 3. A step's cost is everything a user waits for: the
-mouse event, the model update, the plot update and a forced repaint of both
-plots and the side menu.
+mouse event, the model update, the plot update, the events then pending and a
+forced repaint of both plots and the side menu.
 
 ``python -m bspline_editor.bench --drag [--json]`` (or ``python -m
 bspline_editor.bench.drag``) prints median and 95th percentile per step; with
 ``--json`` one JSON object with ``point_drag_p95_ms``, ``knot_drag_p95_ms`` (n =
 1000) and ``knot_drag_growth`` (knot drag p95 at n = 1000 over n = 10).
 
-Between steps the benchmark waits (untimed) until 11 ms have passed since the
+Between steps the benchmark waits (untimed) until 12 ms have passed since the
 previous move began, because pyqtgraph drops mouse moves closer than 10 ms.
 For the knot drag the basis plot shows about 20 spans around the knot, as a
 user zoomed in to grab one knot among a thousand would; the curve plot shows
@@ -60,10 +60,11 @@ def _repaint(window) -> None:
 
 def _timed_steps(window, widget, start, offsets):
     """Press at ``start``, then one timed step per offset (move + forced repaint); release."""
-    from PySide6 import QtCore
+    from PySide6 import QtCore, QtWidgets
 
     from ..app import drive
 
+    app = QtWidgets.QApplication.instance()
     times, changed = [], 0
     drive.press(widget, start)
     _settle(15)
@@ -73,11 +74,12 @@ def _timed_steps(window, widget, start, offsets):
         _settle(15)
     last = time.perf_counter()
     for dx, dy in offsets:
-        while time.perf_counter() - last < 0.011:
+        while time.perf_counter() - last < 0.012:
             time.sleep(0.0005)
         before = window.curve
         last = t0 = time.perf_counter()
         drive.move(widget, QtCore.QPoint(start.x() + dx, start.y() + dy))
+        app.processEvents()  # whatever the event loop would run now
         _repaint(window)
         times.append(time.perf_counter() - t0)
         changed += window.curve is not before
