@@ -297,7 +297,7 @@ def _write_atomic(path, text: str) -> None:
     The temporary file is flushed and ``fsync``-ed before the rename, and removed
     if anything fails, so ``path`` is always either the old or the new file.
     """
-    path = Path(path)
+    path = Path(os.path.realpath(path))  # through a symbolic link: replace the file it points to
     folder = path.parent
     mode = _new_file_mode(path)
     tmp = None

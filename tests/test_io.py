@@ -294,6 +294,19 @@ def test_save_that_fails_while_writing_leaves_nothing(tmp_path, monkeypatch):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.skipif(not hasattr(os, "symlink") or os.name != "posix", reason="symbolic links")
+def test_save_through_a_symbolic_link_replaces_its_target(tmp_path):
+    real = tmp_path / "real" / "doc.bspline.json"
+    real.parent.mkdir()
+    bio.save(figure_6_7(), real)
+    link = tmp_path / "link.bspline.json"
+    link.symlink_to(real)
+    bio.save(wave(7, 3, closed=True), link)
+    assert link.is_symlink()
+    assert bio.load(real) == wave(7, 3, closed=True)
+    assert sorted(p.name for p in real.parent.iterdir()) == ["doc.bspline.json"]
+
+
 def test_save_into_a_missing_folder_raises_oserror(tmp_path):
     with pytest.raises(OSError):
         bio.save(figure_6_7(), tmp_path / "nowhere" / "x.bspline.json")
