@@ -2,7 +2,8 @@
 
 * a click on a control point (curve plot) or a knot (basis plot) selects it,
   shown by a ring; a click in empty space clears the selection;
-* a double-click on the basis plot near the t axis inserts a knot at that t;
+* a double-click on the basis plot near the t axis inserts a knot at that t
+  (on a knot's dot: that knot once more, raising its multiplicity);
 * a double-click on the curve inserts a knot at the curve's nearest parameter
   (Boehm: a new control point appears, the shape does not change);
 * Ctrl+click in empty space of the curve plot adds a control point (core
@@ -170,7 +171,10 @@ class EditGestures(QtCore.QObject):
         p = view_box.mapSceneToView(scene_pos)
         if ev.double():
             px, py = view_box.viewPixelSize()
-            if float(p.y()) <= AXIS_PICK_PX * py:
+            on_knot = self.basis_view.knot_dots.marker_near(scene_pos)
+            if on_knot is not None:  # on a knot's dot: one more copy of that very value
+                self.insert_knot(float(self.curve.knots[on_knot]))
+            elif float(p.y()) <= AXIS_PICK_PX * py:
                 self.insert_knot(float(p.x()))
             else:
                 self.show_status("Double-click on the t axis (at the knots' height) to insert a knot there")
