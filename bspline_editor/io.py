@@ -39,6 +39,7 @@ __all__ = [
     "save",
     "load",
     "export_points_csv",
+    "sample_parameters",
     "curve_to_dict",
     "curve_from_dict",
 ]
