@@ -2,17 +2,25 @@
 
 Knot vectors (:mod:`.knots`), basis functions by the page's Algorithm 3 and the
 book's Algorithm 4 (:mod:`.basis`), the curve value (:mod:`.curve`) and the
-span-by-span sampler the editor draws from (:mod:`.sampling`).
+span-by-span sampler the editor draws from (:mod:`.sampling`), shape-preserving
+editing (:mod:`.operations`) and curvature (:mod:`.differential`).
 """
 
 from .basis import basis, basis_factors, basis_matrix
 from .curve import Curve
 from .knots import clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
 from .sampling import SpanSampler
+from .operations import add_point, can_elevate_degree, delete_point, elevate_degree, insert_knot, remove_knot
 
 __all__ = [
     "Curve",
     "SpanSampler",
+    "add_point",
+    "can_elevate_degree",
+    "delete_point",
+    "elevate_degree",
+    "insert_knot",
+    "remove_knot",
     "basis",
     "basis_factors",
     "basis_matrix",
