@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from PySide6 import QtCore
+from PySide6 import QtCore, QtGui
 
 from bspline_editor import examples
 from bspline_editor.app import MainWindow
@@ -198,3 +198,21 @@ def test_basis_plot_draws_every_function_in_its_colour(window):
             continue
         B = basis_matrix(curve.knots, curve.degree, x)
         assert np.allclose(y, B[:, c], atol=1e-12)
+
+
+def test_dragged_knot_value_is_drawn(window):
+    """The label is not only visible but painted: dark text pixels where it is."""
+    dark = []
+
+    def during(i):
+        if i != 4:
+            return
+        label = window.basis_view.drag_label
+        rect = window.basis_plot.mapFromScene(label.sceneBoundingRect()).boundingRect()
+        assert 10 < rect.width() < 300 and 5 < rect.height() < 60  # a label, not a giant or empty item
+        image = window.basis_plot.grab(rect).toImage()
+        dark.append(sum(QtGui.qGray(image.pixel(x, y)) < 100 for x in range(image.width()) for y in range(image.height())))
+
+    start = knot_point(window, 6)
+    drag(window.basis_plot, start, QtCore.QPoint(t_to_viewport_x(window, 4.6), start.y()), steps=6, during=during)
+    assert dark and dark[0] > 15

@@ -254,6 +254,7 @@ class BasisView(QtCore.QObject):
             if self._drag_index is None:
                 return
             self.drag_label.show()
+            self.drag_label.updateTransform(force=True)  # skipped while it was hidden
         target = self._drag_start_value + (x - self._drag_press_x)
         gap = FULL_STACK_GAP_PX * self.view_box.viewPixelSize()[0]
         try:
