@@ -191,6 +191,11 @@ class ExportImageDialog(QtWidgets.QDialog):
 # --------------------------------------------------------------------------
 # the File menu
 # --------------------------------------------------------------------------
+def default_settings() -> QtCore.QSettings:
+    """Where the recent-files list lives: the user's ``bspline-editor`` settings (tests replace this)."""
+    return QtCore.QSettings("bspline-editor", "bspline-editor")
+
+
 def _standard_shortcuts(key: QtGui.QKeySequence.StandardKey, fallback: str | None = None) -> list:
     keys = QtGui.QKeySequence.keyBindings(key)
     return keys if keys or fallback is None else [QtGui.QKeySequence(fallback)]
@@ -213,7 +218,7 @@ class FileActions(QtCore.QObject):
         super().__init__(window)
         self.window = window
         self.document = window.document
-        self.settings = settings if settings is not None else QtCore.QSettings("bspline-editor", "bspline-editor")
+        self.settings = settings if settings is not None else default_settings()
         self._close_confirmed = False
         self._last_folder = ""
         menu = window.file_menu
