@@ -142,11 +142,11 @@ class BasisView(QtCore.QObject):
         self._draw_knots(curve)
 
     def _set_title(self, curve: Curve) -> None:
-        d, N = curve.degree, len(curve.coefficients)
-        share = f", b<sub>{d},i</sub> and b<sub>{d},i+{curve.n}</sub> share a colour" if curve.closed else ""
+        d, N, n = curve.degree, len(curve.coefficients), curve.n
+        share = f" (b<sub>{d},i+{n}</sub> in the colour of b<sub>{d},i</sub>)" if curve.closed else ""
         self.plot_widget.getPlotItem().setTitle(
-            f"Basis functions b<sub>{d},i</sub>(t), i = 0..{N - 1}{share}; knots (red), domain "
-            f"[t<sub>{d}</sub>, t<sub>{N}</sub>] (shaded)",
+            f"Basis functions b<sub>{d},i</sub>(t), i = 0..{N - 1}{share}; "
+            f"domain [t<sub>{d}</sub>, t<sub>{N}</sub>] shaded",
             color="k",
         )
 

@@ -105,12 +105,10 @@ class CurveView(QtCore.QObject):
     def _set_title(self, curve: Curve) -> None:
         d, n = curve.degree, curve.n
         if curve.closed:
-            formula = f"C(t) = &Sigma;<sub>i=0..{n + d - 1}</sub> p<sub>i mod {n}</sub> b<sub>{d},i</sub>(t), closed"
+            formula = f"C(t) = &Sigma; p<sub>i mod {n}</sub> b<sub>{d},i</sub>(t), i = 0..{n + d - 1}, closed"
         else:
-            formula = f"C(t) = &Sigma;<sub>i=0..{n - 1}</sub> p<sub>i</sub> b<sub>{d},i</sub>(t), open"
-        self.plot_widget.getPlotItem().setTitle(
-            f"{formula}: control points p<sub>i</sub> (pentagons), C(t<sub>j</sub>) at the knots (red)", color="k"
-        )
+            formula = f"C(t) = &Sigma; p<sub>i</sub> b<sub>{d},i</sub>(t), i = 0..{n - 1}, open"
+        self.plot_widget.getPlotItem().setTitle(f"{formula}; red: C(t<sub>j</sub>) at the knots", color="k")
 
     def _draw_points(self, curve: Curve) -> None:
         p = curve.points

@@ -142,6 +142,6 @@ class SideMenu(QtWidgets.QDockWidget):
             self.d_label.setText(str(curve.degree))
         if force or old is None or not np.array_equal(old.knots, curve.knots) or old.knots.shape != curve.knots.shape:
             lo, hi = curve.domain
-            kind = "t_d .. t_{n+d}" if curve.closed else "t_d .. t_n"
-            self.domain_label.setText(f"[{lo:.6g}, {hi:.6g}]  ({kind})")
+            d, N = curve.degree, len(curve.coefficients)
+            self.domain_label.setText(f"[t<sub>{d}</sub>, t<sub>{N}</sub>] = [{lo:.6g}, {hi:.6g}]")
             self.knot_text.setPlainText(format_knots(curve.knots))
