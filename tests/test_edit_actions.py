@@ -53,7 +53,7 @@ def test_undo_redo_start_disabled(window):
     assert ea.undo_action.text() == "&Undo" and ea.redo_action.text() == "&Redo"
     keys = lambda a: [s.toString() for s in a.shortcuts()]
     assert "Ctrl+Z" in keys(ea.undo_action)
-    assert "Ctrl+Shift+Z" in keys(ea.redo_action)
+    assert keys(ea.redo_action)[0] == "Ctrl+Shift+Z"  # the one the menu shows
     assert "Del" in keys(ea.delete_action)
     assert not ea.delete_action.isEnabled()  # nothing selected
 

@@ -16,12 +16,11 @@ __all__ = ["EditActions"]
 
 
 def _shortcuts(key: QtGui.QKeySequence.StandardKey, *extra: str) -> list:
-    """The platform's keys for ``key`` plus ``extra`` ones (e.g. Ctrl+Shift+Z for Redo everywhere)."""
+    """``extra`` keys first (e.g. Ctrl+Shift+Z for Redo everywhere), then the platform's keys for ``key``."""
     keys = list(QtGui.QKeySequence.keyBindings(key))
-    for text in extra:
+    for text in reversed(extra):
         seq = QtGui.QKeySequence(text)
-        if seq not in keys:
-            keys.insert(0, seq)
+        keys = [seq] + [k for k in keys if k != seq]  # first: the one the menu shows
     return keys
 
 
@@ -64,7 +63,7 @@ class EditActions(QtCore.QObject):
             "Remove the selected control point or knot (click one to select it)",
         )
         menu.addSeparator()
-        hint = menu.addAction("Gestures: double-click the t axis or the curve to insert a knot; Ctrl+click to add a point")
+        hint = menu.addAction("Double-click t axis or curve: insert knot; Ctrl+click: add point")
         hint.setEnabled(False)
         self.document.subscribe(self._on_change)
         gestures.selectionChanged.connect(self._update)
