@@ -10,8 +10,8 @@ bspline_editor.bench.drag``) prints median and 95th percentile per step; with
 ``--json`` one JSON object with ``point_drag_p95_ms``, ``knot_drag_p95_ms`` (n =
 1000) and ``knot_drag_growth`` (knot drag p95 at n = 1000 over n = 10).
 
-Between steps the benchmark waits (untimed) until 12 ms have passed since the
-previous move began, because pyqtgraph drops mouse moves closer than 10 ms.
+Between steps the benchmark waits (untimed) 12 ms, because pyqtgraph drops
+mouse moves closer than 10 ms.
 For the knot drag the basis plot shows about 20 spans around the knot, as a
 user zoomed in to grab one knot among a thousand would; the curve plot shows
 the whole curve.
@@ -73,14 +73,15 @@ def _timed_steps(window, widget, start, offsets):
     for dx in (3, 6):
         drive.move(widget, QtCore.QPoint(start.x() + dx, start.y()))
         _settle(15)
-    last = time.perf_counter()
     for dx, dy in offsets:
-        # untimed: Qt's own queued repaint of what the forced one already drew, other events
+        # untimed: Qt's own queued repaint of what the forced one already drew, other
+        # events (the view may replay the last mouse move: wait 12 ms after them)
         app.processEvents()
+        last = time.perf_counter()
         while time.perf_counter() - last < 0.012:
             time.sleep(0.0005)
         before = window.curve
-        last = t0 = time.perf_counter()
+        t0 = time.perf_counter()
         drive.move(widget, QtCore.QPoint(start.x() + dx, start.y() + dy))
         _repaint(window)
         times.append(time.perf_counter() - t0)
@@ -116,7 +117,7 @@ def _knot_drag(window):
     _settle()
     start = viewport_point(window.basis_plot, view.knot_scene_position(index))
     spacing_px = (k[index + 1] - k[index]) / view.view_box.viewPixelSize()[0]
-    amplitude = max(4, int(0.35 * spacing_px))
+    amplitude = max(4, int(0.35 * spacing_px) // 2 * 2)  # even: the 2-px zigzag never repeats a position
     offsets = [(6 + _triangle(i, amplitude, 2), 0) for i in range(STEPS)]
     return _timed_steps(window, window.basis_plot, start, offsets)
 
