@@ -40,7 +40,8 @@ def xy_to_viewport(window, xy):
 
 
 def colour_data(window):
-    return [np.array(item.getData()[1]) if item.getData()[1] is not None else None for item in window.basis_view.colour_items]
+    curves = window.basis_view.curves
+    return [np.array(curves.colour_data(c)[1]) for c in range(len(curves.pens))]
 
 
 def test_knot_drag_moves_the_knot_and_the_plots(window):
@@ -55,7 +56,7 @@ def test_knot_drag_moves_the_knot_and_the_plots(window):
     assert np.array_equal(np.delete(k, 5), np.delete(before.knots, 5))  # neighbours and all others unchanged
     assert np.array_equal(window.curve.points, before.points)
     after = colour_data(window)
-    assert any(a is not None and (b is None or len(a) != len(b) or not np.array_equal(a, b)) for a, b in zip(after, basis_before))
+    assert any(len(a) != len(b) or not np.array_equal(a, b) for a, b in zip(after, basis_before))
     assert not np.array_equal(np.array(window.curve_view.curve_item.getData()[1]), curve_before)
 
 
@@ -191,10 +192,10 @@ def test_basis_plot_draws_every_function_in_its_colour(window):
 
     view = window.basis_view
     curve = window.curve
-    for c, item in enumerate(view.colour_items):
-        x, y = item.getData()
+    for c in range(len(view.curves.pens)):
+        x, y = view.curves.colour_data(c)
         if c >= curve.n:
-            assert x is None or len(x) == 0
+            assert len(x) == 0
             continue
         B = basis_matrix(curve.knots, curve.degree, x)
         assert np.allclose(y, B[:, c], atol=1e-12)

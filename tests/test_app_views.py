@@ -19,7 +19,8 @@ def make(qtbot, curve=None):
 
 
 def drawn_points(window):
-    basis = sum(len(item.getData()[0] if item.getData()[0] is not None else []) for item in window.basis_view.colour_items)
+    curves = window.basis_view.curves
+    basis = sum(len(curves.colour_data(c)[0]) for c in range(len(curves.pens)))
     return basis, len(window.curve_view.curve_item.getData()[0])
 
 
@@ -60,11 +61,12 @@ def test_one_document_feeds_both_plots(qtbot):
     w = make(qtbot)
     k = np.array(w.curve.knots)
     k[6] = 4.5
-    basis_before = [np.array(i.getData()[1]) for i in w.basis_view.colour_items[:10]]
+    curves = w.basis_view.curves
+    basis_before = [np.array(curves.colour_data(c)[1]) for c in range(10)]
     curve_before = np.array(w.curve_view.curve_item.getData()[1])
     w.document.apply(w.curve.with_knots(k), "test")  # no event loop turn in between
     assert w.basis_view.knot_dots.data["x"][6] == 4.5
-    assert any(not np.array_equal(b, np.array(i.getData()[1])) for b, i in zip(basis_before, w.basis_view.colour_items))
+    assert any(not np.array_equal(b, np.array(curves.colour_data(c)[1])) for c, b in enumerate(basis_before))
     assert not np.array_equal(curve_before, np.array(w.curve_view.curve_item.getData()[1]))
     w.document.undo()
     assert w.basis_view.knot_dots.data["x"][6] == 4.0

@@ -2,7 +2,8 @@
 domain, the knots as red dots (stacked where repeated) that the user drags.
 
 Drawing is bounded by the screen, not by ``n``: the functions of one colour are
-one ``PlotCurveItem`` (a connect array breaks it between functions), each span
+one path of one :class:`BasisCurves` item (a connect array breaks it between
+functions), each span
 gets samples by its on-screen width (:class:`LodSampler`), and a knot move
 recomputes only the spans it reaches and redraws only the colours whose
 functions changed.
@@ -17,6 +18,7 @@ from PySide6 import QtCore
 from ..core import Curve
 from ..document import Change, Document
 from ..editing import drag_knot, movable_knot_mask, resolve_stack_index, stack_levels
+from .basis_curves import BasisCurves
 from .draggable import DraggableMarkers
 from .lod_sampler import LodSampler, counts_for_lengths
 from .palette import ANTIALIAS_LIMIT, BASIS_COLOURS, KNOT_RED, cosmetic_pen, function_colours
@@ -59,11 +61,8 @@ class BasisView(QtCore.QObject):
         )
         self.domain_region.setZValue(-10)
         self.add_item(self.domain_region)
-        self.colour_items = []
-        for colour in BASIS_COLOURS:
-            item = pg.PlotCurveItem(pen=cosmetic_pen(colour), skipFiniteCheck=True)
-            self.colour_items.append(item)
-            self.add_item(item)
+        self.curves = BasisCurves([cosmetic_pen(colour) for colour in BASIS_COLOURS])
+        self.add_item(self.curves)
         self.knot_dots = DraggableMarkers(
             horizontal_only=True, symbol="o", size=9, pen=pg.mkPen(None), brush=pg.mkBrush(*KNOT_RED)
         )
@@ -172,7 +171,7 @@ class BasisView(QtCore.QObject):
                 return False
         self.sampler.set_counts(_with_headroom(desired))
         self._build_groups()
-        self._draw_colours(range(len(self.colour_items)))
+        self._draw_colours(range(len(BASIS_COLOURS)))
         return True
 
     def _view_changed(self, *args) -> None:
@@ -189,9 +188,9 @@ class BasisView(QtCore.QObject):
         blocks = functions - column
         valid = (blocks >= 0) & (blocks < S)
         functions, column, blocks = functions[valid], column[valid], blocks[valid]
-        self.function_colour = np.asarray(self.colours)[np.arange(N) % n] % len(self.colour_items)
+        self.function_colour = np.asarray(self.colours)[np.arange(N) % n] % len(BASIS_COLOURS)
         self._groups = []
-        for c in range(len(self.colour_items)):
+        for c in range(len(BASIS_COLOURS)):
             pick = self.function_colour[functions] == c
             f, col, b = functions[pick], column[pick], blocks[pick]
             lengths = s.counts[b]
@@ -216,11 +215,11 @@ class BasisView(QtCore.QObject):
     def _draw_colours(self, colours) -> None:
         t = self.sampler.t
         values = self.sampler.values.reshape(-1)
-        smooth = values.size <= 2 * ANTIALIAS_LIMIT  # all colours together
+        self.curves.antialias = values.size <= 2 * ANTIALIAS_LIMIT  # all colours together
         for c in colours:
-            self.colour_items[c].opts["antialias"] = smooth
             samples, vidx, connect = self._groups[c]
-            self.colour_items[c].setData(t[samples], values[vidx], connect=connect, skipFiniteCheck=True)
+            self.curves.set_colour(c, t[samples], values[vidx], connect)
+        self.curves.finish()
 
     def _draw_knots(self, curve: Curve) -> None:
         k = curve.knots
