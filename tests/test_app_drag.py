@@ -217,3 +217,31 @@ def test_dragged_knot_value_is_drawn(window):
     start = knot_point(window, 6)
     drag(window.basis_plot, start, QtCore.QPoint(t_to_viewport_x(window, 4.6), start.y()), steps=6, during=during)
     assert dark and dark[0] > 15
+
+
+@pytest.mark.parametrize("which", ["knot", "point"])
+def test_escape_cancels_a_drag(window, qtbot, which):
+    from bspline_editor.app import drive
+
+    before = window.curve
+    if which == "knot":
+        widget, start = window.basis_plot, knot_point(window, 5)
+    else:
+        widget, start = window.curve_plot, point_point(window, 3)
+    view_range = widget.getPlotItem().getViewBox().viewRange()
+    drive.press(widget, start)
+    qtbot.wait(15)
+    for i in range(1, 5):
+        drive.move(widget, QtCore.QPoint(start.x() + 8 * i, start.y() + 3 * i))
+        qtbot.wait(15)
+    assert window.curve is not before  # the drag is live
+    qtbot.keyClick(window, QtCore.Qt.Key.Key_Escape)
+    assert window.curve is before
+    drive.move(widget, QtCore.QPoint(start.x() + 60, start.y()))
+    qtbot.wait(15)
+    drive.release(widget, QtCore.QPoint(start.x() + 60, start.y()))
+    qtbot.wait(15)
+    assert window.curve is before  # the rest of the drag is ignored
+    assert not window.document.can_undo()
+    assert not window.basis_view.drag_label.isVisible()
+    assert widget.getPlotItem().getViewBox().viewRange() == view_range  # and the view did not pan

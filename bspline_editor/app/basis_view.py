@@ -265,6 +265,16 @@ class BasisView(QtCore.QObject):
         else:
             self.document.preview(new)
 
+    def cancel_drag(self) -> bool:
+        """Esc during a knot drag: the knot goes back, no undo step. True if a drag was cancelled."""
+        if self.knot_dots.cancel_drag() is None:
+            return False
+        self._drag_stack = None
+        self._drag_index = None
+        self.drag_label.hide()
+        self.document.cancel_gesture()
+        return True
+
     def _drag_finished(self, index: int) -> None:
         self._drag_stack = None
         self._drag_index = None

@@ -183,6 +183,15 @@ class CurveView(QtCore.QObject):
         if new is not self.curve:
             self.document.preview(new)
 
+    def cancel_drag(self) -> bool:
+        """Esc during a point drag: the point goes back, no undo step. True if a drag was cancelled."""
+        if self.point_markers.cancel_drag() is None:
+            return False
+        self._drag_press = None
+        self._drag_start_point = None
+        self.document.cancel_gesture()
+        return True
+
     def _drag_finished(self, index: int) -> None:
         self._drag_press = None
         self._drag_start_point = None

@@ -39,6 +39,7 @@ class DraggableMarkers(pg.ScatterPlotItem):
         self.dragging: int | None = None
         self._press_y = 0.0
         self._hovering = False
+        self._cancelled = False
 
     # -- data ---------------------------------------------------------------
     def set_positions(self, x, y) -> None:
@@ -89,11 +90,16 @@ class DraggableMarkers(pg.ScatterPlotItem):
                 ev.ignore()
                 return
             self.dragging = index
+            self._cancelled = False
             press = ev.buttonDownPos()
             self._press_y = press.y()
             self.dragStarted.emit(index, press.x(), press.y())
         if self.dragging is None:
-            ev.ignore()
+            if self._cancelled:  # swallow the rest of a cancelled drag (no panning either)
+                ev.accept()
+                self._cancelled = not ev.isFinish()
+            else:
+                ev.ignore()
             return
         ev.accept()
         pos = ev.pos()
@@ -102,6 +108,12 @@ class DraggableMarkers(pg.ScatterPlotItem):
         if ev.isFinish():
             self.dragging = None
             self.dragFinished.emit(index)
+
+    def cancel_drag(self) -> int | None:
+        """Stop reporting the current drag (Esc); returns the marker that was dragged, if any."""
+        index, self.dragging = self.dragging, None
+        self._cancelled = index is not None
+        return index
 
     def hoverEvent(self, ev):
         # claim left-button drags near a marker, so that the view box does not pan

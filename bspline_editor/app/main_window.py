@@ -4,7 +4,7 @@ every view; the views subscribe to it and redraw from ``document.curve``."""
 
 from __future__ import annotations
 
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore, QtGui, QtWidgets
 
 from .. import examples
 from ..core import Curve
@@ -55,12 +55,18 @@ class MainWindow(QtWidgets.QMainWindow):
         self.view_menu.addAction("Fit basis functions", self.basis_view.show_domain)
         self.view_menu.addSeparator()
         self.view_menu.addAction(self.side_menu.toggleViewAction())
+        cancel = QtGui.QShortcut(QtGui.QKeySequence(QtCore.Qt.Key.Key_Escape), self)
+        cancel.activated.connect(self.cancel_drag)
         # File and Edit menus, click gestures on the plots, the status bar for their messages
         self.edit_gestures = EditGestures(self)
         self.file_actions = FileActions(self)
         self.edit_actions = EditActions(self, self.edit_gestures)
         self.statusBar()
         self.resize(1400, 900)
+
+    def cancel_drag(self) -> bool:
+        """Esc: abandon a knot or point drag in progress (the curve goes back to where it started)."""
+        return self.basis_view.cancel_drag() or self.curve_view.cancel_drag()
 
     @property
     def curve(self) -> Curve:
