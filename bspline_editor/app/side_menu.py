@@ -22,8 +22,8 @@ LIVE_TEXT_LIMIT = 120
 
 MOUSE_HELP = (
     "<b>Mouse</b> (left button): drag a red knot dot left or right; drag a black "
-    "pentagon (control point) anywhere. Drag the background to pan, turn the wheel "
-    "to zoom, right-click for the view menu."
+    "pentagon (control point) anywhere; Esc during a drag puts it back. Drag the "
+    "background to pan, turn the wheel to zoom, right-click for the view menu."
 )
 
 
