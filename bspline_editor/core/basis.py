@@ -21,11 +21,11 @@ import numpy as np
 
 from .knots import check_degree, check_knots, find_spans
 
-__all__ = ["basis", "basis_matrix", "basis_factors", "check_parameters", "basis_on_spans"]
+__all__ = ["basis", "basis_matrix", "basis_factors", "check_parameters", "finite_parameters", "basis_on_spans"]
 
 
-def check_parameters(knots: np.ndarray, degree: int, t) -> np.ndarray:
-    """Return ``t`` as a 1-D float array, or raise ``ValueError`` if any value is not finite or outside ``[t_d, t_N]``."""
+def finite_parameters(t) -> np.ndarray:
+    """Return ``t`` as a 1-D float array, or raise ``ValueError`` unless it is numbers, all finite."""
     try:
         t = np.array(t, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -36,6 +36,12 @@ def check_parameters(knots: np.ndarray, degree: int, t) -> np.ndarray:
     bad = np.flatnonzero(~np.isfinite(t))
     if bad.size:
         raise ValueError(f"t must be finite, t[{bad[0]}] is {t[bad[0]]}")
+    return t
+
+
+def check_parameters(knots: np.ndarray, degree: int, t) -> np.ndarray:
+    """Return ``t`` as a 1-D float array, or raise ``ValueError`` if any value is not finite or outside ``[t_d, t_N]``."""
+    t = finite_parameters(t)
     lo, hi = knots[degree], knots[len(knots) - degree - 1]
     out = np.flatnonzero((t < lo) | (t > hi))
     if out.size:

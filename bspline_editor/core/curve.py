@@ -6,7 +6,7 @@ import numbers
 
 import numpy as np
 
-from .basis import basis_on_spans, check_parameters, _check_derivatives
+from .basis import _check_derivatives, basis_on_spans, check_parameters, finite_parameters
 from .knots import (
     check_degree,
     check_knots,
@@ -127,15 +127,7 @@ class Curve:
         if not self._closed:
             return check_parameters(self._knots, self._degree, t)
         lo, hi = self.domain
-        try:
-            t = np.atleast_1d(np.array(t, dtype=float))
-        except (TypeError, ValueError) as exc:
-            raise ValueError(f"t must be a number or a sequence of numbers: {exc}") from None
-        if t.ndim != 1:
-            raise ValueError(f"t must be a number or a one-dimensional sequence, got shape {t.shape}")
-        bad = np.flatnonzero(~np.isfinite(t))
-        if bad.size:
-            raise ValueError(f"t must be finite, t[{bad[0]}] is {t[bad[0]]}")
+        t = finite_parameters(t)
         inside = (t >= lo) & (t <= hi)
         reduced = np.where(inside, t, lo + np.mod(t - lo, self._period))
         return np.clip(reduced, lo, hi)
