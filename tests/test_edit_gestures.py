@@ -276,11 +276,12 @@ def test_selection_is_cleared_when_points_are_added_or_removed(window, qtbot):
 
 
 # -- the pure search -------------------------------------------------------------
+@pytest.mark.parametrize("n", [9, 60])  # 60 tangled points: the coarse pass narrows the spans
 @pytest.mark.parametrize("closed", [False, True])
 @pytest.mark.parametrize("degree", [1, 2, 3, 5])
-def test_nearest_parameter_matches_a_brute_force_search(closed, degree):
-    rng = np.random.default_rng(degree + 10 * closed)
-    curve = Curve(rng.normal(size=(9, 2)), degree, closed=closed)
+def test_nearest_parameter_matches_a_brute_force_search(closed, degree, n):
+    rng = np.random.default_rng(degree + 10 * closed + n)
+    curve = Curve(rng.normal(size=(n, 2)), degree, closed=closed)
     lo, hi = curve.domain
     fine = np.linspace(lo, hi, 200001)
     pts = curve.evaluate(fine)
