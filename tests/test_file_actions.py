@@ -361,9 +361,36 @@ def test_export_svg(window, answers, tmp_path):
     assert window.file_actions.export_image(str(path), "both")
     text = path.read_text(encoding="utf-8")
     assert text.lstrip().startswith("<?xml") and "<svg" in text
-    assert text.count("<path") > 10  # vector curves, not one embedded bitmap
+    assert text.count("<path") + text.count("<polyline") > 10  # vector curves, not one embedded bitmap
     rendered = QtGui.QImage(str(path))  # Qt reads its own SVG back
     assert not rendered.isNull()
+
+
+def test_svg_lines_up_like_the_png(window, answers, tmp_path):
+    """The SVG's markers sit where the PNG's do (the axes and the data agree)."""
+    from PySide6 import QtSvg
+
+    png, svg = tmp_path / "c.png", tmp_path / "c.svg"
+    assert window.file_actions.export_image(str(png), "curve")
+    assert window.file_actions.export_image(str(svg), "curve")
+    a = QtGui.QImage(str(png)).convertToFormat(QtGui.QImage.Format.Format_RGB32)
+    b = QtGui.QImage(a.size(), QtGui.QImage.Format.Format_RGB32)
+    b.fill(QtGui.QColor("white"))
+    painter = QtGui.QPainter(b)
+    QtSvg.QSvgRenderer(str(svg)).render(painter)
+    painter.end()
+
+    def red_centroid(image):
+        h, w = image.height(), image.width()
+        arr = np.frombuffer(image.constBits(), dtype=np.uint8, count=h * image.bytesPerLine()).reshape(h, -1)[:, : 4 * w]
+        arr = arr.reshape(h, w, 4)  # B, G, R, A
+        red = (arr[..., 2] > 180) & (arr[..., 1] < 60) & (arr[..., 0] < 60)
+        ys, xs = np.nonzero(red)
+        assert xs.size > 50
+        return xs.mean(), ys.mean()
+
+    (xa, ya), (xb, yb) = red_centroid(a), red_centroid(b)
+    assert abs(xa - xb) < 3 and abs(ya - yb) < 3
 
 
 def test_export_to_a_missing_folder_is_an_error(window, answers, tmp_path):

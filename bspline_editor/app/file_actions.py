@@ -125,6 +125,7 @@ def export_image(window, path: str, part: str = "both", size: tuple[int, int] | 
         generator.setSize(QtCore.QSize(width, height))
         generator.setViewBox(QtCore.QRect(0, 0, width, height))
         generator.setTitle("B-spline editor export")
+        generator.setResolution(round(widgets[0].logicalDpiX()))  # as on screen: fonts and markers keep their size
         painter = QtGui.QPainter(generator)
         painter.fillRect(QtCore.QRectF(0, 0, width, height), QtGui.QColor("white"))
         _paint_plots(painter, widgets, width, height)
