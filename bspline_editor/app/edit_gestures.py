@@ -239,7 +239,11 @@ class EditGestures(QtCore.QObject):
         except ValueError as exc:
             self.show_status(f"Remove knot t{_subscript(i)}: {exc}")
             return None
-        effect = "the curve is unchanged" if error <= 1e-12 * _size(curve) else f"the curve moved by up to {error:.3g}"
+        effect = (
+            "the curve is unchanged (the knot was redundant)"
+            if error <= 1e-12 * _size(curve)
+            else f"the shape changed near the knot (control-point misfit {error:.3g})"
+        )
         return self._apply(
             lambda c: c.remove_knot(i), f"Remove knot t{i}", f"Removed knot t{_subscript(i)}; {effect}, n = {{curve.n}}"
         )

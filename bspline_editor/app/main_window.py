@@ -26,7 +26,8 @@ class MainWindow(QtWidgets.QMainWindow):
     ``basis_view`` / ``curve_view`` (controllers with ``plot_widget`` and
     ``add_item``), ``basis_plot`` / ``curve_plot`` (the two ``PlotWidget``),
     ``side_menu`` (dock with ``add_group``), ``file_menu``, ``edit_menu``,
-    ``view_menu``.
+    ``view_menu``; ``file_actions``, ``edit_actions`` and ``edit_gestures``
+    (File / Edit menus and click gestures, each with overridable dialog hooks).
     """
 
     def __init__(self, curve: Curve | None = None, parent=None):
