@@ -8,6 +8,7 @@ import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -228,3 +229,16 @@ def test_a_real_crash_in_another_process(make_window, folder, tmp_path):
     b.ask_restore = lambda r: True
     assert b.offer_recovery()
     assert w.curve == io.load(expected)
+
+
+def test_locks_left_without_a_recovery_file_are_swept(make_window, folder):
+    folder.mkdir()
+    lock = folder / "recovery-1-dead.lock"
+    script = f"import os; from PySide6.QtCore import QLockFile; l = QLockFile({str(lock)!r}); l.tryLock(0); os._exit(0)"
+    subprocess.run([sys.executable, "-c", script], check=True, timeout=60)  # a process that died holding its lock
+    assert lock.exists()
+    (folder / "recovery-1-dead.json").write_text("{}")
+    w = make_window()
+    a = Autosave(w, folder=folder)
+    assert a.orphans() == []
+    assert sorted(p.name for p in folder.iterdir()) == [Path(a.lock.fileName()).name]

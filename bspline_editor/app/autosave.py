@@ -177,6 +177,7 @@ class Autosave(QtCore.QObject):
     # -- recovering ---------------------------------------------------------
     def orphans(self) -> list[Recovery]:
         """Recovery files of editors that are no longer running, newest first (their locks are taken)."""
+        self._sweep_stale_locks()
         found = []
         for path in self.folder.glob(f"{PREFIX}*{io.EXTENSION}"):
             if path == self.recovery_path:
@@ -197,6 +198,18 @@ class Autosave(QtCore.QObject):
             found.append(Recovery(path, meta_path, lock, document, saved_at))
         found.sort(key=lambda r: r.saved_at, reverse=True)
         return found
+
+    def _sweep_stale_locks(self) -> None:
+        """Remove the locks (and descriptions) that dead editors left without a recovery file."""
+        for lock_path in self.folder.glob(f"{PREFIX}*.lock"):
+            stem = lock_path.name[: -len(".lock")]
+            if (self.folder / f"{stem}{io.EXTENSION}").exists() or lock_path == Path(self.lock.fileName()):
+                continue
+            lock = QtCore.QLockFile(str(lock_path))
+            lock.setStaleLockTime(0)
+            if lock.tryLock(0):  # its editor is gone
+                lock.unlock()
+                _unlink(self.folder / f"{stem}.json")
 
     def offer_recovery(self) -> bool:
         """Offer each orphaned recovery file; restore the one the user accepts. True if one was restored."""
