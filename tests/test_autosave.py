@@ -242,3 +242,19 @@ def test_locks_left_without_a_recovery_file_are_swept(make_window, folder):
     a = Autosave(w, folder=folder)
     assert a.orphans() == []
     assert sorted(p.name for p in folder.iterdir()) == [Path(a.lock.fileName()).name]
+
+
+def test_restoring_asks_about_unsaved_changes_first(make_window, folder, qtbot):
+    w = make_window()
+    a = Autosave(w, folder=folder, interval_ms=50)
+    modify(w)
+    qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
+    crash(a)
+    w2 = make_window()
+    mine = modify(w2, dx=2.0)
+    b = Autosave(w2, folder=folder, interval_ms=60_000)
+    b.ask_restore = lambda r: True
+    w2.file_actions.ask_save_changes = lambda doing: "cancel"
+    assert not b.offer_recovery()
+    assert w2.curve is mine and a.recovery_path.exists()  # both kept
+    assert len(b.orphans()) == 1

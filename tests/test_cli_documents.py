@@ -105,6 +105,7 @@ def test_interactive_start_offers_the_work_of_a_crashed_session(qtbot, tmp_path,
     qtbot.waitUntil(lambda: bool(offered), timeout=5000)
     assert offered == [folder / "recovery-1-dead.bspline.json"]
     assert window.curve == crashed and window.isWindowModified()
+    assert window.document.path is None  # untitled work: Save must not write it over FILE
     assert window.autosave.folder == folder and window.autosave.timer.interval() == 30_000
     window.file_actions.ask_save_changes = lambda doing: "discard"
     window.file_actions.quit()

@@ -228,8 +228,9 @@ class Autosave(QtCore.QObject):
         """Make the recovered curve the document's, as an undoable step on top of its file.
 
         When the file it belongs to still opens, that file is opened first (so
-        Undo shows what is on disk); otherwise the step goes on top of the open
-        document.
+        Undo shows what is on disk); otherwise the work comes back untitled (on
+        top of the open curve), so that Save never writes it over another file.
+        Unsaved changes of the open document are asked about first.
         """
         try:
             curve = io.load(recovery.path)
@@ -237,11 +238,16 @@ class Autosave(QtCore.QObject):
             self.window.file_actions.show_error("Cannot restore autosaved work", str(exc))
             recovery.discard()
             return False
+        if not self.window.file_actions.may_discard_changes("restoring the autosaved work"):
+            recovery.lock.unlock()  # kept for the next start
+            return False
+        base, path = self.document.curve, None
         if recovery.document:
             try:
-                self.document.replace(io.load(recovery.document), os.path.abspath(recovery.document))
+                base, path = io.load(recovery.document), os.path.abspath(recovery.document)
             except io.DocumentError:
-                pass  # the file is gone or broken: restore on top of what is open
+                pass  # the file is gone or broken: the work comes back untitled
+        self.document.replace(base, path)
         self.document.apply(curve, "Restore autosaved changes")
         if not self.document.modified:  # the file on disk already has these changes
             recovery.discard()
