@@ -70,7 +70,10 @@ def test_one_document_feeds_both_plots(qtbot):
     assert not np.array_equal(curve_before, np.array(w.curve_view.curve_item.getData()[1]))
     w.document.undo()
     assert w.basis_view.knot_dots.data["x"][6] == 4.0
-    assert np.array_equal(curve_before, np.array(w.curve_view.curve_item.getData()[1]))
+    # the drawn curve is the restored one (its level of detail may have kept the finer sampling)
+    x, y = (np.array(a) for a in w.curve_view.curve_item.getData())
+    expected = w.curve.evaluate(w.curve_view.sampler.t)
+    assert np.allclose(np.column_stack([x, y]), expected, atol=1e-12)
 
 
 def test_replace_rebuilds_and_fits(qtbot):

@@ -49,6 +49,7 @@ def window(qtbot, tmp_path):
     w.resize(1200, 800)
     w.show()
     qtbot.waitExposed(w)
+    qtbot.wait(20)  # let the first layout (docks, plot ranges) settle, as a user's first look would
     return w
 
 

@@ -14,6 +14,8 @@ from .curve_view import CurveView
 from .edit_actions import EditActions
 from .edit_gestures import EditGestures
 from .file_actions import FileActions
+from .math_layer import MathControls, MathLayer
+from .math_panel import MathPanel
 from .side_menu import SideMenu
 
 __all__ = ["MainWindow"]
@@ -26,7 +28,9 @@ class MainWindow(QtWidgets.QMainWindow):
     ``basis_view`` / ``curve_view`` (controllers with ``plot_widget`` and
     ``add_item``), ``basis_plot`` / ``curve_plot`` (the two ``PlotWidget``),
     ``side_menu`` (dock with ``add_group``), ``file_menu``, ``edit_menu``,
-    ``view_menu``; ``file_actions``, ``edit_actions`` and ``edit_gestures``
+    ``view_menu``; ``math`` (parameter cursor, highlighting, derivatives,
+    curvature comb: :class:`MathLayer`) and ``math_panel`` (the matrix form at
+    t, in the ``math_dock``); ``file_actions``, ``edit_actions`` and ``edit_gestures``
     (File / Edit menus and click gestures, each with overridable dialog hooks).
     """
 
@@ -46,6 +50,17 @@ class MainWindow(QtWidgets.QMainWindow):
         self.setCentralWidget(splitter)
         self.side_menu = SideMenu(self.document, self)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.RightDockWidgetArea, self.side_menu)
+        # the page's matrix form at the parameter cursor, with the overlays that go with it
+        self.math_panel = MathPanel()
+        self.math_dock = QtWidgets.QDockWidget("Matrix form at t", self)
+        self.math_dock.setObjectName("mathDock")
+        self.math_dock.setWidget(self.math_panel)
+        self.setCorner(QtCore.Qt.Corner.BottomRightCorner, QtCore.Qt.DockWidgetArea.RightDockWidgetArea)
+        self.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, self.math_dock)
+        self.math = MathLayer(self.document, self.basis_plot, self.curve_plot, self.math_panel)
+        self.side_menu.add_group(MathControls(self.math))
+        lo, hi = self.document.curve.domain
+        self.math.set_t(lo + 0.2875 * (hi - lo))  # inside a span, where every weight is a real fraction
 
         bar = self.menuBar()
         self.file_menu = bar.addMenu("&File")
@@ -56,6 +71,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.view_menu.addAction("Fit basis functions", self.basis_view.show_domain)
         self.view_menu.addSeparator()
         self.view_menu.addAction(self.side_menu.toggleViewAction())
+        self.view_menu.addAction(self.math_dock.toggleViewAction())
         cancel = QtGui.QShortcut(QtGui.QKeySequence(QtCore.Qt.Key.Key_Escape), self)
         cancel.activated.connect(self.cancel_drag)
         # File and Edit menus, click gestures on the plots, the status bar for their messages
@@ -64,6 +80,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.edit_actions = EditActions(self, self.edit_gestures)
         self.statusBar()
         self.resize(1400, 900)
+        self.resizeDocks([self.math_dock], [300], QtCore.Qt.Orientation.Vertical)
 
     def cancel_drag(self) -> bool:
         """Esc: abandon a knot or point drag in progress (the curve goes back to where it started)."""
