@@ -57,7 +57,8 @@ class BasisView(QtCore.QObject):
         self.view_box.disableAutoRange()
 
         self.domain_region = pg.LinearRegionItem(
-            movable=False, brush=pg.mkBrush(0, 0, 0, 14), pen=cosmetic_pen((90, 90, 90), style=QtCore.Qt.PenStyle.DashLine)
+            # an opaque light grey (on white): a translucent fill costs ~0.4 ms of blending per repaint
+            movable=False, brush=pg.mkBrush(241, 241, 241), pen=cosmetic_pen((90, 90, 90), style=QtCore.Qt.PenStyle.DashLine)
         )
         self.domain_region.setZValue(-10)
         self.add_item(self.domain_region)

@@ -8,7 +8,10 @@ Qt's own queued repaint of the same state runs untimed between steps).
 ``python -m bspline_editor.bench --drag [--json]`` (or ``python -m
 bspline_editor.bench.drag``) prints median and 95th percentile per step; with
 ``--json`` one JSON object with ``point_drag_p95_ms``, ``knot_drag_p95_ms`` (n =
-1000) and ``knot_drag_growth`` (knot drag p95 at n = 1000 over n = 10).
+1000) and ``knot_drag_growth`` (knot drag p95 at n = 1000 over n = 10), and the
+same under ``event_loop``: steps timed as the move plus one turn of the event
+loop, in which Qt paints only what changed and deferred work of other parts of
+the window (e.g. the matrix-form panel) runs.
 
 Between steps the benchmark waits (untimed) 12 ms, because pyqtgraph drops
 mouse moves closer than 10 ms.
@@ -59,8 +62,12 @@ def _repaint(window) -> None:
     window.side_menu.widget().repaint()
 
 
-def _timed_steps(window, widget, start, offsets):
-    """Press at ``start``, then one timed step per offset (move + forced repaint); release."""
+def _timed_steps(window, widget, start, offsets, event_loop=False):
+    """Press at ``start``, then one timed step per offset; release.
+
+    A step is the move and a forced repaint, or with ``event_loop`` the move and
+    one turn of the event loop (Qt paints what changed and runs deferred work).
+    """
     from PySide6 import QtCore, QtWidgets
 
     from ..app import drive
@@ -83,7 +90,10 @@ def _timed_steps(window, widget, start, offsets):
         before = window.curve
         t0 = time.perf_counter()
         drive.move(widget, QtCore.QPoint(start.x() + dx, start.y() + dy))
-        _repaint(window)
+        if event_loop:
+            app.processEvents()
+        else:
+            _repaint(window)
         times.append(time.perf_counter() - t0)
         changed += window.curve is not before
     drive.release(widget, start)
@@ -91,7 +101,7 @@ def _timed_steps(window, widget, start, offsets):
     return times, changed
 
 
-def _point_drag(window):
+def _point_drag(window, event_loop=False):
     from ..app.drive import viewport_point
 
     n = window.curve.n
@@ -101,10 +111,10 @@ def _point_drag(window):
         (round(6 + 30 * math.cos(2 * math.pi * i / 40)), round(30 * math.sin(2 * math.pi * i / 40)))
         for i in range(STEPS)
     ]
-    return _timed_steps(window, window.curve_plot, start, offsets)
+    return _timed_steps(window, window.curve_plot, start, offsets, event_loop)
 
 
-def _knot_drag(window):
+def _knot_drag(window, event_loop=False):
     from ..app.drive import viewport_point
 
     curve = window.curve
@@ -119,7 +129,7 @@ def _knot_drag(window):
     spacing_px = (k[index + 1] - k[index]) / view.view_box.viewPixelSize()[0]
     amplitude = max(4, int(0.35 * spacing_px) // 2 * 2)  # even: the 2-px zigzag never repeats a position
     offsets = [(6 + _triangle(i, amplitude, 2), 0) for i in range(STEPS)]
-    return _timed_steps(window, window.basis_plot, start, offsets)
+    return _timed_steps(window, window.basis_plot, start, offsets, event_loop)
 
 
 def _triangle(i: int, amplitude: int, step: int) -> int:
@@ -136,7 +146,10 @@ def _stats(times):
 
 
 def run(sizes=SIZES) -> dict:
-    """Run both drags for each ``n``; returns ``{n: {"point": (median, p95, changed), "knot": ...}}``."""
+    """Run both drags for each ``n``, forced and through the event loop.
+
+    Returns ``{n: {"point": (median, p95, changed), "knot": ..., "point_event_loop": ..., "knot_event_loop": ...}}``.
+    """
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6 import QtWidgets
 
@@ -144,12 +157,11 @@ def run(sizes=SIZES) -> dict:
     results = {}
     for n in sizes:
         window = _window(n)
-        point_times, point_changed = _point_drag(window)
-        knot_times, knot_changed = _knot_drag(window)
-        results[n] = {
-            "point": (*_stats(point_times), point_changed),
-            "knot": (*_stats(knot_times), knot_changed),
-        }
+        results[n] = {}
+        for key, drag in (("point", _point_drag), ("knot", _knot_drag)):
+            for suffix, event_loop in (("", False), ("_event_loop", True)):
+                times, changed = drag(window, event_loop)
+                results[n][key + suffix] = (*_stats(times), changed)
         window.close()
         window.deleteLater()
         app.processEvents()
@@ -163,34 +175,41 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     results = run()
     big, small = max(results), min(results)
-    summary = {
-        "point_drag_p95_ms": round(results[big]["point"][1], 3),
-        "knot_drag_p95_ms": round(results[big]["knot"][1], 3),
-        "knot_drag_growth": round(results[big]["knot"][1] / results[small]["knot"][1], 3),
-        "steps": STEPS,
-        "degree": DEGREE,
-        "per_n": {
-            str(n): {
-                "point_drag_median_ms": round(r["point"][0], 3),
-                "point_drag_p95_ms": round(r["point"][1], 3),
-                "knot_drag_median_ms": round(r["knot"][0], 3),
-                "knot_drag_p95_ms": round(r["knot"][1], 3),
-                "point_steps_changed": r["point"][2],
-                "knot_steps_changed": r["knot"][2],
-            }
-            for n, r in results.items()
-        },
-    }
+
+    def section(suffix):
+        return {
+            "point_drag_p95_ms": round(results[big]["point" + suffix][1], 3),
+            "knot_drag_p95_ms": round(results[big]["knot" + suffix][1], 3),
+            "knot_drag_growth": round(results[big]["knot" + suffix][1] / results[small]["knot" + suffix][1], 3),
+            "per_n": {
+                str(n): {
+                    "point_drag_median_ms": round(r["point" + suffix][0], 3),
+                    "point_drag_p95_ms": round(r["point" + suffix][1], 3),
+                    "knot_drag_median_ms": round(r["knot" + suffix][0], 3),
+                    "knot_drag_p95_ms": round(r["knot" + suffix][1], 3),
+                    "point_steps_changed": r["point" + suffix][2],
+                    "knot_steps_changed": r["knot" + suffix][2],
+                }
+                for n, r in results.items()
+            },
+        }
+
+    summary = {**section(""), "steps": STEPS, "degree": DEGREE, "event_loop": section("_event_loop")}
     if args.json:
         print(json.dumps(summary))
         return 0
-    print(f"drag benchmark: {STEPS} mouse-move steps per drag, degree {DEGREE}, repaint forced each step")
-    print(f"{'n':>6}  {'point median':>12}  {'point p95':>9}  {'knot median':>11}  {'knot p95':>8}   (ms per step)")
-    for n, r in results.items():
-        print(f"{n:>6}  {r['point'][0]:>12.2f}  {r['point'][1]:>9.2f}  {r['knot'][0]:>11.2f}  {r['knot'][1]:>8.2f}")
-    print(f"knot drag growth (p95 at n={big} / n={small}): {summary['knot_drag_growth']:.2f}")
-    changed = [(n, r["point"][2], r["knot"][2]) for n, r in results.items()]
-    print("steps that changed the curve (point, knot): " + ", ".join(f"n={n}: {p}, {k}" for n, p, k in changed))
+    print(f"drag benchmark: {STEPS} mouse-move steps per drag, degree {DEGREE}, ms per step")
+    for suffix, title in (("", "move + forced repaint of both plots and the side menu"),
+                          ("_event_loop", "move + one event-loop turn (Qt paints what changed, deferred work runs)")):
+        print(f"\n{title}")
+        print(f"{'n':>6}  {'point median':>12}  {'point p95':>9}  {'knot median':>11}  {'knot p95':>8}")
+        for n, r in results.items():
+            p, k = r["point" + suffix], r["knot" + suffix]
+            print(f"{n:>6}  {p[0]:>12.2f}  {p[1]:>9.2f}  {k[0]:>11.2f}  {k[1]:>8.2f}")
+        part = summary if not suffix else summary["event_loop"]
+        print(f"knot drag growth (p95 at n={big} / n={small}): {part['knot_drag_growth']:.2f}")
+        changed = [(n, r["point" + suffix][2], r["knot" + suffix][2]) for n, r in results.items()]
+        print("steps that changed the curve (point, knot): " + ", ".join(f"n={n}: {p}, {k}" for n, p, k in changed))
     return 0
 
 
