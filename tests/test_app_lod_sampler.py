@@ -108,3 +108,15 @@ def test_colours_of_overlapping_functions_differ():
                     other = (idx + gap) % n if closed else idx[gap:]
                     mine = colours[idx] if closed else colours[: n - gap]
                     assert np.all(mine != colours[other]), (n, d, closed, gap)
+
+
+def test_knots_piled_at_the_end_of_a_closed_domain():
+    # empty spans at t_{n+d} borrow the last non-empty piece on their left
+    c = examples.wave(8, 3, closed=True)
+    s = LodSampler(c, np.full(8, 5))
+    for j, target in [(10, 100.0), (9, 100.0), (2, -100.0)]:
+        c = drag_knot(c, j, target)
+        s.update(c)
+        fresh = LodSampler(c, s.counts)
+        assert np.allclose(s.values, fresh.values, atol=1e-14) and np.allclose(s.xy, fresh.xy, atol=1e-12)
+    check_against_scipy(s)

@@ -92,14 +92,20 @@ class CurveView(QtCore.QObject):
         knots_moved = curve.knots.shape != old.knots.shape or not np.array_equal(curve.knots, old.knots)
         if not (points_moved or knots_moved or curve.degree != old.degree):
             return
-        lo, hi = self.sampler.update(curve)
-        if curve.degree != old.degree or curve.closed != old.closed or curve.n != old.n:
+        structural = (
+            curve.degree != old.degree
+            or curve.closed != old.closed
+            or curve.n != old.n
+            or curve.knots.shape != old.knots.shape
+        )
+        self.sampler.update(curve)
+        if structural:
             self._set_title(curve)
         if points_moved:
             self._draw_points(curve)
         if change.kind == "replace":
             self.fit()
-        if not self._relayout(force=lo == 0 and hi == self.sampler.span_count):
+        if not self._relayout(force=structural):
             self._draw_curve()
 
     def _set_title(self, curve: Curve) -> None:

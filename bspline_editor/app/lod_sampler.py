@@ -109,9 +109,11 @@ class LodSampler:
             self._combine(0, S)
             return 0, S
         # knot j reaches the pieces of spans j-d .. j+d-1 and the empty spans that
-        # borrow them (blocks j-3d .. j+d-1); point c reaches blocks c-2d .. c+d
+        # borrow them (up to d away, either side at the domain's end): blocks
+        # j-3d .. j+d-1. Point c is multiplied by b_c, which block b holds in
+        # column c-b: blocks c-d .. c.
         ranges = [(j - 3 * d, j + d) for j in moved_knots]
-        ranges += [(c - 2 * d, c + d + 1) for c in moved_coeffs] if self.with_points else []
+        ranges += [(c - d, c + 1) for c in moved_coeffs] if self.with_points else []
         lo = max(0, min(r[0] for r in ranges))
         hi = min(S, max(r[1] for r in ranges))
         if moved_knots.size:
