@@ -2,8 +2,10 @@
 steps of a control-point drag and of a knot drag for n = 10, 100 and 1000
 control points, degree 3. A step's cost is everything a user waits for: the
 mouse event, the model update, the plot update and a forced repaint of both
-plots and the side menu (one paint per step, as the event loop does per frame;
-Qt's own queued repaint of the same state runs untimed between steps).
+plots and of the side menu's knot vector text (one paint per step, as the event
+loop does per frame; Qt's own queued repaint of the same state and deferred
+work of other parts run untimed between steps). A second set of figures times
+the move plus one turn of the event loop instead, everything included.
 
 ``python -m bspline_editor.bench --drag [--json]`` (or ``python -m
 bspline_editor.bench.drag``) prints median and 95th percentile per step; with
@@ -57,9 +59,10 @@ def _settle(ms: float = 30.0) -> None:
 
 
 def _repaint(window) -> None:
+    """Repaint now what a drag changes: both plots and the side menu's knot vector text."""
     window.basis_plot.viewport().repaint()
     window.curve_plot.viewport().repaint()
-    window.side_menu.widget().repaint()
+    window.side_menu.knot_text.viewport().repaint()
 
 
 def _timed_steps(window, widget, start, offsets, event_loop=False):
@@ -199,7 +202,7 @@ def main(argv=None) -> int:
         print(json.dumps(summary))
         return 0
     print(f"drag benchmark: {STEPS} mouse-move steps per drag, degree {DEGREE}, ms per step")
-    for suffix, title in (("", "move + forced repaint of both plots and the side menu"),
+    for suffix, title in (("", "move + forced repaint of both plots and the knot vector text"),
                           ("_event_loop", "move + one event-loop turn (Qt paints what changed, deferred work runs)")):
         print(f"\n{title}")
         print(f"{'n':>6}  {'point median':>12}  {'point p95':>9}  {'knot median':>11}  {'knot p95':>8}")
