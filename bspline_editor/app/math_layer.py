@@ -87,6 +87,7 @@ class MathLayer(QtCore.QObject):
         self.comb.setVisible(False)
         self.basis_derivatives.setVisible(False)
 
+        self._settle_ms = 0
         self.cursor.sigMoved.connect(self._t_changed)
         self.set_curve(document.curve)
         document.subscribe(self._on_change)
@@ -112,10 +113,17 @@ class MathLayer(QtCore.QObject):
         """The cursor's parameter."""
         return self.cursor.t
 
+    #: During a drag the panel's layout (5-40 ms) waits until the mouse rests this long.
+    DRAG_SETTLE_MS = 120
+
     def _on_change(self, change: Change) -> None:
         if change.kind == "saved":
             return
-        self.set_curve(change.curve)
+        self._settle_ms = self.DRAG_SETTLE_MS if change.kind == "preview" else 0
+        try:
+            self.set_curve(change.curve)
+        finally:
+            self._settle_ms = 0
 
     def set_curve(self, curve: Curve) -> None:
         """Bring every shown item to ``curve`` (the document does this by itself)."""
@@ -128,8 +136,12 @@ class MathLayer(QtCore.QObject):
         self.highlight.set_curve(curve)
         self._stale = {"comb": True, "derivatives": True}
         self._refresh_hidden()
+        before = self.cursor.t
         self.cursor.set_curve(curve)  # emits sigMoved only if t had to move into a new domain
-        self._t_changed(self.cursor.t)
+        if self.cursor.t == before:  # the items above are already at t: only the panel is left
+            self._update_panel(before)
+        else:
+            self._t_changed(self.cursor.t)
 
     def _refresh_hidden(self) -> None:
         if self.comb_shown and self._stale["comb"]:
@@ -145,8 +157,11 @@ class MathLayer(QtCore.QObject):
         self.marker.set_t(t)
         if self.tangent_shown or self.second_shown:
             self.arrows.set_t(t)
-        if self.panel is not None:
-            self.panel.set_state(self._curve, t)
+        self._update_panel(t)
+
+    def _update_panel(self, t: float) -> None:
+        if self.panel is not None and self.cursor_shown:
+            self.panel.set_state(self._curve, t, settle_ms=self._settle_ms)
 
     # -- toggles -------------------------------------------------------------------
     def set_t(self, t: float) -> None:

@@ -370,6 +370,7 @@ class MathPanel(QWidget):
             raise ValueError(f"decimals must be >= 0, got {decimals}")
         self._deferred = bool(deferred)
         self._shown = ""
+        self._pending_state = None  # (curve, t) waiting for the mouse to rest, see set_state
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.setInterval(0)
@@ -392,37 +393,58 @@ class MathPanel(QWidget):
         self.flush()
 
     # -- state ----------------------------------------------------------------
-    def set_state(self, curve: Curve | None, t: float | None = None) -> None:
-        """Show the matrix form of ``curve`` at ``t`` (``None`` for either clears the panel)."""
+    def set_state(self, curve: Curve | None, t: float | None = None, settle_ms: int = 0) -> None:
+        """Show the matrix form of ``curve`` at ``t`` (``None`` for either clears the panel).
+
+        The numbers are computed at once; with ``settle_ms > 0`` the costly
+        layout waits until no new state has come for that long (during a drag:
+        the panel catches up whenever the mouse rests, and never slows a move).
+        """
         if curve is None or t is None:
             self.clear()
             return
+        if settle_ms > 0:  # numbers and text too wait for the rest (they are made on demand)
+            self._curve, self._pending_state = curve, (curve, t)
+            self._timer.start(int(settle_ms))  # restarted by every new state: a debounce
+            return
+        self._pending_state = None
         form = matrix_form_at(curve, t)
         self._curve, self._form = curve, form
         self._show(matrix_form_html(form, self._colour_of, self._decimals))
 
+    def _resolve(self) -> None:
+        """Compute the numbers and text of a state that is waiting for the mouse to rest."""
+        if self._pending_state is None:
+            return
+        curve, t = self._pending_state
+        self._pending_state = None
+        self._form = matrix_form_at(curve, t)
+        self._html = matrix_form_html(self._form, self._colour_of, self._decimals)
+
     def clear(self) -> None:
         """Show the placeholder text and forget the numbers."""
-        self._curve, self._form = None, None
+        self._curve, self._form, self._pending_state = None, None, None
         self._show(self.PLACEHOLDER)
 
     def set_colour_function(self, colour_of: ColourOf | None) -> None:
         """Use ``colour_of(j)`` for basis function ``b_{d,j}`` (``None``: the default palette) and redraw."""
         self._colour_of = colour_of or default_colour
+        self._resolve()
         if self._form is not None:
             self._show(matrix_form_html(self._form, self._colour_of, self._decimals))
 
     def _show(self, html: str) -> None:
         self._html = html
         if self._deferred:
-            if not self._timer.isActive():
-                self._timer.start()
+            if not (self._timer.isActive() and self._timer.interval() == 0):
+                self._timer.start(0)
         else:
             self.flush()
 
     def flush(self) -> None:
         """Lay out the latest text now (a pending deferred update is done here)."""
         self._timer.stop()
+        self._resolve()
         if self._shown == self._html:
             return
         bars = self.browser.horizontalScrollBar(), self.browser.verticalScrollBar()
@@ -435,11 +457,12 @@ class MathPanel(QWidget):
     @property
     def pending(self) -> bool:
         """Whether a deferred update has not been laid out yet."""
-        return self._shown != self._html
+        return self._pending_state is not None or self._shown != self._html
 
     # -- what is shown ------------------------------------------------------
     def html(self) -> str:
         """The rich text of the last :meth:`set_state` (shown now, or after the deferred layout)."""
+        self._resolve()
         return self._html
 
     def plain_text(self) -> str:
@@ -450,6 +473,7 @@ class MathPanel(QWidget):
     @property
     def form(self) -> MatrixForm | None:
         """All numbers of the last :meth:`set_state` (``None`` when cleared)."""
+        self._resolve()
         return self._form
 
     @property
@@ -458,32 +482,32 @@ class MathPanel(QWidget):
 
     @property
     def t(self) -> float | None:
-        return None if self._form is None else self._form.t
+        return None if self.form is None else self.form.t
 
     @property
     def span_index(self) -> int | None:
-        return None if self._form is None else self._form.span_index
+        return None if self.form is None else self.form.span_index
 
     @property
     def factors(self) -> tuple[np.ndarray, ...] | None:
-        return None if self._form is None else self._form.factors
+        return None if self.form is None else self.form.factors
 
     @property
     def basis_values(self) -> np.ndarray | None:
-        return None if self._form is None else self._form.basis_values
+        return None if self.form is None else self.form.basis_values
 
     @property
     def basis_indices(self) -> np.ndarray | None:
-        return None if self._form is None else self._form.basis_indices
+        return None if self.form is None else self.form.basis_indices
 
     @property
     def point_indices(self) -> np.ndarray | None:
-        return None if self._form is None else self._form.point_indices
+        return None if self.form is None else self.form.point_indices
 
     @property
     def control_points(self) -> np.ndarray | None:
-        return None if self._form is None else self._form.control_points
+        return None if self.form is None else self.form.control_points
 
     @property
     def point(self) -> np.ndarray | None:
-        return None if self._form is None else self._form.point
+        return None if self.form is None else self.form.point
