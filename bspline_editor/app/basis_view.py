@@ -20,7 +20,7 @@ from ..document import Change, Document
 from ..editing import drag_knot, movable_knot_mask, resolve_stack_index, stack_levels
 from .basis_curves import BasisCurves
 from .draggable import DraggableMarkers
-from .lod_sampler import LodSampler, counts_for_lengths
+from ..core.lod_sampling import LodSampler, counts_for_lengths
 from .palette import ANTIALIAS_LIMIT, BASIS_COLOURS, KNOT_RED, cosmetic_pen, function_colours
 from .plot_style import book_plot
 

@@ -18,7 +18,7 @@ from ..core import Curve
 from ..document import Change, Document
 from ..editing import drag_point, dragged_position
 from .draggable import DraggableMarkers
-from .lod_sampler import LodSampler, counts_for_lengths
+from ..core.lod_sampling import LodSampler, counts_for_lengths
 from .palette import ANTIALIAS_LIMIT, KNOT_RED, cosmetic_pen
 from .plot_style import book_plot
 

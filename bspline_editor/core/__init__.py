@@ -2,7 +2,8 @@
 
 Knot vectors (:mod:`.knots`), basis functions by the page's Algorithm 3 and the
 book's Algorithm 4 (:mod:`.basis`), the curve value (:mod:`.curve`) and the
-span-by-span sampler the editor draws from (:mod:`.sampling`), shape-preserving
+span-by-span samplers the editor draws from (:mod:`.sampling` with a fixed count per
+span, :mod:`.lod_sampling` with a count per span chosen by the views), shape-preserving
 editing (:mod:`.operations`) and curvature (:mod:`.differential`).
 """
 

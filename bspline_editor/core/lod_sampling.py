@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core import Curve, find_spans
-from ..core.basis import basis_on_spans
+from .curve import Curve
+from .knots import find_spans
+from .basis import basis_on_spans
 
 __all__ = ["LodSampler", "counts_for_lengths"]
 
