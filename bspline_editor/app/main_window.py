@@ -51,7 +51,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.side_menu = SideMenu(self.document, self)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.RightDockWidgetArea, self.side_menu)
         # the page's matrix form at the parameter cursor, with the overlays that go with it
-        self.math_panel = MathPanel()
+        self.math_panel = MathPanel(columns=2)
         self.math_dock = QtWidgets.QDockWidget("Matrix form at t", self)
         self.math_dock.setObjectName("mathDock")
         self.math_dock.setWidget(self.math_panel)

@@ -25,7 +25,7 @@ from typing import Callable
 import numpy as np
 from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QColor
-from PySide6.QtWidgets import QTextBrowser, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QHBoxLayout, QTextBrowser, QWidget
 
 from ..core.basis import basis_factors
 from ..core.curve import Curve
@@ -235,6 +235,10 @@ def _matrix_row_table(form: MatrixForm, k: int, colours: list[str], decimals: in
 FULL_SUBSTITUTION_DEGREE = 3
 
 
+#: Where the panel's text may be cut into two columns: the matrices | the point.
+POINT_SECTION = "<!-- point -->"
+
+
 def matrix_form_html(form: MatrixForm, colour_of: ColourOf = default_colour, decimals: int = 4) -> str:
     """The panel's rich text for ``form``, built in one pass (no widgets)."""
     d, i = form.degree, form.span_index
@@ -302,6 +306,7 @@ def matrix_form_html(form: MatrixForm, colour_of: ColourOf = default_colour, dec
         wrap = f"{_sub('c', 'j')} = {_sub('p', '<i>j</i> mod <i>n</i>')}, <i>n</i> = {form.n}"
     else:
         wrap = f"{_sub('c', 'j')} = {_sub('p', 'j')}"
+    add(POINT_SECTION)
     add(
         f'<p style="margin:10px 0 2px 0"><b>Point</b> &nbsp; <i>c</i>(<i>t</i>) = '
         f"&sum;<sub><i>j</i> = {_index(-d)} .. <i>i</i></sub> {_sub('b', 'd,j')}(<i>t</i>) {_sub('c', 'j')}"
@@ -364,8 +369,11 @@ class MathPanel(QWidget):
         colour_of: ColourOf | None = None,
         decimals: int = 4,
         deferred: bool = True,
+        columns: int = 1,
     ):
         super().__init__(parent)
+        if columns not in (1, 2):
+            raise ValueError(f"columns must be 1 or 2, got {columns!r}")
         if int(decimals) < 0:
             raise ValueError(f"decimals must be >= 0, got {decimals}")
         self._deferred = bool(deferred)
@@ -380,17 +388,26 @@ class MathPanel(QWidget):
         self._form: MatrixForm | None = None
         self._curve: Curve | None = None
         self._html = self.PLACEHOLDER
-        self.browser = QTextBrowser(self)
-        self.browser.setOpenLinks(False)
-        self.browser.setLineWrapMode(QTextBrowser.LineWrapMode.NoWrap)
-        self.browser.setFrameShape(QTextBrowser.Shape.NoFrame)
-        self.browser.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
-        self.browser.document().setDocumentMargin(8)
-        self.browser.setStyleSheet("QTextBrowser { background: #fcfcfa; color: #222222; }")
-        layout = QVBoxLayout(self)
+        self.browser = self._make_browser()
+        # with two columns the point section (c(t) as a sum) stands right of the matrices
+        self.point_browser = self._make_browser() if columns == 2 else None
+        layout = QHBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
-        layout.addWidget(self.browser)
+        layout.setSpacing(0)
+        layout.addWidget(self.browser, 3)
+        if self.point_browser is not None:
+            layout.addWidget(self.point_browser, 2)
         self.flush()
+
+    def _make_browser(self) -> QTextBrowser:
+        browser = QTextBrowser(self)
+        browser.setOpenLinks(False)
+        browser.setLineWrapMode(QTextBrowser.LineWrapMode.NoWrap)
+        browser.setFrameShape(QTextBrowser.Shape.NoFrame)
+        browser.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        browser.document().setDocumentMargin(8)
+        browser.setStyleSheet("QTextBrowser { background: #fcfcfa; color: #222222; }")
+        return browser
 
     # -- state ----------------------------------------------------------------
     def set_state(self, curve: Curve | None, t: float | None = None, settle_ms: int = 0) -> None:
@@ -447,12 +464,20 @@ class MathPanel(QWidget):
         self._resolve()
         if self._shown == self._html:
             return
-        bars = self.browser.horizontalScrollBar(), self.browser.verticalScrollBar()
-        kept = [bar.value() for bar in bars]
-        self.browser.setHtml(self._html)
+        if self.point_browser is None or POINT_SECTION not in self._html:
+            parts = [(self.browser, self._html)]
+            if self.point_browser is not None:
+                parts.append((self.point_browser, ""))
+        else:
+            left, right = self._html.split(POINT_SECTION, 1)
+            parts = [(self.browser, left), (self.point_browser, right)]
+        for browser, html in parts:
+            bars = browser.horizontalScrollBar(), browser.verticalScrollBar()
+            kept = [bar.value() for bar in bars]
+            browser.setHtml(html)
+            for bar, value in zip(bars, kept):
+                bar.setValue(value)
         self._shown = self._html
-        for bar, value in zip(bars, kept):
-            bar.setValue(value)
 
     @property
     def pending(self) -> bool:
@@ -468,7 +493,10 @@ class MathPanel(QWidget):
     def plain_text(self) -> str:
         """The text a reader sees, without markup (pending updates are laid out first)."""
         self.flush()
-        return self.browser.toPlainText()
+        text = self.browser.toPlainText()
+        if self.point_browser is not None and self.point_browser.toPlainText():
+            text += "\n" + self.point_browser.toPlainText()
+        return text
 
     @property
     def form(self) -> MatrixForm | None:

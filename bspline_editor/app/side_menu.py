@@ -22,8 +22,11 @@ LIVE_TEXT_LIMIT = 120
 
 MOUSE_HELP = (
     "<b>Mouse</b> (left button): drag a red knot dot left or right; drag a black "
-    "pentagon (control point) anywhere; Esc during a drag puts it back. Drag the "
-    "background to pan, turn the wheel to zoom, right-click for the view menu."
+    "pentagon (control point) anywhere; Esc during a drag puts it back. Click a point "
+    "or knot to select it, Delete removes it. Double-click the t axis or the curve to "
+    "insert a knot (the shape stays); Ctrl+click empty space to add a point. Drag the "
+    "cursor line to move t. Drag the background to pan, turn the wheel to zoom, "
+    "right-click for the view menu."
 )
 
 
