@@ -4,12 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
 from bspline_editor.app import MainWindow
-from bspline_editor.app.math_layer import MathControls, MathLayer
-from bspline_editor.app.math_panel import MathPanel
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
 NONE = QtCore.Qt.KeyboardModifier.NoModifier
@@ -37,14 +35,8 @@ def drag(qtbot, widget, points):
 def window(qtbot):
     w = MainWindow()
     qtbot.addWidget(w)
-    panel = MathPanel()
-    dock = QtWidgets.QDockWidget("Matrix form", w)
-    dock.setWidget(panel)
-    w.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, dock)
-    w.layer = MathLayer(w.document, w.basis_plot, w.curve_plot, panel)
-    w.controls = MathControls(w.layer)
-    w.side_menu.add_group(w.controls)
-    w.panel = panel
+    # the window's own mathematics layer, panel and side-menu toggles
+    w.layer, w.controls, w.panel = w.math, w.math_controls, w.math_panel
     w.resize(1400, 1000)
     w.show()
     qtbot.waitExposed(w)

@@ -30,7 +30,7 @@ class MainWindow(QtWidgets.QMainWindow):
     ``side_menu`` (dock with ``add_group``), ``file_menu``, ``edit_menu``,
     ``view_menu``; ``math`` (parameter cursor, highlighting, derivatives,
     curvature comb: :class:`MathLayer`) and ``math_panel`` (the matrix form at
-    t, in the ``math_dock``); ``file_actions``, ``edit_actions`` and ``edit_gestures``
+    t, in the ``math_dock``; its toggles are ``math_controls``); ``file_actions``, ``edit_actions`` and ``edit_gestures``
     (File / Edit menus and click gestures, each with overridable dialog hooks).
     """
 
@@ -58,7 +58,8 @@ class MainWindow(QtWidgets.QMainWindow):
         self.setCorner(QtCore.Qt.Corner.BottomRightCorner, QtCore.Qt.DockWidgetArea.RightDockWidgetArea)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, self.math_dock)
         self.math = MathLayer(self.document, self.basis_plot, self.curve_plot, self.math_panel)
-        self.side_menu.add_group(MathControls(self.math))
+        self.math_controls = MathControls(self.math)
+        self.side_menu.add_group(self.math_controls)
         lo, hi = self.document.curve.domain
         self.math.set_t(lo + 0.2875 * (hi - lo))  # inside a span, where every weight is a real fraction
 
