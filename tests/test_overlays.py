@@ -531,3 +531,14 @@ def test_basis_derivatives_ignore_point_moves(plot):
     knots[5] += 0.3
     item.set_curve(curve.with_knots(knots))
     assert item.data is not data
+
+
+def test_a_knot_on_the_axis_highlights_no_function():
+    from bspline_editor.app.overlays import basis_function_under
+    from bspline_editor.examples import figure_6_7
+
+    curve = figure_6_7()
+    # just right of the knot t = 4: b_{2,6} is still tiny there, and as close to the mouse as the axis
+    assert basis_function_under(curve, 4.01, 0.0, 0.02) is None
+    # well above the axis the function under the mouse is found
+    assert basis_function_under(curve, 4.5, 0.75, 0.02) == 5  # b_{2,5} peaks at 0.75 on [4, 5)

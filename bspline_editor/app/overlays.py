@@ -476,7 +476,8 @@ def basis_function_under(curve: Curve, t: float, y: float, tolerance: float) -> 
     """The basis function whose graph passes closest to ``(t, y)`` within ``tolerance`` (data units of y), or ``None``.
 
     Only the ``d + 1`` functions that are non-zero on ``t``'s span are candidates;
-    a point on the t axis (``|y| <= tolerance`` with every value farther) picks none.
+    a point on the t axis picks none: a graph within ``tolerance`` of the axis (at a knot,
+    say) cannot be told from it, so a knot dot under the mouse highlights no function.
     """
     lo, hi = curve.domain
     if not (math.isfinite(t) and math.isfinite(y)) or t < lo or t > hi:
@@ -486,7 +487,7 @@ def basis_function_under(curve: Curve, t: float, y: float, tolerance: float) -> 
     values = basis_on_spans(curve.knots, d, np.array([t]), np.array([span]))[0, 0]
     gap = np.abs(values - y)
     k = int(np.argmin(gap))
-    if gap[k] > tolerance or values[k] <= 0.0:
+    if gap[k] > tolerance or values[k] <= tolerance:
         return None
     return span - d + k
 
