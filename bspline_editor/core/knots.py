@@ -18,6 +18,7 @@ __all__ = [
     "check_degree",
     "check_knots",
     "check_periodic",
+    "domain_spans",
     "find_spans",
     "last_span",
     "multiplicities",
@@ -166,6 +167,20 @@ def last_span(knots: np.ndarray, degree: int) -> int:
     N = len(knots) - degree - 1
     # the largest i <= N-1 with t_i < t_N
     return int(np.searchsorted(knots, knots[N], side="left")) - 1
+
+
+def domain_spans(knots: np.ndarray, degree: int, lo: int, hi: int):
+    """Spans ``s = lo+d .. hi-1+d`` of the domain (blocks ``lo .. hi-1``) as the samplers use them.
+
+    Returns ``(s, left, right, empty, piece)``: the span indices, ``t_s`` and
+    ``t_{s+1}``, which spans are empty, and the span whose polynomial piece each
+    one is drawn with (its own, or for an empty span the span that holds ``t_s``).
+    """
+    s = np.arange(lo, hi) + degree
+    left, right = knots[s], knots[s + 1]
+    empty = right <= left
+    piece = np.where(empty, find_spans(knots, degree, left), s)
+    return s, left, right, empty, piece
 
 
 def find_spans(knots: np.ndarray, degree: int, t: np.ndarray) -> np.ndarray:

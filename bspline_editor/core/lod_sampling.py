@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from .curve import Curve
-from .knots import find_spans
+from .knots import domain_spans
 from .basis import basis_on_spans
 
 __all__ = ["LodSampler", "counts_for_lengths"]
@@ -137,10 +137,7 @@ class LodSampler:
             return
         curve = self._curve
         knots, d = curve.knots, curve.degree
-        s = np.arange(lo, hi) + d
-        left, right = knots[s], knots[s + 1]
-        empty = right <= left
-        piece = np.where(empty, find_spans(knots, d, left), s)  # an empty span borrows its neighbour's piece
+        s, left, right, empty, piece = domain_spans(knots, d, lo, hi)  # an empty span borrows a piece
         self.spans[lo:hi] = s
         sl = self.block_samples(lo, hi)
         local = self.block[sl] - lo

@@ -37,7 +37,7 @@ import numpy as np
 
 from .basis import basis_on_spans
 from .curve import Curve
-from .knots import find_spans
+from .knots import domain_spans
 
 __all__ = ["SpanSampler"]
 
@@ -246,15 +246,12 @@ class SpanSampler:
             return
         curve = self._curve
         knots, d = curve.knots, curve.degree
-        s = np.arange(lo, hi) + d
-        left, right = knots[s], knots[s + 1]
+        s, left, right, empty, spans = domain_spans(knots, d, lo, hi)
         width = right - left
         t = self.t[lo:hi]
         np.multiply(width[:, None], self._u, out=t)
         t += left[:, None]
         t[:, -1] = right  # exactly the knot, not left + (right - left) * 1
-        empty = width <= 0
-        spans = np.where(empty, find_spans(knots, d, left), s)
         self.spans[lo:hi] = spans
         self._width[lo:hi] = np.where(empty, 0.0, width)
         for r, nodes in enumerate(self._nodes):
