@@ -87,3 +87,15 @@ def test_all_on_in_the_window_closed_degree_five(window, qtbot):
     qtbot.waitUntil(lambda: not window.panel.pending)
     np.testing.assert_allclose(window.panel.point, closed.evaluate([hi])[0], atol=1e-12)
     assert not window.grab().isNull()
+
+
+def test_hover_highlight_ends_when_the_mouse_leaves_the_plot(window, qtbot):
+    from PySide6 import QtWidgets
+
+    layer = window.layer
+    index = 4
+    pos = window.curve_plot.mapFromScene(window.curve_view.point_scene_position(index))
+    QTest.mouseMove(window.curve_plot.viewport(), pos)
+    qtbot.waitUntil(lambda: layer.highlight.index == index, timeout=2000)
+    QtWidgets.QApplication.sendEvent(window.curve_plot.viewport(), QtCore.QEvent(QtCore.QEvent.Type.Leave))
+    assert layer.highlight.index is None

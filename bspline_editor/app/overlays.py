@@ -746,9 +746,18 @@ class HoverLink(QtCore.QObject):
         self.enabled = True
         self.basis_box = basis_view_box
         self.curve_box = curve_view_box
+        self._viewports = []
         for box, slot in ((basis_view_box, self._basis_moved), (curve_view_box, self._curve_moved)):
             if box is not None:
                 box.scene().sigMouseMoved.connect(slot)
+                for view in box.scene().views():  # the mouse leaving a plot ends the hover
+                    view.viewport().installEventFilter(self)
+                    self._viewports.append(view.viewport())
+
+    def eventFilter(self, watched, event) -> bool:
+        if event.type() == QtCore.QEvent.Type.Leave and watched in self._viewports and not self._busy():
+            self._set(None)
+        return False
 
     @property
     def curve(self) -> Curve | None:
