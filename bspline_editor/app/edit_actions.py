@@ -11,6 +11,7 @@ from __future__ import annotations
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ..document import Change
+from .menu_actions import add_action
 
 __all__ = ["EditActions"]
 
@@ -37,14 +38,7 @@ class EditActions(QtCore.QObject):
         S = QtGui.QKeySequence.StandardKey
 
         def action(text, slot, shortcuts=(), tip=""):
-            act = QtGui.QAction(text, window)
-            if shortcuts:
-                act.setShortcuts(list(shortcuts))
-            act.setToolTip(tip)
-            act.setStatusTip(tip)
-            act.triggered.connect(lambda checked=False: slot())
-            menu.addAction(act)
-            return act
+            return add_action(menu, window, text, slot, shortcuts, tip)
 
         self.undo_action = action("&Undo", self.document.undo, _shortcuts(S.Undo, "Ctrl+Z"))
         self.redo_action = action("&Redo", self.document.redo, _shortcuts(S.Redo, "Ctrl+Shift+Z"))

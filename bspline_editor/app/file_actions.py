@@ -19,6 +19,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from .. import examples, io
 from ..core import Curve
+from .menu_actions import add_action
 
 __all__ = [
     "FileActions",
@@ -227,15 +228,7 @@ class FileActions(QtCore.QObject):
         S = QtGui.QKeySequence.StandardKey
 
         def action(text, slot, shortcuts=(), tip=""):
-            act = QtGui.QAction(text, window)
-            if shortcuts:
-                act.setShortcuts(list(shortcuts))
-            if tip:
-                act.setToolTip(tip)
-                act.setStatusTip(tip)
-            act.triggered.connect(lambda checked=False: slot())
-            menu.addAction(act)
-            return act
+            return add_action(menu, window, text, slot, shortcuts, tip)
 
         self.new_action = action("&New", self.new, _standard_shortcuts(S.New, "Ctrl+N"), "Start a new curve (the page's example)")
         self.open_action = action("&Open…", self.open, _standard_shortcuts(S.Open, "Ctrl+O"), "Open a .bspline.json document")
