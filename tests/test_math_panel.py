@@ -13,10 +13,10 @@ from bspline_editor.app.math_panel import (
     DEFAULT_PALETTE,
     MathPanel,
     default_colour,
-    matrix_form_at,
     matrix_form_html,
 )
 from bspline_editor.core import Curve, basis
+from bspline_editor.core.matrix_form import matrix_form_at
 from bspline_editor.examples import figure_6_7, wave
 
 

@@ -16,11 +16,9 @@ from bspline_editor.app.overlays import (
     LinkedHighlight,
     ParameterCursor,
     PointMarker,
-    basis_function_under,
-    basis_functions_of_point,
-    comb_line_data,
-    support_samples,
 )
+from bspline_editor.core.differential import comb_line_data
+from bspline_editor.core.support import basis_function_under, basis_functions_of_point, support_samples
 from bspline_editor.core import Curve, basis_matrix
 from bspline_editor.core.basis import basis_on_spans
 from bspline_editor.core.differential import curvature_at, curvature_comb
@@ -534,7 +532,7 @@ def test_basis_derivatives_ignore_point_moves(plot):
 
 
 def test_a_knot_on_the_axis_highlights_no_function():
-    from bspline_editor.app.overlays import basis_function_under
+    from bspline_editor.core.support import basis_function_under
     from bspline_editor.examples import figure_6_7
 
     curve = figure_6_7()

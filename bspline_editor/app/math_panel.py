@@ -19,7 +19,6 @@ and keeps the numbers for tests and callers.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
@@ -27,8 +26,8 @@ from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import QHBoxLayout, QTextBrowser, QWidget
 
-from ..core.basis import basis_factors
 from ..core.curve import Curve
+from ..core.matrix_form import MatrixForm, matrix_form_at
 from .palette import BASIS_COLOURS
 
 __all__ = ["DEFAULT_PALETTE", "MathPanel", "MatrixForm", "default_colour", "matrix_form_at", "matrix_form_html"]
@@ -43,93 +42,6 @@ def default_colour(index: int) -> str:
 
 
 ColourOf = Callable[[int], "QColor | str"]
-
-
-@dataclass(frozen=True)
-class MatrixForm:
-    """Every number of ``c(t) = T_1(t) ... T_d(t) [c_{i-d} .. c_i]^T`` at one ``t``.
-
-    ``weights[k-1][r]`` is ``w_{k,j}(t)`` with ``j = i-k+1+r``, and
-    ``weight_knots[k-1][r]`` the pair ``(t_j, t_{j+k})`` it divides by;
-    ``products[k-1]`` is ``T_1 ... T_k`` (the ``k+1`` degree-``k`` basis values
-    ``b_{k,i-k} .. b_{k,i}``); ``basis_indices`` are ``j = i-d .. i`` and
-    ``point_indices`` the control points ``c_j`` stands for (``j mod n`` when closed).
-    """
-
-    t: float
-    degree: int
-    span_index: int
-    span: tuple[float, float]
-    closed: bool
-    n: int
-    factors: tuple[np.ndarray, ...]
-    weights: tuple[np.ndarray, ...]
-    weight_knots: tuple[np.ndarray, ...]
-    products: tuple[np.ndarray, ...]
-    basis_indices: np.ndarray
-    point_indices: np.ndarray
-    control_points: np.ndarray
-    point: np.ndarray
-
-    @property
-    def basis_values(self) -> np.ndarray:
-        """``b_{d,i-d}(t) .. b_{d,i}(t)``: the product of all the matrices."""
-        return self.products[-1]
-
-
-def _clamp_parameter(curve: Curve, t) -> float:
-    try:
-        t = float(t)
-    except (TypeError, ValueError):
-        raise ValueError(f"t must be a number, got {t!r}") from None
-    if not np.isfinite(t):
-        raise ValueError(f"t must be finite, got {t}")
-    if curve.closed:
-        return float(curve.reduce_parameters([t])[0])
-    lo, hi = curve.domain
-    return min(max(t, lo), hi)
-
-
-def matrix_form_at(curve: Curve, t: float) -> MatrixForm:
-    """The numbers of the page's matrix form of ``curve`` at ``t``.
-
-    ``t`` outside the domain is clamped to the nearest end (open curve) or
-    reduced modulo the period (closed curve); a non-finite ``t`` is a ``ValueError``.
-    """
-    t = _clamp_parameter(curve, t)
-    d, knots = curve.degree, curve.knots
-    i, factors = basis_factors(knots, d, t)
-    weights, weight_knots, products = [], [], []
-    row = np.ones(1)
-    for k, T in enumerate(factors, start=1):
-        rows = np.arange(k)
-        weights.append(T[rows, rows + 1].copy())
-        j = i - k + 1 + rows
-        weight_knots.append(np.column_stack([knots[j], knots[j + k]]))
-        row = row @ T
-        products.append(row)
-    if d == 0:  # pragma: no cover - degree >= 1 is enforced by Curve
-        products.append(row)
-    basis_indices = np.arange(i - d, i + 1)
-    point_indices = basis_indices % curve.n if curve.closed else basis_indices
-    control_points = np.array(curve.coefficients[basis_indices])
-    point = products[-1] @ control_points
-    return MatrixForm(
-        t=t,
-        degree=d,
-        span_index=int(i),
-        span=(float(knots[i]), float(knots[i + 1])),
-        closed=curve.closed,
-        n=curve.n,
-        factors=tuple(factors),
-        weights=tuple(weights),
-        weight_knots=tuple(weight_knots),
-        products=tuple(products),
-        basis_indices=basis_indices,
-        point_indices=point_indices,
-        control_points=control_points,
-        point=point,
-    )
 
 
 # -- rich text ---------------------------------------------------------------

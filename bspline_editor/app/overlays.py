@@ -23,9 +23,9 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6 import QtCore, QtGui
 
-from ..core import Curve, SpanSampler, find_spans
-from ..core.basis import basis_on_spans
-from ..core.differential import comb_from_samples, singular_speed, suggested_comb_scale
+from ..core import Curve, SpanSampler
+from ..core.differential import comb_from_samples, comb_line_data, singular_speed, suggested_comb_scale
+from ..core.support import basis_function_under, basis_functions_of_point, basis_pieces, support_samples
 from .palette import BASIS_COLOURS
 
 __all__ = [
@@ -36,11 +36,6 @@ __all__ = [
     "LinkedHighlight",
     "ParameterCursor",
     "PointMarker",
-    "basis_function_under",
-    "basis_functions_of_point",
-    "basis_pieces",
-    "comb_line_data",
-    "support_samples",
 ]
 
 ColourOf = Callable[[int], object]
@@ -346,23 +341,6 @@ class DerivativeArrows(pg.ItemGroup):
 # -- the curvature comb -----------------------------------------------------------
 
 
-def comb_line_data(base: np.ndarray, tips: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``(x, y, connect)`` for one ``PlotCurveItem``: per block the teeth then the tips' envelope.
-
-    Block ``b`` contributes ``2P`` points ``base_0, tip_0, base_1, tip_1, ..`` (each
-    pair a tooth) and the ``P`` tips joined as a polyline; nothing joins one
-    block to the next, so a curvature jump at a knot shows as a break.
-    """
-    B, P = base.shape[:2]
-    teeth = np.stack([base, tips], axis=2).reshape(B, 2 * P, 2)
-    points = np.concatenate([teeth, tips], axis=1)  # (B, 3P, 2)
-    connect = np.zeros((B, 3 * P), dtype=bool)
-    connect[:, 0 : 2 * P : 2] = True  # base_p -> tip_p
-    connect[:, 2 * P : 3 * P - 1] = True  # tip_p -> tip_{p+1} along the envelope
-    flat = points.reshape(-1, 2)
-    return flat[:, 0].copy(), flat[:, 1].copy(), connect.reshape(-1)
-
-
 class CurvatureComb(pg.PlotCurveItem):
     """The curvature comb of the curve: teeth ``C(t) -> C(t) - scale * kappa(t) N(t)`` and their envelope.
 
@@ -434,62 +412,6 @@ class CurvatureComb(pg.PlotCurveItem):
 
 
 # -- linked highlighting ------------------------------------------------------------
-
-
-def basis_functions_of_point(curve: Curve, index: int) -> list[int]:
-    """The basis functions ``b_{d,j}`` that multiply control point ``p_index``: ``[index]``, and ``index + n`` for a closed curve when ``index < d``."""
-    n = curve.n
-    if not -n <= index < n:
-        raise ValueError(f"point index {index} is out of range for {n} points")
-    index %= n
-    out = [index]
-    if curve.closed and index + n < len(curve.coefficients):
-        out.append(index + n)
-    return out
-
-
-def support_samples(curve: Curve, j: int, samples_per_span: int = 24):
-    """Samples of ``b_{d,j}`` and of the curve over its support ``[t_j, t_{j+d+1}]`` clipped to the domain.
-
-    Returns ``(t, values, xy)`` (shapes ``(M,)``, ``(M,)``, ``(M, 2)``), span by span
-    with each span's own polynomial piece (exact kinks at the knots); empty if
-    the support misses the domain.
-    """
-    d, knots = curve.degree, curve.knots
-    last = len(curve.coefficients) - 1  # spans of the domain: d .. last
-    spans = np.arange(max(j, d), min(j + d, last) + 1)
-    spans = spans[knots[spans + 1] > knots[spans]]
-    if spans.size == 0:
-        return np.zeros(0), np.zeros(0), np.zeros((0, 2))
-    u = np.linspace(0.0, 1.0, int(samples_per_span))
-    left, right = knots[spans], knots[spans + 1]
-    t = left[:, None] + (right - left)[:, None] * u
-    t[:, -1] = right
-    values = basis_on_spans(knots, d, t, spans[:, None])[0]  # (S, P, d+1)
-    column = j - (spans - d)  # where b_{d,j} sits among the d+1 non-zero functions of span s
-    own = np.take_along_axis(values, column[:, None, None].repeat(t.shape[1], axis=1), axis=2)[..., 0]
-    xy = curve.combine(np.broadcast_to(spans[:, None], t.shape), values)
-    return t.reshape(-1), own.reshape(-1), xy.reshape(-1, 2)
-
-
-def basis_function_under(curve: Curve, t: float, y: float, tolerance: float) -> int | None:
-    """The basis function whose graph passes closest to ``(t, y)`` within ``tolerance`` (data units of y), or ``None``.
-
-    Only the ``d + 1`` functions that are non-zero on ``t``'s span are candidates;
-    a point on the t axis picks none: a graph within ``tolerance`` of the axis (at a knot,
-    say) cannot be told from it, so a knot dot under the mouse highlights no function.
-    """
-    lo, hi = curve.domain
-    if not (math.isfinite(t) and math.isfinite(y)) or t < lo or t > hi:
-        return None
-    d = curve.degree
-    span = int(find_spans(curve.knots, d, np.array([t]))[0])
-    values = basis_on_spans(curve.knots, d, np.array([t]), np.array([span]))[0, 0]
-    gap = np.abs(values - y)
-    k = int(np.argmin(gap))
-    if gap[k] > tolerance or values[k] <= tolerance:
-        return None
-    return span - d + k
 
 
 class LinkedHighlight(QtCore.QObject):
@@ -613,31 +535,6 @@ class LinkedHighlight(QtCore.QObject):
 
 
 # -- derivatives of the basis functions ----------------------------------------------
-
-
-def basis_pieces(curve: Curve, samples_per_span: int = 24, derivative: int = 0):
-    """Every basis function's polynomial pieces over the domain, ordered function by function.
-
-    Returns ``(t, values, functions)``: ``t`` and ``values`` of shape ``(M, P)``, one
-    row per piece (function ``functions[m]`` on one non-empty span), rows of the
-    same function consecutive and in span order; ``values`` is the
-    ``derivative``-th derivative, each span with its own piece.
-    """
-    d, knots = curve.degree, curve.knots
-    spans = np.arange(d, len(curve.coefficients))
-    spans = spans[knots[spans + 1] > knots[spans]]
-    u = np.linspace(0.0, 1.0, int(samples_per_span))
-    left, right = knots[spans], knots[spans + 1]
-    t = left[:, None] + (right - left)[:, None] * u
-    t[:, -1] = right
-    values = basis_on_spans(knots, d, t, spans[:, None], derivative)[derivative]  # (S, P, d+1)
-    S, P = t.shape
-    functions = (spans[:, None] - d + np.arange(d + 1)).reshape(-1)  # piece (s, k) belongs to b_{d, s-d+k}
-    span_of = np.repeat(np.arange(S), d + 1)
-    order = np.lexsort((span_of, functions))
-    t_pieces = t[span_of[order]]
-    v_pieces = np.moveaxis(values, 2, 1).reshape(S * (d + 1), P)[order]
-    return t_pieces, v_pieces, functions[order]
 
 
 class BasisDerivativeCurves(pg.ItemGroup):

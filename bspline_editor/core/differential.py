@@ -34,6 +34,7 @@ from .sampling import SpanSampler
 __all__ = [
     "CurvatureComb",
     "comb_from_samples",
+    "comb_line_data",
     "curvature",
     "curvature_at",
     "curvature_comb",
@@ -215,3 +216,20 @@ def suggested_comb_scale(comb: CurvatureComb, size: float, fraction: float = 0.0
     if not np.isfinite(big) or big <= 0.0 or not size > 0.0:
         return float(size) if size > 0 else 1.0
     return fraction * float(size) / big
+
+
+def comb_line_data(base: np.ndarray, tips: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(x, y, connect)`` for one ``PlotCurveItem``: per block the teeth then the tips' envelope.
+
+    Block ``b`` contributes ``2P`` points ``base_0, tip_0, base_1, tip_1, ..`` (each
+    pair a tooth) and the ``P`` tips joined as a polyline; nothing joins one
+    block to the next, so a curvature jump at a knot shows as a break.
+    """
+    B, P = base.shape[:2]
+    teeth = np.stack([base, tips], axis=2).reshape(B, 2 * P, 2)
+    points = np.concatenate([teeth, tips], axis=1)  # (B, 3P, 2)
+    connect = np.zeros((B, 3 * P), dtype=bool)
+    connect[:, 0 : 2 * P : 2] = True  # base_p -> tip_p
+    connect[:, 2 * P : 3 * P - 1] = True  # tip_p -> tip_{p+1} along the envelope
+    flat = points.reshape(-1, 2)
+    return flat[:, 0].copy(), flat[:, 1].copy(), connect.reshape(-1)

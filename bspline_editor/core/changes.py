@@ -1,0 +1,85 @@
+"""What changed between two curves, computed once per edit and handed to everyone who redraws.
+
+A view that follows a document needs to know whether the curve's layout is new
+(degree, kind, number of points or knots: everything is laid out again) or only
+some knots or control points moved (only the spans they reach are redrawn).
+:meth:`CurveChange.between` compares two curves once; the document attaches the
+result to the change it announces, so no listener compares arrays again.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .curve import Curve
+
+__all__ = ["CurveChange"]
+
+_NONE = np.zeros(0, dtype=np.intp)
+_NONE.setflags(write=False)
+
+
+@dataclass(frozen=True)
+class CurveChange:
+    """The difference from one curve to the next.
+
+    ``layout`` is True when the degree, the kind (open / closed), the number of
+    points or the number of knots differ: nothing of the old layout can be kept,
+    and ``knots`` / ``points`` are then empty. Otherwise ``knots`` holds the
+    indices of the knots whose values changed and ``points`` those of the control
+    points ``p_i`` (``0 <= i < n``) that moved.
+    """
+
+    layout: bool
+    knots: np.ndarray = _NONE
+    points: np.ndarray = _NONE
+
+    @classmethod
+    def between(cls, old: Curve, new: Curve) -> "CurveChange":
+        """The change from ``old`` to ``new`` (two array comparisons, no copies)."""
+        if old is new:
+            return NO_CHANGE
+        if (
+            old.degree != new.degree
+            or old.closed != new.closed
+            or old.n != new.n
+            or old.knots.shape != new.knots.shape
+        ):
+            return LAYOUT_CHANGE
+        knots = np.flatnonzero(old.knots != new.knots)
+        points = np.flatnonzero(np.any(old.points != new.points, axis=1))
+        return cls(False, _frozen(knots), _frozen(points))
+
+    @property
+    def empty(self) -> bool:
+        """Nothing changed: same layout, no knot and no point moved."""
+        return not self.layout and self.knots.size == 0 and self.points.size == 0
+
+    @property
+    def knots_moved(self) -> bool:
+        return self.layout or self.knots.size > 0
+
+    @property
+    def points_moved(self) -> bool:
+        return self.layout or self.points.size > 0
+
+    def coefficients(self, curve: Curve) -> np.ndarray:
+        """Indices into ``curve.coefficients`` that moved: the points, and on a closed curve their wrapped copies ``i + n``."""
+        if self.layout:
+            return np.arange(len(curve.coefficients))
+        if not curve.closed or self.points.size == 0:
+            return self.points
+        n, count = curve.n, len(curve.coefficients)
+        copies = self.points + n
+        return np.concatenate([self.points, copies[copies < count]])  # ascending: points < n <= copies
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a.setflags(write=False)
+    return a
+
+
+NO_CHANGE = CurveChange(False)
+LAYOUT_CHANGE = CurveChange(True)

@@ -1,0 +1,112 @@
+"""The page's matrix form at one parameter, as numbers (no Qt).
+
+For ``t`` in the span ``t_i <= t < t_{i+1}`` the page writes the curve as
+
+    c(t) = T_1(t) T_2(t) ... T_d(t) [c_{i-d} .. c_i]^T,
+
+``T_k`` the ``k x (k+1)`` matrix with rows ``[1 - w_{k,j}(t), w_{k,j}(t)]``,
+``j = i-k+1 .. i`` and ``w_{k,j}(t) = (t - t_j) / (t_{j+k} - t_j)``.
+:func:`matrix_form_at` gathers every number of that formula: the span, the
+weights with the knots they divide by, each matrix, the running products
+``T_1 ... T_k`` (the row Algorithm 3 holds after step ``k``: the degree-``k``
+basis values), the control points they multiply and the point ``C(t)``. The
+window's matrix panel renders them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .basis import basis_factors
+from .curve import Curve
+
+__all__ = ["MatrixForm", "matrix_form_at"]
+
+
+@dataclass(frozen=True)
+class MatrixForm:
+    """Every number of ``c(t) = T_1(t) ... T_d(t) [c_{i-d} .. c_i]^T`` at one ``t``.
+
+    ``weights[k-1][r]`` is ``w_{k,j}(t)`` with ``j = i-k+1+r``, and
+    ``weight_knots[k-1][r]`` the pair ``(t_j, t_{j+k})`` it divides by;
+    ``products[k-1]`` is ``T_1 ... T_k`` (the ``k+1`` degree-``k`` basis values
+    ``b_{k,i-k} .. b_{k,i}``); ``basis_indices`` are ``j = i-d .. i`` and
+    ``point_indices`` the control points ``c_j`` stands for (``j mod n`` when closed).
+    """
+
+    t: float
+    degree: int
+    span_index: int
+    span: tuple[float, float]
+    closed: bool
+    n: int
+    factors: tuple[np.ndarray, ...]
+    weights: tuple[np.ndarray, ...]
+    weight_knots: tuple[np.ndarray, ...]
+    products: tuple[np.ndarray, ...]
+    basis_indices: np.ndarray
+    point_indices: np.ndarray
+    control_points: np.ndarray
+    point: np.ndarray
+
+    @property
+    def basis_values(self) -> np.ndarray:
+        """``b_{d,i-d}(t) .. b_{d,i}(t)``: the product of all the matrices."""
+        return self.products[-1]
+
+
+def _clamp_parameter(curve: Curve, t) -> float:
+    try:
+        t = float(t)
+    except (TypeError, ValueError):
+        raise ValueError(f"t must be a number, got {t!r}") from None
+    if not np.isfinite(t):
+        raise ValueError(f"t must be finite, got {t}")
+    if curve.closed:
+        return float(curve.reduce_parameters([t])[0])
+    lo, hi = curve.domain
+    return min(max(t, lo), hi)
+
+
+def matrix_form_at(curve: Curve, t: float) -> MatrixForm:
+    """The numbers of the page's matrix form of ``curve`` at ``t``.
+
+    ``t`` outside the domain is clamped to the nearest end (open curve) or
+    reduced modulo the period (closed curve); a non-finite ``t`` is a ``ValueError``.
+    """
+    t = _clamp_parameter(curve, t)
+    d, knots = curve.degree, curve.knots
+    i, factors = basis_factors(knots, d, t)
+    weights, weight_knots, products = [], [], []
+    row = np.ones(1)
+    for k, T in enumerate(factors, start=1):
+        rows = np.arange(k)
+        weights.append(T[rows, rows + 1].copy())
+        j = i - k + 1 + rows
+        weight_knots.append(np.column_stack([knots[j], knots[j + k]]))
+        row = row @ T
+        products.append(row)
+    if d == 0:  # pragma: no cover - degree >= 1 is enforced by Curve
+        products.append(row)
+    basis_indices = np.arange(i - d, i + 1)
+    point_indices = basis_indices % curve.n if curve.closed else basis_indices
+    control_points = np.array(curve.coefficients[basis_indices])
+    point = products[-1] @ control_points
+    return MatrixForm(
+        t=t,
+        degree=d,
+        span_index=int(i),
+        span=(float(knots[i]), float(knots[i + 1])),
+        closed=curve.closed,
+        n=curve.n,
+        factors=tuple(factors),
+        weights=tuple(weights),
+        weight_knots=tuple(weight_knots),
+        products=tuple(products),
+        basis_indices=basis_indices,
+        point_indices=point_indices,
+        control_points=control_points,
+        point=point,
+    )
