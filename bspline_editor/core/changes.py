@@ -9,7 +9,7 @@ result to the change it announces, so no listener compares arrays again.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -33,8 +33,8 @@ class CurveChange:
     """
 
     layout: bool
-    knots: np.ndarray = _NONE
-    points: np.ndarray = _NONE
+    knots: np.ndarray = field(default_factory=lambda: _NONE)
+    points: np.ndarray = field(default_factory=lambda: _NONE)
 
     @classmethod
     def between(cls, old: Curve, new: Curve) -> "CurveChange":
