@@ -70,7 +70,7 @@ def main(argv=None) -> int:
             return 2
 
     if args.render:
-        from .app.render import check_writable
+        from .app.files.render import check_writable
 
         try:
             check_writable(args.render)
@@ -85,7 +85,7 @@ def main(argv=None) -> int:
     app.setApplicationName("bspline-editor")
     window = make_window(args)
     if args.render:
-        from .app.render import render_window
+        from .app.files.render import render_window
 
         try:
             render_window(args.render, args.size, window)
@@ -96,9 +96,9 @@ def main(argv=None) -> int:
         return 0
     from PySide6 import QtCore
 
-    from .app.autosave import Autosave
+    from .app.files.autosave import Autosave
 
-    window.autosave = Autosave(window)  # unsaved work every 30 s to a recovery file; offered after a crash
+    window.autosave = Autosave(window.document, window.file_actions, window)  # unsaved work every 30 s to a recovery file; offered after a crash
     window.show()
     QtCore.QTimer.singleShot(0, window.autosave.offer_recovery)
     return app.exec()

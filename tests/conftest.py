@@ -1,5 +1,20 @@
-"""Test setup: Qt runs offscreen so that a plain ``pytest`` works without a screen."""
+"""Test setup: Qt runs offscreen so that a plain ``pytest`` works without a screen, and
+every test gets settings and standard paths of its own (never the user's)."""
 
 import os
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+import pytest  # noqa: E402
+from PySide6 import QtCore  # noqa: E402
+
+QtCore.QStandardPaths.setTestModeEnabled(True)
+
+
+@pytest.fixture(autouse=True)
+def own_user_settings(tmp_path_factory):
+    """QSettings of this test live in a fresh folder (recent files, window layout)."""
+    folder = str(tmp_path_factory.mktemp("settings"))
+    for fmt in (QtCore.QSettings.Format.NativeFormat, QtCore.QSettings.Format.IniFormat):
+        QtCore.QSettings.setPath(fmt, QtCore.QSettings.Scope.UserScope, folder)
+    yield

@@ -41,7 +41,7 @@ def xy_to_viewport(window, xy):
 
 def colour_data(window):
     curves = window.basis_view.curves
-    return [np.array(curves.colour_data(c)[1]) for c in range(len(curves.pens))]
+    return [np.array(curves.line(c)[1]) for c in range(len(curves.pens))]
 
 
 def test_knot_drag_moves_the_knot_and_the_plots(window):
@@ -65,7 +65,7 @@ def test_knot_moves_only_horizontally(window):
     end = QtCore.QPoint(t_to_viewport_x(window, 2.3), start.y() - 80)
     drag(window.basis_plot, start, end)
     assert window.curve.knots[4] == pytest.approx(2.3, abs=0.02)
-    assert window.basis_view.knot_dots.data["y"][4] == 0.0  # still on the t axis
+    assert window.basis_view.knot_dots.positions()[4, 1] == 0.0  # still on the t axis
 
 
 def test_knot_stops_at_its_neighbour(window):
@@ -95,7 +95,7 @@ def test_pull_a_knot_off_a_stack(window):
     assert window.curve.knots[5] == window.curve.knots[6] == 4.0
     # the stack's top dot is t_6 (level 1); pick it and pull it right, then another drag pulls one left
     top = knot_point(window, 6)
-    assert window.basis_view.knot_dots.data["y"][6] > window.basis_view.knot_dots.data["y"][5]
+    assert window.basis_view.knot_dots.positions()[6, 1] > window.basis_view.knot_dots.positions()[5, 1]
     drag(window.basis_plot, top, QtCore.QPoint(t_to_viewport_x(window, 4.5), top.y()))
     k = window.curve.knots
     assert k[5] == 4.0 and k[6] == pytest.approx(4.5, abs=0.02)
@@ -175,7 +175,7 @@ def test_control_point_drag(window):
     assert not np.array_equal(np.array(window.curve_view.curve_item.getData()[1]), curve_before)
     assert not np.array_equal(np.array(window.curve_view.polygon_item.getData()[1]), polygon_before)
     markers = window.curve_view.knot_markers
-    assert np.allclose(np.column_stack([markers.data["x"], markers.data["y"]]), window.curve.knot_points())
+    assert np.allclose(markers.positions(), window.curve.knot_points())
     window.document.undo()
     assert window.curve is before
 
@@ -193,7 +193,7 @@ def test_basis_plot_draws_every_function_in_its_colour(window):
     view = window.basis_view
     curve = window.curve
     for c in range(len(view.curves.pens)):
-        x, y = view.curves.colour_data(c)
+        x, y = view.curves.line(c)
         if c >= curve.n:
             assert len(x) == 0
             continue

@@ -43,14 +43,14 @@ def test_widgets_exist_with_the_page_state(window):
 def test_degree_spin_changes_the_degree_and_both_plots(window, qtbot):
     points = window.curve.points.copy()
     curve_before = np.array(window.curve_view.curve_item.getData()[1])
-    dots_before = len(window.basis_view.knot_dots.data)
+    dots_before = len(window.basis_view.knot_dots)
     box = spin(window)
     box.setFocus()
     qtbot.keyClick(box, QtCore.Qt.Key.Key_Up)
     assert window.curve.degree == 3
     assert np.array_equal(window.curve.points, points)
     assert np.array_equal(window.curve.knots, clamped_uniform_knots(10, 3))
-    assert len(window.basis_view.knot_dots.data) == dots_before + 1
+    assert len(window.basis_view.knot_dots) == dots_before + 1
     assert not np.array_equal(np.array(window.curve_view.curve_item.getData()[1]), curve_before)
     assert window.side_menu.d_label.text() == "3"
     window.document.undo()
@@ -66,7 +66,7 @@ def test_closed_toggle_switches_kind(window, qtbot):
     assert np.array_equal(c.knots, periodic_uniform_knots(10, 2))
     polygon_y = window.curve_view.polygon_item.getData()[1]
     assert len(polygon_y) == 11 and polygon_y[0] == polygon_y[-1]  # the control polygon closes
-    assert len(window.curve_view.knot_markers.data) == 10  # C(t_2) .. C(t_11), C(t_12) = C(t_2)
+    assert len(window.curve_view.knot_markers) == 10  # C(t_2) .. C(t_11), C(t_12) = C(t_2)
     click_toggle(window, qtbot)
     assert not window.curve.closed
     assert np.array_equal(window.curve.knots, clamped_uniform_knots(10, 2))

@@ -20,7 +20,7 @@ def make(qtbot, curve=None):
 
 def drawn_points(window):
     curves = window.basis_view.curves
-    basis = sum(len(curves.colour_data(c)[0]) for c in range(len(curves.pens)))
+    basis = sum(len(curves.line(c)[0]) for c in range(len(curves.pens)))
     return basis, len(window.curve_view.curve_item.getData()[0])
 
 
@@ -62,14 +62,14 @@ def test_one_document_feeds_both_plots(qtbot):
     k = np.array(w.curve.knots)
     k[6] = 4.5
     curves = w.basis_view.curves
-    basis_before = [np.array(curves.colour_data(c)[1]) for c in range(10)]
+    basis_before = [np.array(curves.line(c)[1]) for c in range(10)]
     curve_before = np.array(w.curve_view.curve_item.getData()[1])
     w.document.apply(w.curve.with_knots(k), "test")  # no event loop turn in between
-    assert w.basis_view.knot_dots.data["x"][6] == 4.5
-    assert any(not np.array_equal(b, np.array(curves.colour_data(c)[1])) for c, b in enumerate(basis_before))
+    assert w.basis_view.knot_dots.positions()[6, 0] == 4.5
+    assert any(not np.array_equal(b, np.array(curves.line(c)[1])) for c, b in enumerate(basis_before))
     assert not np.array_equal(curve_before, np.array(w.curve_view.curve_item.getData()[1]))
     w.document.undo()
-    assert w.basis_view.knot_dots.data["x"][6] == 4.0
+    assert w.basis_view.knot_dots.positions()[6, 0] == 4.0
     # the drawn curve is the restored one (its level of detail may have kept the finer sampling)
     x, y = (np.array(a) for a in w.curve_view.curve_item.getData())
     expected = w.curve.evaluate(w.curve_view.sampler.t)
@@ -79,8 +79,8 @@ def test_one_document_feeds_both_plots(qtbot):
 def test_replace_rebuilds_and_fits(qtbot):
     w = make(qtbot)
     w.document.replace(examples.wave(30, 3, closed=True))
-    assert len(w.basis_view.knot_dots.data) == 30 + 2 * 3 + 1
-    assert len(w.curve_view.point_markers.data) == 30
+    assert len(w.basis_view.knot_dots) == 30 + 2 * 3 + 1
+    assert len(w.curve_view.point_markers) == 30
     (x0, x1), _ = w.curve_view.view_box.viewRange()
     assert x0 < -4 and x1 > 4
     assert w.side_menu.degree_spin.value() == 3 and w.side_menu.closed_toggle.isChecked()

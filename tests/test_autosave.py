@@ -16,7 +16,12 @@ from PySide6 import QtCore, QtGui
 
 from bspline_editor import examples, io
 from bspline_editor.app import MainWindow
-from bspline_editor.app.autosave import Autosave, default_folder
+from bspline_editor.app.files.autosave import Autosave, default_folder
+
+
+def autosave_args(window):
+    """What an Autosave is given: the document, the File menu's controller, the window over its questions."""
+    return window.document, window.file_actions, window
 
 
 @pytest.fixture
@@ -57,7 +62,7 @@ def test_default_folder_is_in_app_data():
 
 def test_recovery_file_written_after_the_interval(make_window, folder, qtbot):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=60)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=60)
     assert not a.recovery_path.exists()
     qtbot.wait(150)
     assert not a.recovery_path.exists()  # nothing unsaved, nothing written
@@ -76,7 +81,7 @@ def test_recovery_file_written_after_the_interval(make_window, folder, qtbot):
 
 def test_saving_removes_the_recovery_file(make_window, folder, qtbot, tmp_path):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=50)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=50)
     modify(w)
     qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
     assert w.file_actions.save_as(str(tmp_path / "saved.bspline.json"))
@@ -86,7 +91,7 @@ def test_saving_removes_the_recovery_file(make_window, folder, qtbot, tmp_path):
 
 def test_discarding_through_new_removes_it(make_window, folder, qtbot):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=50)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=50)
     modify(w)
     qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
     w.file_actions.ask_save_changes = lambda doing: "discard"
@@ -96,7 +101,7 @@ def test_discarding_through_new_removes_it(make_window, folder, qtbot):
 
 def test_clean_exit_removes_it(make_window, folder, qtbot):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=50)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=50)
     modify(w)
     qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
     w.file_actions.ask_save_changes = lambda doing: "discard"
@@ -107,33 +112,33 @@ def test_clean_exit_removes_it(make_window, folder, qtbot):
 
 def test_close_without_a_say_keeps_the_work_for_next_time(make_window, folder, qtbot):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=60_000)  # the interval never comes
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=60_000)  # the interval never comes
     edited = modify(w)
     w.close()  # closed by code with unsaved changes: written now, kept
     assert io.load(a.recovery_path) == edited
-    b = Autosave(make_window(), folder=folder)
+    b = Autosave(*autosave_args(make_window()), folder=folder)
     assert [r.path for r in b.orphans()] == [a.recovery_path]
 
 
 def test_a_running_editors_file_is_not_offered(make_window, folder, qtbot):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=50)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=50)
     modify(w)
     qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
-    b = Autosave(make_window(), folder=folder)
+    b = Autosave(*autosave_args(make_window()), folder=folder)
     b.ask_restore = lambda r: pytest.fail("offered the file of an editor that is still running")
     assert b.orphans() == [] and not b.offer_recovery()
 
 
 def test_after_a_crash_the_next_start_offers_and_restores(make_window, folder, qtbot):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=50)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=50)
     edited = modify(w)
     qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
     crash(a)
 
     w2 = make_window()
-    b = Autosave(w2, folder=folder, interval_ms=60_000)
+    b = Autosave(*autosave_args(w2), folder=folder, interval_ms=60_000)
     offered = []
     b.ask_restore = lambda r: offered.append(r) or True
     assert b.offer_recovery()
@@ -153,13 +158,13 @@ def test_restore_reopens_the_document_it_belongs_to(make_window, folder, qtbot, 
     io.save(original, path)
     w = make_window()
     w.file_actions.open(str(path))
-    a = Autosave(w, folder=folder, interval_ms=50)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=50)
     edited = modify(w)
     qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
     crash(a)
 
     w2 = make_window()
-    b = Autosave(w2, folder=folder)
+    b = Autosave(*autosave_args(w2), folder=folder)
     b.ask_restore = lambda r: True
     assert b.offer_recovery()
     assert w2.curve == edited and w2.document.path == str(path)
@@ -170,12 +175,12 @@ def test_restore_reopens_the_document_it_belongs_to(make_window, folder, qtbot, 
 
 def test_declining_deletes_the_recovery_file(make_window, folder, qtbot):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=50)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=50)
     modify(w)
     qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
     crash(a)
     w2 = make_window()
-    b = Autosave(w2, folder=folder)
+    b = Autosave(*autosave_args(w2), folder=folder)
     b.ask_restore = lambda r: False
     assert not b.offer_recovery()
     assert w2.curve == examples.figure_6_7() and not w2.document.modified
@@ -184,13 +189,13 @@ def test_declining_deletes_the_recovery_file(make_window, folder, qtbot):
 
 def test_a_broken_recovery_file_is_reported_not_restored(make_window, folder, qtbot):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=50)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=50)
     modify(w)
     qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
     crash(a)
     a.recovery_path.write_text('{"format": "bspline-editor", "vers', encoding="utf-8")
     w2 = make_window()
-    b = Autosave(w2, folder=folder)
+    b = Autosave(*autosave_args(w2), folder=folder)
     b.ask_restore = lambda r: True
     assert not b.offer_recovery()
     assert make_window.errors and str(a.recovery_path) in make_window.errors[0] and "line 1" in make_window.errors[0]
@@ -207,9 +212,9 @@ def test_a_real_crash_in_another_process(make_window, folder, tmp_path):
         app = QtWidgets.QApplication([])
         from bspline_editor import io
         from bspline_editor.app import MainWindow
-        from bspline_editor.app.autosave import Autosave
+        from bspline_editor.app.files.autosave import Autosave
         w = MainWindow()
-        a = Autosave(w, folder={str(folder)!r}, interval_ms=50)
+        a = Autosave(w.document, w.file_actions, w, folder={str(folder)!r}, interval_ms=50)
         c = w.curve
         w.document.apply(c.with_point(3, c.points[3] + [0.1, 0.7]), "Move point p3")
         io.save(w.curve, {str(expected)!r})
@@ -221,7 +226,7 @@ def test_a_real_crash_in_another_process(make_window, folder, tmp_path):
     result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, env=env)
     assert result.returncode == 3, result.stderr
     w = make_window()
-    b = Autosave(w, folder=folder)
+    b = Autosave(*autosave_args(w), folder=folder)
     orphans = b.orphans()
     assert len(orphans) == 1
     for r in orphans:
@@ -239,20 +244,20 @@ def test_locks_left_without_a_recovery_file_are_swept(make_window, folder):
     assert lock.exists()
     (folder / "recovery-1-dead.json").write_text("{}")
     w = make_window()
-    a = Autosave(w, folder=folder)
+    a = Autosave(*autosave_args(w), folder=folder)
     assert a.orphans() == []
     assert sorted(p.name for p in folder.iterdir()) == [Path(a.lock.fileName()).name]
 
 
 def test_restoring_asks_about_unsaved_changes_first(make_window, folder, qtbot):
     w = make_window()
-    a = Autosave(w, folder=folder, interval_ms=50)
+    a = Autosave(*autosave_args(w), folder=folder, interval_ms=50)
     modify(w)
     qtbot.waitUntil(a.recovery_path.exists, timeout=5000)
     crash(a)
     w2 = make_window()
     mine = modify(w2, dx=2.0)
-    b = Autosave(w2, folder=folder, interval_ms=60_000)
+    b = Autosave(*autosave_args(w2), folder=folder, interval_ms=60_000)
     b.ask_restore = lambda r: True
     w2.file_actions.ask_save_changes = lambda doing: "cancel"
     assert not b.offer_recovery()

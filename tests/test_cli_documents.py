@@ -68,7 +68,7 @@ def test_bad_file_exits_2_with_the_error(tmp_path, content, fragment, render):
 
 @pytest.fixture(autouse=True)
 def own_settings(tmp_path, monkeypatch):
-    from bspline_editor.app import file_actions
+    from bspline_editor.app.files import file_actions
 
     path = str(tmp_path / "settings.ini")
     monkeypatch.setattr(file_actions, "default_settings", lambda: QtCore.QSettings(path, QtCore.QSettings.Format.IniFormat))
@@ -85,7 +85,7 @@ def test_make_window_opens_the_file(qtbot, tmp_path, document, monkeypatch):
 
 
 def test_interactive_start_offers_the_work_of_a_crashed_session(qtbot, tmp_path, document, monkeypatch):
-    from bspline_editor.app import autosave
+    from bspline_editor.app.files import autosave
 
     folder = tmp_path / "recovery"
     monkeypatch.setattr(autosave, "default_folder", lambda: folder)

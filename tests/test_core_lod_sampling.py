@@ -8,7 +8,7 @@ from scipy.interpolate import BSpline
 
 from bspline_editor import examples
 from bspline_editor.core.lod_sampling import LodSampler, counts_for_lengths
-from bspline_editor.app.palette import function_colours
+from bspline_editor.app.plots.palette import function_colours
 from bspline_editor.editing import drag_knot, drag_point, movable_knot_mask
 
 

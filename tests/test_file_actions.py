@@ -13,7 +13,7 @@ from PySide6.QtTest import QTest
 
 from bspline_editor import examples, io
 from bspline_editor.app import MainWindow
-from bspline_editor.app.file_actions import add_recent, title_for, with_document_extension
+from bspline_editor.app.files.file_actions import add_recent, title_for, with_document_extension
 from bspline_editor.core import Curve
 
 
@@ -341,7 +341,7 @@ def test_export_png_at_a_chosen_size(window, answers, tmp_path, part):
 
 
 def test_export_image_through_the_menu(window, answers, tmp_path):
-    from bspline_editor.app.file_actions import ExportImageDialog, ExportImageRequest
+    from bspline_editor.app.files.image_export import ExportImageDialog, ExportImageRequest
 
     dialog = ExportImageDialog(window)
     dialog.part_combo.setCurrentIndex(2)  # curve only

@@ -9,12 +9,8 @@ import pytest
 from PySide6.QtGui import QColor
 from scipy.interpolate import BSpline
 
-from bspline_editor.app.math_panel import (
-    DEFAULT_PALETTE,
-    MathPanel,
-    default_colour,
-    matrix_form_html,
-)
+from bspline_editor.app.mathematics.matrix_html import DEFAULT_PALETTE, default_colour, matrix_form_html
+from bspline_editor.app.mathematics.panel import MathPanel
 from bspline_editor.core import Curve, basis
 from bspline_editor.core.matrix_form import matrix_form_at
 from bspline_editor.examples import figure_6_7, wave

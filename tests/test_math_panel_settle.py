@@ -3,7 +3,7 @@
 import numpy as np
 
 from bspline_editor import examples
-from bspline_editor.app.math_panel import MathPanel
+from bspline_editor.app.mathematics.panel import MathPanel
 from bspline_editor.core import basis
 
 

@@ -8,15 +8,11 @@ import pytest
 from PySide6 import QtCore, QtGui
 from PySide6.QtTest import QTest
 
-from bspline_editor.app.overlays import (
-    BasisDerivativeCurves,
-    HoverLink,
-    CurvatureComb,
-    DerivativeArrows,
-    LinkedHighlight,
-    ParameterCursor,
-    PointMarker,
-)
+from bspline_editor.app.mathematics.at_cursor import DerivativeArrows, PointMarker, cursor_point
+from bspline_editor.app.mathematics.basis_derivatives import BasisDerivativeCurves
+from bspline_editor.app.mathematics.comb import CurvatureComb
+from bspline_editor.app.mathematics.cursor import ParameterCursor
+from bspline_editor.app.mathematics.highlight import HoverLink, LinkedHighlight
 from bspline_editor.core.differential import comb_line_data
 from bspline_editor.core.support import basis_function_under, basis_functions_of_point, support_samples
 from bspline_editor.core import Curve, basis_matrix
@@ -142,24 +138,26 @@ def test_cursor_can_follow_the_hovering_mouse(plot, qtbot):
 # -- PointMarker and DerivativeArrows ---------------------------------------------------
 
 
-def test_point_marker_sits_on_the_curve(plot):
+def test_cursor_point_is_the_curve_and_its_derivatives_at_t():
     curve = figure_6_7()
+    state = cursor_point(curve, 3.4)
+    for r, value in enumerate((state.point, state.first, state.second)):
+        np.testing.assert_allclose(value, curve.evaluate([3.4], r)[0])
+    assert cursor_point(curve, 50.0).t == 8.0  # an open curve: clamped to the end
+    np.testing.assert_allclose(cursor_point(curve, 50.0).point, curve.points[-1])
+    closed = wave(7, 3, closed=True)
+    wrapped = cursor_point(closed, closed.domain[1] + 1.5)  # a closed curve wraps
+    np.testing.assert_allclose(wrapped.point, closed.evaluate([closed.domain[0] + 1.5])[0], atol=1e-12)
+
+
+def test_point_marker_sits_where_it_is_told(plot):
     marker = PointMarker()
     plot.addItem(marker)
-    marker.set_curve(curve)
-    marker.set_t(3.4)
+    marker.set_point((2.0, 1.5))
     x, y = marker.getData()
-    np.testing.assert_allclose([x[0], y[0]], curve.evaluate([3.4])[0])
-    np.testing.assert_allclose(marker.point, curve.evaluate([3.4])[0])
-    moved = curve.with_point(4, (4.0, 3.0))
-    marker.set_curve(moved)  # keeps t, follows the curve
-    np.testing.assert_allclose(marker.point, moved.evaluate([3.4])[0])
-    marker.set_t(50.0)  # an open curve: clamped to the end
-    np.testing.assert_allclose(marker.point, moved.points[-1])
-    closed = wave(7, 3, closed=True)
-    marker.set_curve(closed)
-    marker.set_t(closed.domain[1] + 1.5)  # a closed curve wraps
-    np.testing.assert_allclose(marker.point, closed.evaluate([closed.domain[0] + 1.5])[0], atol=1e-12)
+    np.testing.assert_allclose([x[0], y[0]], (2.0, 1.5))
+    np.testing.assert_allclose(marker.point, (2.0, 1.5))
+    assert marker.text.pos().x() == 2.0 and marker.text.pos().y() == 1.5
 
 
 def test_derivative_arrows_are_the_taylor_terms(plot):
@@ -168,7 +166,7 @@ def test_derivative_arrows_are_the_taylor_terms(plot):
     plot.addItem(arrows)
     plot.getViewBox().setAspectLocked(True)
     arrows.set_curve(curve)
-    arrows.set_t(2.7)
+    arrows.set_state(cursor_point(curve, 2.7))
     d1, d2 = curve.evaluate([2.7], 1)[0], curve.evaluate([2.7], 2)[0]
     np.testing.assert_allclose(arrows.tangent, d1)
     np.testing.assert_allclose(arrows.second_derivative, d2)
@@ -176,15 +174,16 @@ def test_derivative_arrows_are_the_taylor_terms(plot):
     np.testing.assert_allclose(arrows.second_vector, 0.5 * d2)
     base = curve.evaluate([2.7])[0]
     for k, vector in enumerate((arrows.tangent_vector, arrows.second_vector)):
-        x, y = arrows.shafts[k].getData()
+        x, y = arrows.shafts.line(k)
         np.testing.assert_allclose(np.column_stack([x, y]), [base, base + vector])
         head = arrows.heads[k].pos()
         np.testing.assert_allclose([head.x(), head.y()], base + vector)
     arrows.set_scale(2.0, second_factor=3.0)
     np.testing.assert_allclose(arrows.tangent_vector, 2.0 * d1)
     np.testing.assert_allclose(arrows.second_vector, 2.0 * 3.0 * 0.5 * d2)
-    arrows.set_show_second(False)
-    assert not arrows.shafts[1].isVisible() and arrows.shafts[0].isVisible()
+    arrows.set_shown(True, False)
+    assert len(arrows.shafts.line(1)[0]) == 0 and len(arrows.shafts.line(0)[0]) == 2
+    assert not arrows.heads[1].isVisible() and arrows.heads[0].isVisible()
     for bad in (0.0, -1.0, float("inf"), "x"):
         with pytest.raises(ValueError, match="positive"):
             arrows.set_scale(bad)
@@ -198,11 +197,11 @@ def test_arrow_heads_point_along_the_vector(plot, qtbot):
     plot.getViewBox().setRange(xRange=(-1, 4), yRange=(-1, 2))
     qtbot.wait(20)
     arrows.set_curve(line)
-    arrows.set_t(0.0)  # C'(0) points along +x; ArrowItem angle 0 points left
+    arrows.set_state(cursor_point(line, 0.0))  # C'(0) points along +x; ArrowItem angle 0 points left
     assert arrows.heads[0].opts["angle"] == pytest.approx(180.0)
     up = Curve([(0.0, 0.0), (0.0, 1.0), (0.0, 2.0)], 2)
     arrows.set_curve(up)
-    arrows.set_t(0.5)
+    arrows.set_state(cursor_point(up, 0.5))
     assert arrows.heads[0].opts["angle"] == pytest.approx(90.0)
 
 
@@ -211,8 +210,9 @@ def test_degree_one_has_no_second_derivative_arrow(plot):
     arrows = DerivativeArrows()
     plot.addItem(arrows)
     arrows.set_curve(polyline)
-    arrows.set_t(0.5)
-    assert arrows.shafts[0].isVisible() and not arrows.shafts[1].isVisible()
+    arrows.set_state(cursor_point(polyline, 0.5))
+    assert len(arrows.shafts.line(0)[0]) == 2 and len(arrows.shafts.line(1)[0]) == 0
+    assert arrows.heads[0].isVisible() and not arrows.heads[1].isVisible()
     np.testing.assert_allclose(arrows.second_vector, 0.0)
 
 
@@ -222,7 +222,7 @@ def test_degree_one_has_no_second_derivative_arrow(plot):
 def comb_segments(item):
     """The comb item's teeth ``(base, tip)`` and envelope segments, from what is drawn."""
     x, y = item.getData()
-    connect = item.opts["connect"]
+    connect = item.connections(0)
     points = np.column_stack([x, y])
     return points, np.asarray(connect, dtype=bool)
 
@@ -391,10 +391,15 @@ def test_everything_on_for_a_closed_degree_five_curve(plot, qtbot):
     plot.addItem(highlight.basis_item)
     for item in (marker, arrows, comb, highlight.curve_item, highlight.point_item):
         curve_plot.addItem(item)
-    for item in (marker, arrows, comb, highlight):
+    for item in (arrows, comb, highlight):
         item.set_curve(curve)
-    cursor.sigMoved.connect(marker.set_t)
-    cursor.sigMoved.connect(arrows.set_t)
+
+    def follow(t):
+        state = cursor_point(curve, t)
+        marker.set_point(state.point)
+        arrows.set_state(state)
+
+    cursor.sigMoved.connect(follow)
     lo, hi = curve.domain
     for k, t in enumerate(np.linspace(lo, hi, 23)):
         cursor.set_t(t)
@@ -405,7 +410,7 @@ def test_everything_on_for_a_closed_degree_five_curve(plot, qtbot):
     assert np.all(np.isfinite(x)) and np.all(np.isfinite(y))
     assert comb.comb.base.shape == (9, 24, 2)
     moved = curve.with_point(3, (0.5, 0.5))
-    for item in (marker, arrows, comb, highlight):
+    for item in (arrows, comb, highlight):
         item.set_curve(moved)
     cursor.set_curve(moved)
     qtbot.wait(20)
@@ -436,8 +441,8 @@ def test_basis_derivative_curves_are_the_cores_derivatives(plot, closed):
         assert np.all(np.diff(rows) == 1)
         assert np.all(np.diff(t[rows, 0]) > 0)
     # drawn: one item per colour; all samples of that colour
-    drawn = sum(len(it.getData()[0]) for it in item.items.values() if it.isVisible())
-    assert drawn == t.size
+    drawn = sum(len(x) for _, x, _ in item.lines_drawn())
+    assert drawn == t.size and len(item.lines_drawn()) == len(set(item.names))
     item.set_derivative(2)
     t2, values2, _ = item.data
     np.testing.assert_allclose(
@@ -455,8 +460,9 @@ def test_basis_derivative_items_break_between_functions(plot):
     item = BasisDerivativeCurves(colour_of=lambda j: "#336699", samples_per_span=5)  # one colour for all
     plot.addItem(item)
     item.set_curve(curve)
-    (only,) = [it for it in item.items.values() if it.isVisible()]
-    connect = np.asarray(only.opts["connect"], bool)
+    (only,) = item.lines_drawn()
+    assert only[0] == "#336699"
+    connect = item.connections(0)
     t, values, functions = item.data
     assert np.count_nonzero(~connect) == len(np.unique(functions))  # one break after each function
 

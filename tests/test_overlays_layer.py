@@ -8,9 +8,10 @@ import pytest
 from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
-from bspline_editor.app.math_layer import MathControls, MathLayer
-from bspline_editor.app.math_panel import MathPanel
-from bspline_editor.app.palette import BASIS_COLOURS, function_colours
+from bspline_editor.app.mathematics.controls import MathControls
+from bspline_editor.app.mathematics.layer import MathLayer
+from bspline_editor.app.mathematics.panel import MathPanel
+from bspline_editor.app.plots.palette import BASIS_COLOURS, function_colours
 from bspline_editor.core import basis
 from bspline_editor.document import Document
 from bspline_editor.examples import figure_6_7, wave
@@ -118,10 +119,10 @@ def test_toggles_hide_and_bring_items_up_to_date(setup, qtbot):
     assert (low, high) == pytest.approx((-0.05, 1.05))
     assert not layer.basis_derivatives.isVisible()
     controls.tangent_box.setChecked(True)
-    assert layer.arrows.isVisible() and layer.arrows.shafts[0].isVisible() and not layer.arrows.shafts[1].isVisible()
+    assert layer.arrows.isVisible() and layer.arrows.heads[0].isVisible() and not layer.arrows.heads[1].isVisible()
     controls.second_box.setChecked(True)
     controls.tangent_box.setChecked(False)
-    assert layer.arrows.shafts[1].isVisible() and not layer.arrows.shafts[0].isVisible()
+    assert layer.arrows.heads[1].isVisible() and not layer.arrows.heads[0].isVisible()
     controls.hover_box.setChecked(False)
     assert not layer.hover.enabled
 

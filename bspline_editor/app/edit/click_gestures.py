@@ -21,13 +21,13 @@ The plots are reached through the views' public API only (``plot_widget``,
 from __future__ import annotations
 
 import numpy as np
-import pyqtgraph as pg
 from PySide6 import QtCore
 
-from ..core import Curve
-from ..document import Change
-from ..editing.nearest import nearest_parameter
-from .palette import cosmetic_pen
+from ...core import Curve
+from ...core.operations import removal_error
+from ...document import Change
+from ...editing.nearest import nearest_parameter
+from ..plots.markers import Markers
 
 __all__ = ["EditGestures", "CURVE_PICK_PX", "AXIS_PICK_PX"]
 
@@ -40,8 +40,8 @@ LEFT = QtCore.Qt.MouseButton.LeftButton
 CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
 
 
-def _ring(size: float) -> pg.ScatterPlotItem:
-    ring = pg.ScatterPlotItem(symbol="o", size=size, pen=cosmetic_pen(SELECTION_COLOUR), brush=pg.mkBrush(None))
+def _ring(size: float) -> Markers:
+    ring = Markers("o", size, brush=None, pen=SELECTION_COLOUR)
     ring.setZValue(30)
     ring.hide()
     return ring
@@ -114,15 +114,15 @@ class EditGestures(QtCore.QObject):
         sel = self.selection
         if sel is not None and sel[0] == "point":
             x, y = self.curve.points[sel[1]]
-            self.point_ring.setData([float(x)], [float(y)])
+            self.point_ring.set_positions([x], [y])
             self.point_ring.show()
         else:
             self.point_ring.hide()
         if sel is not None and sel[0] == "knot":
-            dots = self.basis_view.knot_dots.data
+            dots = self.basis_view.knot_dots.positions()
             j = sel[1]
             if j < len(dots):
-                self.knot_ring.setData([float(dots["x"][j])], [float(dots["y"][j])])
+                self.knot_ring.set_positions([dots[j, 0]], [dots[j, 1]])
             self.knot_ring.show()
         else:
             self.knot_ring.hide()
@@ -183,20 +183,20 @@ class EditGestures(QtCore.QObject):
         self.select("knot", index) if index is not None else self.select(None)
 
     # -- operations ---------------------------------------------------------
-    def _apply(self, make, label: str, done: str) -> Curve | None:
-        """Apply ``make(curve)`` as one undo step; a ``ValueError`` from the core becomes a status message."""
+    def apply(self, make, label: str, done: str) -> Curve | None:
+        """Apply ``make(curve)`` as one undo step; a ``ValueError`` (from the core or the document) becomes a status message."""
         try:
             new = make(self.curve)
+            self.document.apply(new, label)
         except ValueError as exc:
             self.show_status(f"{label}: {exc}")
             return None
-        self.document.apply(new, label)
         self.show_status(done.format(curve=new))
         return new
 
     def insert_knot(self, t: float) -> Curve | None:
         """Insert the knot ``t`` (Boehm): one more control point, the same curve."""
-        return self._apply(
+        return self.apply(
             lambda c: c.insert_knot(t), f"Insert knot t = {t:.4g}", f"Inserted knot t = {t:.6g}; the curve is unchanged, n = {{curve.n}}"
         )
 
@@ -211,7 +211,7 @@ class EditGestures(QtCore.QObject):
 
     def add_point(self, xy) -> Curve | None:
         """Add a control point at ``xy`` (core ``add_point``) and select it."""
-        new = self._apply(lambda c: c.add_point(xy), "Add point", "Added a control point, n = {curve.n}")
+        new = self.apply(lambda c: c.add_point(xy), "Add point", "Added a control point, n = {curve.n}")
         if new is not None:
             rows = np.flatnonzero(np.all(new.points == np.asarray(xy, dtype=float), axis=1))
             if rows.size:
@@ -228,13 +228,11 @@ class EditGestures(QtCore.QObject):
             return None
         kind, i = self.selection
         if kind == "point":
-            return self._apply(
+            return self.apply(
                 lambda c: c.delete_point(i), f"Delete point p{i}", f"Deleted control point p{_subscript(i)}, n = {{curve.n}}"
             )
         curve = self.curve
         try:
-            from ..core.operations import removal_error
-
             error = removal_error(curve, i)
         except ValueError as exc:
             self.show_status(f"Remove knot t{_subscript(i)}: {exc}")
@@ -244,7 +242,7 @@ class EditGestures(QtCore.QObject):
             if error <= 1e-12 * _size(curve)
             else f"the shape changed near the knot (control-point misfit {error:.3g})"
         )
-        return self._apply(
+        return self.apply(
             lambda c: c.remove_knot(i), f"Remove knot t{i}", f"Removed knot t{_subscript(i)}; {effect}, n = {{curve.n}}"
         )
 

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-from ..document import Change
-from .menu_actions import add_action
+from ...document import Change
+from ..window.menus import add_action
 
 __all__ = ["EditActions"]
 
@@ -88,7 +88,7 @@ class EditActions(QtCore.QObject):
             self.gestures.show_status(f"Cannot elevate the degree: {reason}")
             return None
         d = curve.degree
-        return self.gestures._apply(
+        return self.gestures.apply(
             lambda c: c.elevate_degree(),
             f"Elevate degree to {d + 1}",
             f"Degree {d} → {d + 1}: the same curve, n = {{curve.n}} control points",

@@ -23,7 +23,7 @@ from pathlib import Path
 
 from PySide6 import QtCore, QtWidgets
 
-from .. import io
+from ... import io
 
 __all__ = ["Autosave", "Recovery", "default_folder", "INTERVAL_MS"]
 
@@ -79,17 +79,22 @@ class Recovery:
 
 
 class Autosave(QtCore.QObject):
-    """Autosave of ``window``'s document (a :class:`MainWindow` with ``file_actions``).
+    """Autosave of ``document``.
 
-    ``written(path)`` is emitted after each recovery write.
+    ``files`` (the window's :class:`~.file_actions.FileActions`) supplies what
+    autosave needs of the rest of the editor: its ``closing(clean)`` signal, the
+    question about unsaved changes before a restore (``may_discard_changes``),
+    ``show_error`` and ``show_status``. ``parent`` is the widget its own
+    question is shown over. ``written(path)`` is emitted after each recovery write.
     """
 
     written = QtCore.Signal(str)
 
-    def __init__(self, window, folder=None, interval_ms: int = INTERVAL_MS):
-        super().__init__(window)
-        self.window = window
-        self.document = window.document
+    def __init__(self, document, files, parent: QtWidgets.QWidget | None = None, folder=None, interval_ms: int = INTERVAL_MS):
+        super().__init__(parent)
+        self.parent_widget = parent
+        self.document = document
+        self.files = files
         self.folder = Path(folder) if folder is not None else default_folder()
         self.folder.mkdir(parents=True, exist_ok=True)
         token = f"{os.getpid()}-{uuid.uuid4().hex[:8]}"
@@ -103,7 +108,7 @@ class Autosave(QtCore.QObject):
         self.timer.setInterval(int(interval_ms))
         self.timer.timeout.connect(self.write_now)
         self.document.subscribe(self._on_change)
-        window.file_actions.closing.connect(self._window_closing)
+        files.closing.connect(self._window_closing)
         if self.document.modified:
             self.timer.start()
 
@@ -112,7 +117,7 @@ class Autosave(QtCore.QObject):
         """Ask whether to restore ``recovery`` (True) or throw it away (False)."""
         when = time.strftime("%Y-%m-%d %H:%M", time.localtime(recovery.saved_at))
         name = os.path.basename(recovery.document) if recovery.document else "an untitled curve"
-        box = QtWidgets.QMessageBox(self.window)
+        box = QtWidgets.QMessageBox(self.parent_widget)
         box.setIcon(QtWidgets.QMessageBox.Icon.Question)
         box.setWindowTitle("Recover unsaved work")
         box.setText(f"The editor did not close properly. Unsaved changes to {name} were autosaved at {when}.")
@@ -125,7 +130,7 @@ class Autosave(QtCore.QObject):
         return box.clickedButton() is restore
 
     def show_status(self, message: str) -> None:
-        self.window.statusBar().showMessage(message, 8000)
+        self.files.show_status(message)
 
     # -- writing ------------------------------------------------------------
     def _on_change(self, change) -> None:
@@ -235,10 +240,10 @@ class Autosave(QtCore.QObject):
         try:
             curve = io.load(recovery.path)
         except io.DocumentError as exc:
-            self.window.file_actions.show_error("Cannot restore autosaved work", str(exc))
+            self.files.show_error("Cannot restore autosaved work", str(exc))
             recovery.discard()
             return False
-        if not self.window.file_actions.may_discard_changes("restoring the autosaved work"):
+        if not self.files.may_discard_changes("restoring the autosaved work"):
             recovery.lock.unlock()  # kept for the next start
             return False
         base, path = self.document.curve, None

@@ -3,6 +3,8 @@ degree, open/closed, uniform knots, and read-only n, d and the knot vector.
 
 Its widgets send edits to the document and follow the document's curve (after
 an undo too); :meth:`SideMenu.add_group` lets other parts add their own groups.
+The groups sit in a scroll area, so a small screen scrolls the menu instead of
+cutting it off.
 """
 
 from __future__ import annotations
@@ -10,9 +12,10 @@ from __future__ import annotations
 import numpy as np
 from PySide6 import QtCore, QtWidgets
 
-from ..core import Curve
-from ..document import Change, Document
-from ..editing.structure import degree_range, with_degree, with_kind, with_uniform_knots
+from ...core import Curve
+from ...document import Change, Document
+from ...editing.structure import degree_range, with_degree, with_kind, with_uniform_knots
+from .widgets import spin_box
 
 __all__ = ["SideMenu", "format_knots"]
 
@@ -36,7 +39,7 @@ def format_knots(knots) -> str:
 
 
 class SideMenu(QtWidgets.QDockWidget):
-    """Dock with a vertical layout of groups; the first is the curve's structure and facts."""
+    """Dock with a scrolling column of groups; the first is the curve's structure and facts."""
 
     def __init__(self, document: Document, parent=None):
         super().__init__("Menu", parent)
@@ -45,13 +48,18 @@ class SideMenu(QtWidgets.QDockWidget):
         self.document = document
         body = QtWidgets.QWidget()
         self.layout_ = QtWidgets.QVBoxLayout(body)
-        self.setWidget(body)
+        scroll = QtWidgets.QScrollArea()
+        scroll.setObjectName("sideMenuScroll")
+        scroll.setWidgetResizable(True)
+        scroll.setFrameShape(QtWidgets.QFrame.Shape.NoFrame)
+        scroll.setHorizontalScrollBarPolicy(QtCore.Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
+        scroll.setWidget(body)
+        self.scroll_area = scroll
+        self.setWidget(scroll)
 
         structure = QtWidgets.QGroupBox("Curve")
         form = QtWidgets.QFormLayout(structure)
-        self.degree_spin = QtWidgets.QSpinBox()
-        self.degree_spin.setObjectName("degreeSpin")
-        self.degree_spin.setToolTip("Polynomial degree d; the knots become uniform for the new degree")
+        self.degree_spin = spin_box("degreeSpin", 1, 1, "Polynomial degree d; the knots become uniform for the new degree")
         form.addRow("Degree d", self.degree_spin)
         self.closed_toggle = QtWidgets.QCheckBox("Closed")
         self.closed_toggle.setObjectName("closedToggle")
@@ -93,24 +101,22 @@ class SideMenu(QtWidgets.QDockWidget):
         self.closed_toggle.toggled.connect(self._closed_toggled)
         self.uniform_button.clicked.connect(self._uniform_clicked)
         self._shown: Curve | None = None
-        self._follow(document.curve)
+        self._follow(document.curve, force=True)
         document.subscribe(self._on_change)
 
     # -- public -------------------------------------------------------------
     def add_group(self, widget: QtWidgets.QWidget) -> None:
         """Append a group (e.g. a ``QGroupBox``) below the others, above the stretch."""
-        self.layout_.insertWidget(self.layout_.count() - 1, widget)
+        self.layout_.insertWidget(self.layout_.count() - 2, widget)
 
     # -- widgets -> document ------------------------------------------------
     def _apply(self, make, label: str) -> None:
         curve = self.document.curve
         try:
-            new = make(curve)
+            self.document.apply(make(curve), label)
         except ValueError as exc:  # never corrupt the document; show the old state again
             QtWidgets.QToolTip.showText(self.mapToGlobal(QtCore.QPoint(0, 0)), str(exc), self)
             self._follow(curve, force=True)
-            return
-        self.document.apply(new, label)
 
     def _degree_changed(self, value: int) -> None:
         if value != self.document.curve.degree:
@@ -125,25 +131,26 @@ class SideMenu(QtWidgets.QDockWidget):
 
     # -- document -> widgets ------------------------------------------------
     def _on_change(self, change: Change) -> None:
+        if change.kind == "saved" or change.diff.empty:
+            return
         if change.kind == "preview" and len(change.curve.knots) > LIVE_TEXT_LIMIT:
             return  # a long knot vector's text follows on release (the plot shows the dragged value)
-        self._follow(change.curve)
+        self._follow(change.curve, layout=change.diff.layout, knots=change.diff.knots_moved)
 
-    def _follow(self, curve: Curve, force: bool = False) -> None:
-        old = self._shown
-        self._shown = curve
-        if force or old is None or old.degree != curve.degree or old.closed != curve.closed or old.n != curve.n:
+    def _follow(self, curve: Curve, force: bool = False, layout: bool = True, knots: bool = True) -> None:
+        old, self._shown = self._shown, curve
+        if force or (layout and (old is None or (old.degree, old.closed, old.n) != (curve.degree, curve.closed, curve.n))):
             lo, hi = degree_range(curve)
-            for widget, setter in ((self.degree_spin, None), (self.closed_toggle, None)):
+            for widget in (self.degree_spin, self.closed_toggle):
                 widget.blockSignals(True)
             self.degree_spin.setRange(lo, hi)
             self.degree_spin.setValue(curve.degree)
             self.closed_toggle.setChecked(curve.closed)
-            self.degree_spin.blockSignals(False)
-            self.closed_toggle.blockSignals(False)
+            for widget in (self.degree_spin, self.closed_toggle):
+                widget.blockSignals(False)
             self.n_label.setText(str(curve.n))
             self.d_label.setText(str(curve.degree))
-        if force or old is None or not np.array_equal(old.knots, curve.knots) or old.knots.shape != curve.knots.shape:
+        if force or knots:
             lo, hi = curve.domain
             d, N = curve.degree, len(curve.coefficients)
             self.domain_label.setText(f"[t<sub>{d}</sub>, t<sub>{N}</sub>] = [{lo:.6g}, {hi:.6g}]")

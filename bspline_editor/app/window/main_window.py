@@ -1,22 +1,25 @@
 """The editor's main window: the basis plot above the curve plot, the side menu
-on the right, a menu bar for other parts to fill. One :class:`Document` feeds
-every view; the views subscribe to it and redraw from ``document.curve``."""
+on the right, the matrix form at t in a dock below, and the menus. One
+:class:`Document` feeds every view; each part subscribes to it and redraws from
+the change it is handed. This module only puts the parts together."""
 
 from __future__ import annotations
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-from .. import examples
-from ..core import Curve
-from ..document import Document
-from .basis_view import BasisView
-from .curve_view import CurveView
-from .edit_actions import EditActions
-from .edit_gestures import EditGestures
-from .file_actions import FileActions
-from .math_layer import MathControls, MathLayer
-from .math_panel import MathPanel
+from ... import examples
+from ...core import Curve
+from ...document import Document
+from ..edit.click_gestures import EditGestures
+from ..edit.edit_actions import EditActions
+from ..files.file_actions import FileActions
+from ..mathematics.controls import MathControls
+from ..mathematics.layer import MathLayer
+from ..mathematics.panel import MathPanel
+from ..plots.basis_view import BasisView
+from ..plots.curve_view import CurveView
 from .side_menu import SideMenu
+from .window_state import WindowState, default_settings
 
 __all__ = ["MainWindow"]
 
@@ -25,18 +28,21 @@ class MainWindow(QtWidgets.QMainWindow):
     """The B-spline editor window on ``curve`` (the page's Figure 6.7 curve by default).
 
     Attributes for tests, scripts and extensions: ``document``, ``curve``,
-    ``basis_view`` / ``curve_view`` (controllers with ``plot_widget`` and
+    ``basis_view`` / ``curve_view`` (the plot views, with ``plot_widget`` and
     ``add_item``), ``basis_plot`` / ``curve_plot`` (the two ``PlotWidget``),
     ``side_menu`` (dock with ``add_group``), ``file_menu``, ``edit_menu``,
     ``view_menu``; ``math`` (parameter cursor, highlighting, derivatives,
     curvature comb: :class:`MathLayer`) and ``math_panel`` (the matrix form at
-    t, in the ``math_dock``; its toggles are ``math_controls``); ``file_actions``, ``edit_actions`` and ``edit_gestures``
-    (File / Edit menus and click gestures, each with overridable dialog hooks).
+    t, in the ``math_dock``; its toggles are ``math_controls``);
+    ``file_actions``, ``edit_actions`` and ``edit_gestures`` (File / Edit menus
+    and click gestures, each with overridable dialog hooks); ``settings`` and
+    ``window_state`` (the window's geometry and docks, restored at start).
     """
 
-    def __init__(self, curve: Curve | None = None, parent=None):
+    def __init__(self, curve: Curve | None = None, parent=None, settings: QtCore.QSettings | None = None):
         super().__init__(parent)
         self.setWindowTitle("B-spline editor")
+        self.settings = settings if settings is not None else default_settings()
         self.document = Document(curve if curve is not None else examples.figure_6_7())
         self.basis_view = BasisView(self.document, self)
         self.curve_view = CurveView(self.document, self)
@@ -47,6 +53,7 @@ class MainWindow(QtWidgets.QMainWindow):
         splitter.addWidget(self.curve_plot)
         splitter.setStretchFactor(0, 2)
         splitter.setStretchFactor(1, 3)
+        self.splitter = splitter
         self.setCentralWidget(splitter)
         self.side_menu = SideMenu(self.document, self)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.RightDockWidgetArea, self.side_menu)
@@ -57,7 +64,9 @@ class MainWindow(QtWidgets.QMainWindow):
         self.math_dock.setWidget(self.math_panel)
         self.setCorner(QtCore.Qt.Corner.BottomRightCorner, QtCore.Qt.DockWidgetArea.RightDockWidgetArea)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.BottomDockWidgetArea, self.math_dock)
-        self.math = MathLayer(self.document, self.basis_plot, self.curve_plot, self.math_panel)
+        self.math = MathLayer(
+            self.document, self.basis_plot, self.curve_plot, self.math_panel, points_item=self.curve_view.point_markers
+        )
         self.math_controls = MathControls(self.math)
         self.side_menu.add_group(self.math_controls)
         lo, hi = self.document.curve.domain
@@ -77,15 +86,20 @@ class MainWindow(QtWidgets.QMainWindow):
         cancel.activated.connect(self.cancel_drag)
         # File and Edit menus, click gestures on the plots, the status bar for their messages
         self.edit_gestures = EditGestures(self)
-        self.file_actions = FileActions(self)
+        self.file_actions = FileActions(self, self.settings)
         self.edit_actions = EditActions(self, self.edit_gestures)
         self.statusBar()
-        self.resize(1400, 900)
-        self.resizeDocks([self.math_dock], [300], QtCore.Qt.Orientation.Vertical)
+        self.window_state = WindowState(self, self.settings)
+        if not self.window_state.restore():
+            self.resizeDocks([self.math_dock], [max(160, int(0.3 * self.height()))], QtCore.Qt.Orientation.Vertical)
 
     def cancel_drag(self) -> bool:
-        """Esc: abandon a knot or point drag in progress (the curve goes back to where it started)."""
-        return self.basis_view.cancel_drag() or self.curve_view.cancel_drag()
+        """Esc: abandon the drag in progress (the curve goes back to where it started); True if there was one."""
+        gesture = self.document.gesture
+        if gesture is None:
+            return False
+        gesture.cancel()
+        return True
 
     @property
     def curve(self) -> Curve:
@@ -101,5 +115,7 @@ class MainWindow(QtWidgets.QMainWindow):
         return self.curve_view.plot_widget
 
     def closeEvent(self, event):
-        """Closing asks about unsaved changes (see :meth:`FileActions.handle_close`)."""
+        """Closing asks about unsaved changes (see :meth:`FileActions.handle_close`), then keeps the layout."""
         self.file_actions.handle_close(event)
+        if event.isAccepted():
+            self.window_state.save()

@@ -5,31 +5,32 @@ changes; the Save / Discard / Cancel question before work would be lost.
 Every question to the user goes through a small hook method (``ask_save_changes``,
 ``ask_open_path``, ``ask_save_path``, ``ask_export_image``, ``show_error``), so
 tests and scripts answer them by replacing the method instead of a modal loop.
-Files are read and written by :mod:`bspline_editor.io`; a file that fails to load
-shows its :class:`~bspline_editor.io.DocumentError` and leaves the document as it was.
+Files are read and written by :mod:`bspline_editor.io`, images by
+:mod:`.image_export`; a file that fails to load shows its
+:class:`~bspline_editor.io.DocumentError` and leaves the document as it was.
 """
 
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
 from pathlib import Path
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-from .. import examples, io
-from ..core import Curve
-from .menu_actions import add_action
+from ... import examples, io
+from ...core import Curve
+from ..window.menus import add_action
+from ..window.window_state import default_settings
+from .image_export import ExportImageDialog, ExportImageRequest, export_image
 
 __all__ = [
     "FileActions",
-    "ExportImageRequest",
     "RECENT_KEY",
     "RECENT_LIMIT",
     "add_recent",
+    "default_settings",
     "title_for",
     "with_document_extension",
-    "export_image",
 ]
 
 APP_TITLE = "B-spline editor"
@@ -38,8 +39,6 @@ RECENT_LIMIT = 8
 DOCUMENT_FILTER = f"B-spline documents (*{io.EXTENSION});;JSON files (*.json);;All files (*)"
 IMAGE_FILTER = "PNG image (*.png);;SVG image (*.svg)"
 CSV_FILTER = "CSV files (*.csv);;All files (*)"
-#: What ``export_image`` can draw: the basis plot above the curve plot, or one of them.
-IMAGE_PARTS = ("both", "basis", "curve")
 
 
 # --------------------------------------------------------------------------
@@ -65,139 +64,9 @@ def add_recent(recent: list[str], path: str, limit: int = RECENT_LIMIT) -> list[
     return ([path] + [p for p in recent if os.path.abspath(p) != path])[:limit]
 
 
-@dataclass(frozen=True)
-class ExportImageRequest:
-    """What to export: ``part`` in ``IMAGE_PARTS``, ``size`` ``(width, height)`` in pixels (PNG)."""
-
-    part: str = "both"
-    size: tuple[int, int] = (1600, 1200)
-
-
-# --------------------------------------------------------------------------
-# image export (scene rendering: vector for SVG, any size for PNG)
-# --------------------------------------------------------------------------
-def _plot_widgets(window, part: str):
-    if part not in IMAGE_PARTS:
-        raise ValueError(f"part must be one of {', '.join(IMAGE_PARTS)}, got {part!r}")
-    return {"both": [window.basis_plot, window.curve_plot], "basis": [window.basis_plot], "curve": [window.curve_plot]}[
-        part
-    ]
-
-
-def _natural_size(widgets) -> tuple[int, int]:
-    """Width and height of the widgets stacked as on screen."""
-    return max(w.viewport().width() for w in widgets), sum(w.viewport().height() for w in widgets)
-
-
-def _paint_plots(painter: QtGui.QPainter, widgets, width: int, height: int) -> None:
-    """Draw the plots' scenes stacked top to bottom into ``width`` x ``height``, each keeping its aspect."""
-    natural_w, natural_h = _natural_size(widgets)
-    scale = min(width / natural_w, height / natural_h)
-    x0 = (width - natural_w * scale) / 2
-    y = (height - natural_h * scale) / 2
-    for widget in widgets:
-        vp = widget.viewport()
-        source = widget.mapToScene(vp.rect()).boundingRect()
-        target = QtCore.QRectF(x0, y, vp.width() * scale, vp.height() * scale)
-        widget.scene().render(painter, target, source, QtCore.Qt.AspectRatioMode.IgnoreAspectRatio)
-        y += vp.height() * scale
-
-
-def export_image(window, path: str, part: str = "both", size: tuple[int, int] | None = None) -> None:
-    """Write the plots ``part`` of ``window`` to ``path``: SVG (vector) if it ends in ``.svg``, else PNG.
-
-    ``size`` is the image size in pixels (default: as on screen); the plots keep
-    their aspect inside it on white. Raises ``OSError`` when the file cannot be
-    written and ``ValueError`` for a bad ``part`` or ``size``.
-    """
-    widgets = _plot_widgets(window, part)
-    width, height = size if size is not None else _natural_size(widgets)
-    if not (isinstance(width, int) and isinstance(height, int) and 16 <= width <= 20000 and 16 <= height <= 20000):
-        raise ValueError(f"image size must be two integers between 16 and 20000 pixels, got {size!r}")
-    path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise OSError(f"cannot write {path!r}: the folder {folder!r} does not exist")
-    if path.lower().endswith(".svg"):
-        from PySide6 import QtSvg
-
-        generator = QtSvg.QSvgGenerator()
-        generator.setFileName(path)
-        generator.setSize(QtCore.QSize(width, height))
-        generator.setViewBox(QtCore.QRect(0, 0, width, height))
-        generator.setTitle("B-spline editor export")
-        generator.setResolution(round(widgets[0].logicalDpiX()))  # as on screen: fonts and markers keep their size
-        painter = QtGui.QPainter(generator)
-        painter.fillRect(QtCore.QRectF(0, 0, width, height), QtGui.QColor("white"))
-        _paint_plots(painter, widgets, width, height)
-        painter.end()
-        if not os.path.isfile(path) or os.path.getsize(path) == 0:
-            raise OSError(f"cannot write {path!r}: Qt could not write the SVG")
-        return
-    image = QtGui.QImage(width, height, QtGui.QImage.Format.Format_ARGB32)
-    image.fill(QtGui.QColor("white"))
-    painter = QtGui.QPainter(image)
-    painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing, True)
-    painter.setRenderHint(QtGui.QPainter.RenderHint.TextAntialiasing, True)
-    _paint_plots(painter, widgets, width, height)
-    painter.end()
-    if not image.save(path, "PNG"):
-        raise OSError(f"cannot write {path!r}: Qt could not save the PNG")
-
-
-class ExportImageDialog(QtWidgets.QDialog):
-    """Which plots to export and the PNG size (the height follows the plots' aspect unless edited)."""
-
-    def __init__(self, window, parent=None):
-        super().__init__(parent)
-        self.setWindowTitle("Export image")
-        self._window = window
-        form = QtWidgets.QFormLayout(self)
-        self.part_combo = QtWidgets.QComboBox()
-        for part, text in (("both", "Both plots"), ("basis", "Basis functions"), ("curve", "Curve")):
-            self.part_combo.addItem(text, part)
-        form.addRow("Plots", self.part_combo)
-        self.width_spin = QtWidgets.QSpinBox()
-        self.height_spin = QtWidgets.QSpinBox()
-        for spin in (self.width_spin, self.height_spin):
-            spin.setRange(16, 20000)
-            spin.setSuffix(" px")
-        form.addRow("PNG width", self.width_spin)
-        form.addRow("PNG height", self.height_spin)
-        form.addRow(QtWidgets.QLabel("SVG files are vector images; their size only sets the proportions."))
-        buttons = QtWidgets.QDialogButtonBox(
-            QtWidgets.QDialogButtonBox.StandardButton.Ok | QtWidgets.QDialogButtonBox.StandardButton.Cancel
-        )
-        buttons.accepted.connect(self.accept)
-        buttons.rejected.connect(self.reject)
-        form.addRow(buttons)
-        self.part_combo.currentIndexChanged.connect(self._part_changed)
-        self.width_spin.valueChanged.connect(self._width_changed)
-        self._part_changed()
-
-    def _aspect(self) -> float:
-        w, h = _natural_size(_plot_widgets(self._window, self.part_combo.currentData()))
-        return h / max(w, 1)
-
-    def _part_changed(self, *args) -> None:
-        self.width_spin.setValue(2 * _natural_size(_plot_widgets(self._window, self.part_combo.currentData()))[0])
-        self._width_changed(self.width_spin.value())
-
-    def _width_changed(self, value: int) -> None:
-        self.height_spin.setValue(max(16, round(value * self._aspect())))
-
-    def request(self) -> ExportImageRequest:
-        return ExportImageRequest(self.part_combo.currentData(), (self.width_spin.value(), self.height_spin.value()))
-
-
 # --------------------------------------------------------------------------
 # the File menu
 # --------------------------------------------------------------------------
-def default_settings() -> QtCore.QSettings:
-    """Where the recent-files list lives: the user's ``bspline-editor`` settings (tests replace this)."""
-    return QtCore.QSettings("bspline-editor", "bspline-editor")
-
-
 def _standard_shortcuts(key: QtGui.QKeySequence.StandardKey, fallback: str | None = None) -> list:
     keys = QtGui.QKeySequence.keyBindings(key)
     return keys if keys or fallback is None else [QtGui.QKeySequence(fallback)]

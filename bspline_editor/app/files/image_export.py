@@ -1,0 +1,179 @@
+"""Export the plots as an image: PNG at any size, or SVG (vector), both plots or one.
+
+The plots' scenes are rendered stacked top to bottom, each keeping its aspect,
+centred on white. A plot that has no room on screen (its splitter collapsed)
+has nothing to render: it is left out of "both", and asking for it alone is
+refused with a message that says how to get it back. The file is written to a
+temporary name in the same folder and renamed when complete, so a failure
+never leaves a partial or empty file behind.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass
+
+from PySide6 import QtCore, QtGui, QtWidgets
+
+__all__ = ["ExportImageDialog", "ExportImageRequest", "IMAGE_PARTS", "export_image", "natural_size"]
+
+#: What ``export_image`` can draw: the basis plot above the curve plot, or one of them.
+IMAGE_PARTS = ("both", "basis", "curve")
+_NAMES = {"basis": "the basis plot", "curve": "the curve plot", "both": "the plots"}
+
+
+@dataclass(frozen=True)
+class ExportImageRequest:
+    """What to export: ``part`` in ``IMAGE_PARTS``, ``size`` ``(width, height)`` in pixels (PNG)."""
+
+    part: str = "both"
+    size: tuple[int, int] = (1600, 1200)
+
+
+def _plot_widgets(window, part: str):
+    if part not in IMAGE_PARTS:
+        raise ValueError(f"part must be one of {', '.join(IMAGE_PARTS)}, got {part!r}")
+    return {"both": [window.basis_plot, window.curve_plot], "basis": [window.basis_plot], "curve": [window.curve_plot]}[
+        part
+    ]
+
+
+def _shown(widgets):
+    """The widgets that have pixels on screen."""
+    return [w for w in widgets if w.viewport().width() > 0 and w.viewport().height() > 0]
+
+
+def natural_size(window, part: str) -> tuple[int, int]:
+    """Width and height of the plots of ``part`` stacked as on screen (0, 0 if none has pixels)."""
+    widgets = _shown(_plot_widgets(window, part))
+    if not widgets:
+        return 0, 0
+    return max(w.viewport().width() for w in widgets), sum(w.viewport().height() for w in widgets)
+
+
+def _paint_plots(painter: QtGui.QPainter, widgets, width: int, height: int) -> None:
+    """Draw the plots' scenes stacked top to bottom into ``width`` x ``height``, each keeping its aspect."""
+    natural_w = max(w.viewport().width() for w in widgets)
+    natural_h = sum(w.viewport().height() for w in widgets)
+    scale = min(width / natural_w, height / natural_h)
+    x0 = (width - natural_w * scale) / 2
+    y = (height - natural_h * scale) / 2
+    for widget in widgets:
+        vp = widget.viewport()
+        source = widget.mapToScene(vp.rect()).boundingRect()
+        target = QtCore.QRectF(x0, y, vp.width() * scale, vp.height() * scale)
+        widget.scene().render(painter, target, source, QtCore.Qt.AspectRatioMode.IgnoreAspectRatio)
+        y += vp.height() * scale
+
+
+def export_image(window, path: str, part: str = "both", size: tuple[int, int] | None = None) -> None:
+    """Write the plots ``part`` of ``window`` to ``path``: SVG (vector) if it ends in ``.svg``, else PNG.
+
+    ``size`` is the image size in pixels (default: as on screen); the plots keep
+    their aspect inside it on white. Raises ``OSError`` when the file cannot be
+    written and ``ValueError`` for a bad ``part`` or ``size`` or when the plots
+    asked for have no room on screen.
+    """
+    widgets = _shown(_plot_widgets(window, part))
+    if not widgets:
+        raise ValueError(
+            f"{_NAMES[part]} has no room on screen (its splitter is collapsed); "
+            "drag the splitter between the plots to show it, then export again"
+        )
+    width, height = size if size is not None else natural_size(window, part)
+    if not (isinstance(width, int) and isinstance(height, int) and 16 <= width <= 20000 and 16 <= height <= 20000):
+        raise ValueError(f"image size must be two integers between 16 and 20000 pixels, got {size!r}")
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise OSError(f"cannot write {path!r}: the folder {folder!r} does not exist")
+    svg = path.lower().endswith(".svg")
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".svg" if svg else ".png")
+    os.close(fd)
+    try:
+        if svg:
+            _write_svg(widgets, tmp, width, height)
+        else:
+            _write_png(widgets, tmp, width, height)
+        os.replace(tmp, path)
+        tmp = None
+    finally:
+        if tmp is not None and os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _write_svg(widgets, path: str, width: int, height: int) -> None:
+    from PySide6 import QtSvg
+
+    generator = QtSvg.QSvgGenerator()
+    generator.setFileName(path)
+    generator.setSize(QtCore.QSize(width, height))
+    generator.setViewBox(QtCore.QRect(0, 0, width, height))
+    generator.setTitle("B-spline editor export")
+    generator.setResolution(round(widgets[0].logicalDpiX()))  # as on screen: fonts and markers keep their size
+    painter = QtGui.QPainter(generator)
+    painter.fillRect(QtCore.QRectF(0, 0, width, height), QtGui.QColor("white"))
+    _paint_plots(painter, widgets, width, height)
+    painter.end()
+    if os.path.getsize(path) == 0:
+        raise OSError(f"cannot write {path!r}: Qt could not write the SVG")
+
+
+def _write_png(widgets, path: str, width: int, height: int) -> None:
+    image = QtGui.QImage(width, height, QtGui.QImage.Format.Format_ARGB32)
+    image.fill(QtGui.QColor("white"))
+    painter = QtGui.QPainter(image)
+    painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing, True)
+    painter.setRenderHint(QtGui.QPainter.RenderHint.TextAntialiasing, True)
+    _paint_plots(painter, widgets, width, height)
+    painter.end()
+    if not image.save(path, "PNG"):
+        raise OSError(f"cannot write {path!r}: Qt could not save the PNG")
+
+
+class ExportImageDialog(QtWidgets.QDialog):
+    """Which plots to export and the PNG size (the height follows the plots' aspect unless edited)."""
+
+    def __init__(self, window, parent=None):
+        super().__init__(parent)
+        self.setWindowTitle("Export image")
+        self._window = window
+        form = QtWidgets.QFormLayout(self)
+        self.part_combo = QtWidgets.QComboBox()
+        for part, text in (("both", "Both plots"), ("basis", "Basis functions"), ("curve", "Curve")):
+            self.part_combo.addItem(text, part)
+        form.addRow("Plots", self.part_combo)
+        self.width_spin = QtWidgets.QSpinBox()
+        self.height_spin = QtWidgets.QSpinBox()
+        for spin in (self.width_spin, self.height_spin):
+            spin.setRange(16, 20000)
+            spin.setSuffix(" px")
+            spin.setKeyboardTracking(False)
+        form.addRow("PNG width", self.width_spin)
+        form.addRow("PNG height", self.height_spin)
+        form.addRow(QtWidgets.QLabel("SVG files are vector images; their size only sets the proportions."))
+        buttons = QtWidgets.QDialogButtonBox(
+            QtWidgets.QDialogButtonBox.StandardButton.Ok | QtWidgets.QDialogButtonBox.StandardButton.Cancel
+        )
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        form.addRow(buttons)
+        self.part_combo.currentIndexChanged.connect(self._part_changed)
+        self.width_spin.valueChanged.connect(self._width_changed)
+        self._part_changed()
+
+    def _natural(self) -> tuple[int, int]:
+        w, h = natural_size(self._window, self.part_combo.currentData())
+        return (w, h) if w and h else (800, 600)
+
+    def _part_changed(self, *args) -> None:
+        self.width_spin.setValue(2 * self._natural()[0])
+        self._width_changed(self.width_spin.value())
+
+    def _width_changed(self, value: int) -> None:
+        w, h = self._natural()
+        self.height_spin.setValue(max(16, round(value * h / max(w, 1))))
+
+    def request(self) -> ExportImageRequest:
+        return ExportImageRequest(self.part_combo.currentData(), (self.width_spin.value(), self.height_spin.value()))

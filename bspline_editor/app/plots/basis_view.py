@@ -1,0 +1,218 @@
+"""The top plot, the page's Figure 6.6: the basis functions ``b_{d,i}`` over the
+domain, the knots as red dots (stacked where repeated) that the user drags.
+
+Drawing is bounded by the screen, not by ``n``: the functions of one colour are
+one path of one :class:`Polylines` item (a connect array breaks it between
+functions), each span gets samples by its on-screen width (:class:`LodSampler`),
+and a knot move recomputes only the spans it reaches and redraws only the
+colours whose functions changed. A move of control points changes nothing here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6 import QtCore
+
+from ...document import Change, Document
+from ...core import Curve
+from ...core.lod_sampling import LodSampler, counts_for_lengths
+from ...editing import movable_knot_mask, stack_levels
+from ...editing.gestures import KnotDrag
+from .markers import Markers
+from .palette import ANTIALIAS_LIMIT, BASIS_COLOURS, KNOT_RED, cosmetic_pen, function_colours
+from .plot_view import PlotView
+from .polylines import Polylines
+
+__all__ = ["BasisView", "STACK_STEP"]
+
+#: Height between the dots of a stack of equal knots (basis values are in [0, 1]).
+STACK_STEP = 0.055
+#: A knot stops this many pixels short of a neighbour it may not join.
+FULL_STACK_GAP_PX = 4.0
+
+
+def _expand_ranges(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """``concatenate([arange(s, s + l) for s, l in zip(starts, lengths)])``, vectorised."""
+    total = int(lengths.sum())
+    if total == 0:
+        return np.zeros(0, dtype=np.int64)
+    begin = np.cumsum(lengths) - lengths
+    return np.repeat(starts - begin, lengths) + np.arange(total)
+
+
+def _subscript(i: int) -> str:
+    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
+class BasisView(PlotView):
+    """The basis plot: draws from the document, turns knot drags into :class:`KnotDrag` gestures."""
+
+    def __init__(self, document: Document, parent=None):
+        super().__init__(document, "Basis functions", "t", "", parent)
+        self.view_box.setMouseEnabled(x=True, y=False)
+        self.view_box.disableAutoRange()
+
+        self.domain_region = pg.LinearRegionItem(
+            # an opaque light grey (on white): a translucent fill costs ~0.4 ms of blending per repaint
+            movable=False, brush=pg.mkBrush(241, 241, 241), pen=cosmetic_pen((90, 90, 90), style=QtCore.Qt.PenStyle.DashLine)
+        )
+        self.domain_region.setZValue(-10)
+        self.add_item(self.domain_region)
+        self.curves = Polylines([cosmetic_pen(colour) for colour in BASIS_COLOURS], cached=True)
+        self.add_item(self.curves)
+        self.knot_dots = Markers("o", 9, brush=KNOT_RED, draggable=True, horizontal_only=True)
+        self.knot_dots.setZValue(10)
+        self.add_item(self.knot_dots)
+        self.drag_label = pg.TextItem("", color="k", anchor=(0.5, 1.2), fill=pg.mkBrush(255, 255, 255, 220))
+        self.drag_label.setZValue(20)
+        self.drag_label.hide()
+        self.add_item(self.drag_label, ignore_bounds=True)
+        self._connect_drags(self.knot_dots)
+
+        self._show_layout(document.curve)
+        self.show_domain()
+        self._start_following()
+
+    # -- public -------------------------------------------------------------
+    def show_domain(self) -> None:
+        """Fit the t axis to the knot vector, with the domain shaded in the middle."""
+        k = self.curve.knots
+        self.view_box.setRange(xRange=(float(k[0]), float(k[-1])), yRange=(-0.06, 1.1), padding=0.03)
+
+    def knot_scene_position(self, index: int) -> QtCore.QPointF:
+        """Where knot ``index``'s dot is drawn, in scene coordinates (for tests and scripts)."""
+        return self.knot_dots.scene_position(index)
+
+    # -- document -> plot ---------------------------------------------------
+    def _follow(self, change: Change) -> None:
+        diff, curve = change.diff, change.curve
+        if diff.layout:
+            self._show_layout(curve)
+            if change.kind != "preview":
+                self.show_domain()
+        elif diff.knots.size:
+            self.sampler.update(curve)
+            if not self._relayout():
+                self._draw_colours(self._colours_of_knots(diff.knots))
+            self._draw_knots(curve)
+        elif self.gesture is not None:
+            self._draw_knots(curve)  # the drag label follows the gesture's state
+        if self.gesture is not None and not self.gesture.active:
+            self.drag_label.hide()
+
+    def _redraw_all(self) -> None:
+        self._show_layout(self.curve)
+
+    def _show_layout(self, curve: Curve) -> None:
+        self.colours = function_colours(curve.n, curve.degree, curve.closed)
+        if self.sampler is None:
+            self.sampler = LodSampler(curve, with_points=False)
+        else:
+            self.sampler.update(curve)
+        self._relayout(force=True)
+        self._draw_knots(curve)
+        self._set_title(curve)
+
+    def _set_title(self, curve: Curve) -> None:
+        d, N, n = curve.degree, len(curve.coefficients), curve.n
+        share = f" (b<sub>{d},i+{n}</sub> in the colour of b<sub>{d},i</sub>)" if curve.closed else ""
+        self.plot_widget.getPlotItem().setTitle(
+            f"Basis functions b<sub>{d},i</sub>(t), i = 0..{N - 1}{share}; "
+            f"domain [t<sub>{d}</sub>, t<sub>{N}</sub>] shaded",
+            color="k",
+        )
+
+    # -- level of detail ------------------------------------------------------
+    def _desired_counts(self) -> np.ndarray:
+        """Samples per span from its on-screen width (2 for spans out of view)."""
+        curve = self.sampler.curve
+        d = curve.degree
+        k = curve.knots
+        left, right = k[d : len(curve.coefficients)], k[d + 1 : len(curve.coefficients) + 1]
+        px, _ = self.pixel_size()
+        (x0, x1), _ = self.view_box.viewRange()
+        counts = counts_for_lengths((right - left) / px, px_per_segment=2.5, most=160)
+        counts[(right < x0) | (left > x1)] = 2
+        return counts
+
+    def _lay_out(self, counts: np.ndarray) -> None:
+        self.sampler.set_counts(counts)
+        self._build_groups()
+        self._draw_colours(range(len(BASIS_COLOURS)))
+
+    def _build_groups(self) -> None:
+        """For each colour: which samples and basis values its functions' pieces are, in order."""
+        s = self.sampler
+        curve = s.curve
+        d, n, S = curve.degree, curve.n, s.span_count
+        N = len(curve.coefficients)
+        functions = np.repeat(np.arange(N), d + 1)
+        column = np.tile(np.arange(d, -1, -1), N)  # blocks i-d .. i ascending: column d .. 0
+        blocks = functions - column
+        valid = (blocks >= 0) & (blocks < S)
+        functions, column, blocks = functions[valid], column[valid], blocks[valid]
+        self.function_colour = np.asarray(self.colours)[np.arange(N) % n] % len(BASIS_COLOURS)
+        self._groups = []
+        for c in range(len(BASIS_COLOURS)):
+            pick = self.function_colour[functions] == c
+            f, col, b = functions[pick], column[pick], blocks[pick]
+            lengths = s.counts[b]
+            samples = _expand_ranges(s.offsets[b], lengths)
+            values = samples * (d + 1) + np.repeat(col, lengths)
+            connect = np.ones(len(samples), dtype=bool)
+            ends = np.flatnonzero(np.diff(f) != 0)  # last piece of each function
+            piece_end = np.cumsum(lengths) - 1
+            connect[piece_end[ends]] = False
+            if len(piece_end):
+                connect[piece_end[-1]] = False
+            self._groups.append((samples, values, connect))
+
+    def _colours_of_knots(self, moved: np.ndarray):
+        """Colours of the functions that a move of knots ``moved`` changes: ``b_{j-d-1} .. b_j`` for each ``j``."""
+        d = self.sampler.curve.degree
+        N = len(self.function_colour)
+        functions = (moved[:, None] + np.arange(-d - 1, 1)).ravel()
+        functions = functions[(functions >= 0) & (functions < N)]
+        return np.unique(self.function_colour[functions])
+
+    def _draw_colours(self, colours) -> None:
+        t = self.sampler.t
+        values = self.sampler.values.reshape(-1)
+        self.curves.antialias = values.size <= 2 * ANTIALIAS_LIMIT  # all colours together
+        for c in colours:
+            samples, vidx, connect = self._groups[c]
+            self.curves.set_line(c, t[samples], values[vidx], connect)
+        self.curves.finish()
+
+    def _draw_knots(self, curve: Curve) -> None:
+        k = curve.knots
+        levels = stack_levels(k)
+        self.knot_dots.set_positions(k, levels * STACK_STEP)
+        self.knot_dots.pickable = movable_knot_mask(curve)
+        lo, hi = curve.domain
+        if self.domain_region.getRegion() != (lo, hi):
+            self.domain_region.setRegion((lo, hi))
+        gesture = self.gesture
+        if gesture is not None and gesture.active and gesture.index is not None:
+            j = gesture.index
+            x = float(k[j])
+            self.drag_label.setText(f"t{_subscript(j)} = {x:.4g}")
+            self.drag_label.setPos(x, float(levels[j] * STACK_STEP + 0.03))
+            if not self.drag_label.isVisible():
+                self.drag_label.show()
+                self.drag_label.updateTransform(force=True)  # skipped while it was hidden
+
+    # -- mouse -> gesture -----------------------------------------------------
+    def _begin_gesture(self, index: int, x: float, y: float) -> KnotDrag:
+        return KnotDrag(self.document, index, x)
+
+    def _move_gesture(self, gesture: KnotDrag, x: float, y: float) -> None:
+        before = self.document.curve
+        pixel = self.pixel_size()
+        gesture.move(x, min_gap=FULL_STACK_GAP_PX * pixel[0] if pixel else 0.0)
+        if self.document.curve is before:
+            self._draw_knots(before)  # the knot stopped (at a neighbour): the label still shows it
+
+    def _gesture_ended(self) -> None:
+        self.drag_label.hide()

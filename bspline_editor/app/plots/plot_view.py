@@ -1,0 +1,161 @@
+"""What the basis view and the curve view share: a plot in the book's look that follows
+the document, a level-of-detail layout set by the screen, and the drag of a marker.
+
+Per change of the document a view is handed the change's ``diff`` (computed once
+by the document) and redraws only what it names. The samples each span gets
+come from its size on screen; the layout is redone only when the screen asks
+for clearly more or fewer samples (:func:`needs_relayout`), with headroom so
+that a span growing under a drag does not re-lay out at every move.
+
+A drag is one :class:`~bspline_editor.editing.gestures.Gesture`: the view
+creates it when its marker item reports a press, passes it the moves and
+finishes it on release. Esc cancels it through ``document.gesture`` directly.
+
+A view whose plot has no pixels (a splitter collapsed to zero) draws and
+computes nothing and catches up when it gets its size back.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from PySide6 import QtCore
+
+from ...document import Change, Document
+from .style import book_plot
+
+__all__ = ["PlotView", "needs_relayout", "with_headroom"]
+
+
+def needs_relayout(counts: np.ndarray, desired: np.ndarray) -> bool:
+    """Whether samples ``counts`` per span should be laid out anew for ``desired``: too few, or far too many."""
+    if len(counts) != len(desired):
+        return True
+    return bool(np.any(desired > counts) or np.any(counts > 3 * desired + 4))
+
+
+def with_headroom(desired: np.ndarray) -> np.ndarray:
+    """Counts a little above ``desired``, so that a span growing under a drag does not re-lay out at once."""
+    return np.where(desired <= 2, 2, np.ceil(desired * 1.25).astype(np.int64) + 1)
+
+
+class PlotView(QtCore.QObject):
+    """A plot (``plot_widget``, ``view_box``) following ``document``.
+
+    Subclasses implement :meth:`_follow` (a change of the document),
+    :meth:`_desired_counts` and :meth:`_lay_out` (level of detail),
+    :meth:`_redraw_all` (everything, e.g. after the view got its size back) and,
+    for a drag, :meth:`_begin_gesture` and :meth:`_move_gesture`.
+    """
+
+    def __init__(self, document: Document, title: str, x_label: str, y_label: str, parent=None):
+        super().__init__(parent)
+        self.document = document
+        self.plot_widget = book_plot(title, x_label, y_label)
+        self.view_box = self.plot_widget.getPlotItem().getViewBox()
+        self.gesture = None
+        self.sampler = None
+        self._stale = False  # a change arrived while the plot had no pixels
+
+    def _start_following(self) -> None:
+        """Connect to the view's range and size and to the document (call at the end of ``__init__``)."""
+        self.view_box.sigRangeChanged.connect(self._view_changed)
+        self.view_box.sigResized.connect(self._view_changed)
+        self.document.subscribe(self._on_change)
+
+    # -- public -------------------------------------------------------------
+    def add_item(self, item, ignore_bounds: bool = False) -> None:
+        """Add a graphics item to the plot (data coordinates)."""
+        self.plot_widget.addItem(item, ignoreBounds=ignore_bounds)
+
+    @property
+    def curve(self):
+        return self.document.curve
+
+    def pixel_size(self) -> tuple[float, float] | None:
+        """Data units per pixel ``(px, py)``, or ``None`` while the plot has no pixels."""
+        if self.view_box.width() < 1 or self.view_box.height() < 1:
+            return None
+        px, py = self.view_box.viewPixelSize()
+        if not (math.isfinite(px) and math.isfinite(py) and px > 0 and py > 0):
+            return None
+        return float(px), float(py)
+
+    def cancel_drag(self) -> bool:
+        """Cancel this view's drag in progress (the curve goes back); True if there was one."""
+        gesture = self.gesture
+        if gesture is None or not gesture.active:
+            return False
+        gesture.cancel()
+        return True
+
+    # -- document -> plot ---------------------------------------------------
+    def _on_change(self, change: Change) -> None:
+        if change.kind == "saved":
+            return
+        if self.pixel_size() is None:
+            self._stale = True  # nothing to draw into; catch up when the plot gets pixels
+            return
+        self._follow(change)
+
+    def _follow(self, change: Change) -> None:
+        raise NotImplementedError
+
+    def _redraw_all(self) -> None:
+        raise NotImplementedError
+
+    # -- level of detail ----------------------------------------------------
+    def _desired_counts(self) -> np.ndarray:
+        raise NotImplementedError
+
+    def _lay_out(self, counts: np.ndarray) -> None:
+        raise NotImplementedError
+
+    def _relayout(self, force: bool = False) -> bool:
+        """Lay the samples out anew when the screen asks for more (or far fewer) of them; True if it did."""
+        if self.pixel_size() is None:
+            return False
+        desired = self._desired_counts()
+        if not force and not needs_relayout(self.sampler.counts, desired):
+            return False
+        self._lay_out(with_headroom(desired))
+        return True
+
+    def _view_changed(self, *args) -> None:
+        if self.pixel_size() is None:
+            return
+        if self._stale:
+            self._stale = False
+            self._redraw_all()
+        else:
+            self._relayout()
+
+    # -- mouse -> gesture ---------------------------------------------------
+    def _connect_drags(self, markers) -> None:
+        markers.dragStarted.connect(self._drag_started)
+        markers.dragMoved.connect(self._drag_moved)
+        markers.dragFinished.connect(self._drag_finished)
+
+    def _begin_gesture(self, index: int, x: float, y: float):
+        raise NotImplementedError
+
+    def _move_gesture(self, gesture, x: float, y: float) -> None:
+        raise NotImplementedError
+
+    def _drag_started(self, index: int, x: float, y: float) -> None:
+        self.gesture = self._begin_gesture(index, x, y)
+
+    def _drag_moved(self, index: int, x: float, y: float) -> None:
+        gesture = self.gesture
+        if gesture is not None and gesture.active:
+            self._move_gesture(gesture, x, y)
+
+    def _drag_finished(self, index: int) -> None:
+        gesture, self.gesture = self.gesture, None
+        if gesture is not None:
+            gesture.finish()
+        self._gesture_ended()
+
+    def _gesture_ended(self) -> None:
+        """After a drag ended (finished or cancelled); e.g. hide a drag label."""

@@ -1,0 +1,118 @@
+"""Our own line item: thin cosmetic polylines, one ``QPainterPath`` per pen.
+
+pyqtgraph's ``PlotCurveItem`` does a lot per ``setData`` (finite checks,
+bounds, and a stroked mouse shape that its scene rebuilds for every hover test
+after the data changed). The editor's lines change under the mouse at every
+move and are never clicked, so this item only keeps a path per pen, the
+bounds, and an empty shape (the scene's hover search skips it). Twelve
+``PlotCurveItem``s for the basis plot cost about as much Python per repaint as
+drawing the lines; one item with one path per colour halves that. With
+``cached=True`` (lines that rarely change, like the basis functions during a
+point drag) the device-coordinate cache makes such a repaint one blit.
+
+All pens should be cosmetic and 1 px wide (:func:`.palette.cosmetic_pen`):
+wider pens are many times slower in Qt's raster painter.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6 import QtGui, QtWidgets
+
+from .bounds import PaddedBounds
+
+__all__ = ["Polylines"]
+
+
+class Polylines(PaddedBounds):
+    """``len(pens)`` polylines, each broken into pieces by a connect array, drawn with their own pens."""
+
+    def __init__(self, pens, antialias: bool = True, cached: bool = False):
+        super().__init__()
+        self.pens = list(pens)
+        self._data = [(np.zeros(0), np.zeros(0))] * len(self.pens)
+        self._connect = [None] * len(self.pens)
+        self._paths = [QtGui.QPainterPath() for _ in self.pens]
+        self._bounds = [None] * len(self.pens)
+        self.antialias = bool(antialias)
+        if cached:
+            self.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
+
+    # -- data ---------------------------------------------------------------
+    def set_line(self, k: int, x, y, connect=None) -> None:
+        """Set the points of line ``k``; ``connect[i]`` joins point ``i`` to ``i + 1`` (default: all joined).
+
+        Call :meth:`finish` after the lines of one update (bounds and one repaint).
+        """
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        self._data[k] = (x, y)
+        self._connect[k] = None if connect is None else np.asarray(connect, dtype=bool)
+        if len(x) == 0:
+            self._paths[k] = QtGui.QPainterPath()
+            self._bounds[k] = None
+            return
+        self._paths[k] = pg.arrayToQPath(x, y, "all" if connect is None else self._connect[k])
+        self._bounds[k] = (float(x.min()), float(x.max()), float(y.min()), float(y.max()))
+
+    def set_data(self, x, y, connect=None) -> None:
+        """One-line items: set line 0 and finish."""
+        self.set_line(0, x, y, connect)
+        self.finish()
+
+    def set_pen(self, k: int, pen: QtGui.QPen) -> None:
+        self.pens[k] = pen
+        self.update()
+
+    def set_pens(self, pens) -> None:
+        """Use ``pens`` (one line each); lines beyond the old count start empty."""
+        pens = list(pens)
+        extra = len(pens) - len(self.pens)
+        if extra > 0:
+            self._data += [(np.zeros(0), np.zeros(0))] * extra
+            self._connect += [None] * extra
+            self._paths += [QtGui.QPainterPath() for _ in range(extra)]
+            self._bounds += [None] * extra
+        elif extra < 0:
+            del self._data[len(pens) :], self._connect[len(pens) :], self._paths[len(pens) :], self._bounds[len(pens) :]
+        self.pens = pens
+        self.finish()
+
+    def finish(self) -> None:
+        """New bounds if they changed, and one repaint."""
+        boxes = [b for b in self._bounds if b is not None]
+        if boxes:
+            b = np.array(boxes)
+            self.set_box((float(b[:, 0].min()), float(b[:, 1].max()), float(b[:, 2].min()), float(b[:, 3].max())))
+        else:
+            self.set_box(None)
+        self.update()
+
+    def line(self, k: int = 0):
+        """``(x, y)`` of line ``k`` as last set (for tests and other items)."""
+        return self._data[k]
+
+    def connections(self, k: int = 0) -> np.ndarray:
+        """Which points of line ``k`` join the next (all of them unless a connect array was given)."""
+        x = self._data[k][0]
+        return np.ones(len(x), dtype=bool) if self._connect[k] is None else self._connect[k]
+
+    def getData(self):
+        """``(x, y)`` of line 0, as pyqtgraph's line items have it."""
+        return self._data[0]
+
+    @property
+    def point_count(self) -> int:
+        return int(sum(len(x) for x, _ in self._data))
+
+    # -- QGraphicsItem ------------------------------------------------------
+    def shape(self) -> QtGui.QPainterPath:
+        return QtGui.QPainterPath()  # never under the mouse: hover and click searches skip it
+
+    def paint(self, painter, option, widget=None):
+        painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing, self.antialias)
+        for path, pen in zip(self._paths, self.pens):
+            if not path.isEmpty():
+                painter.setPen(pen)
+                painter.drawPath(path)
