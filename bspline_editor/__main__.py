@@ -62,9 +62,10 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)  # exits 2 with the usage on bad arguments
     if args.file:
         from . import io
+        from .editing.limits import load_editable
 
         try:
-            io.load(args.file)  # a bad document: its error on stderr, exit 2, before any window
+            load_editable(args.file)  # a bad document: its error on stderr, exit 2, before any window
         except io.DocumentError as exc:
             print(f"bspline-editor: {exc}", file=sys.stderr)
             return 2

@@ -98,6 +98,16 @@ def _reject_constant(name: str):
     raise DocumentError(f"{name} is not a valid number in a document (numbers must be finite)")
 
 
+def _unique_keys(pairs):
+    """A JSON object's fields, refusing a key given twice: such a document says two things at once."""
+    data = {}
+    for key, value in pairs:
+        if key in data:
+            raise DocumentError(f'the field "{key}" appears twice in one object; a document must give each field once')
+        data[key] = value
+    return data
+
+
 def _is_number(value) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 
@@ -182,9 +192,9 @@ def curve_from_dict(data) -> Curve:
         )
     expected = n + 2 * degree + 1 if closed else n + degree + 1
     if len(knots) != expected:
-        kind = "closed" if closed else "open"
+        kind = "a closed" if closed else "an open"
         raise DocumentError(
-            f'wrong number of knots: an {kind} degree-{degree} curve with {n} points needs {expected}, '
+            f'wrong number of knots: {kind} degree-{degree} curve with {n} points needs {expected}, '
             f'"knots" has {len(knots)}'
         )
     for i in range(1, len(knots)):
@@ -201,9 +211,11 @@ def loads(text: str) -> Curve:
     if not isinstance(text, str):
         raise DocumentError(f"a document is text, got {type(text).__name__}")
     try:
-        data = json.loads(text, parse_constant=_reject_constant)
-    except DocumentError as exc:  # NaN / Infinity: say where the token is
-        raise DocumentError(f"{exc} {_locate_constant(text)}") from None
+        data = json.loads(text, parse_constant=_reject_constant, object_pairs_hook=_unique_keys)
+    except DocumentError as exc:
+        if "appears twice" in str(exc):
+            raise
+        raise DocumentError(f"{exc} {_locate_constant(text)}") from None  # NaN / Infinity: say where the token is
     except json.JSONDecodeError as exc:
         if exc.pos >= len(text.rstrip()):
             raise DocumentError(

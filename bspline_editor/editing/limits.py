@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import io
 from ..core import Curve
 
-__all__ = ["MAX_COORDINATE", "clamp_position", "editable_problem"]
+__all__ = ["MAX_COORDINATE", "clamp_position", "editable_problem", "load_editable"]
 
 #: The largest magnitude of a coordinate or a knot the editor accepts.
 MAX_COORDINATE = 1e12
@@ -40,3 +41,12 @@ def editable_problem(curve: Curve) -> str | None:
 def clamp_position(xy) -> np.ndarray:
     """``xy`` with each coordinate clipped to ``±MAX_COORDINATE`` (where a drag stops)."""
     return np.clip(np.asarray(xy, dtype=float), -MAX_COORDINATE, MAX_COORDINATE)
+
+
+def load_editable(path) -> Curve:
+    """:func:`bspline_editor.io.load`, refusing also a valid document the editor cannot take (a :class:`~bspline_editor.io.DocumentError`)."""
+    curve = io.load(path)
+    problem = editable_problem(curve)
+    if problem:
+        raise io.DocumentError(f"{path}: {problem}")
+    return curve

@@ -24,6 +24,7 @@ from pathlib import Path
 from PySide6 import QtCore, QtWidgets
 
 from ... import io
+from ...editing.limits import load_editable
 
 __all__ = ["Autosave", "Recovery", "default_folder", "INTERVAL_MS"]
 
@@ -238,7 +239,7 @@ class Autosave(QtCore.QObject):
         Unsaved changes of the open document are asked about first.
         """
         try:
-            curve = io.load(recovery.path)
+            curve = load_editable(recovery.path)
         except io.DocumentError as exc:
             self.files.show_error("Cannot restore autosaved work", str(exc))
             recovery.discard()
@@ -249,7 +250,7 @@ class Autosave(QtCore.QObject):
         base, path = self.document.curve, None
         if recovery.document:
             try:
-                base, path = io.load(recovery.document), os.path.abspath(recovery.document)
+                base, path = load_editable(recovery.document), os.path.abspath(recovery.document)
             except io.DocumentError:
                 pass  # the file is gone or broken: the work comes back untitled
         self.document.replace(base, path)

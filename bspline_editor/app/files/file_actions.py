@@ -19,6 +19,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from ... import examples, io
 from ...core import Curve
+from ...editing.limits import load_editable
 from ..window.menus import add_action
 from ..window.window_state import default_settings
 from .image_export import ExportImageDialog, ExportImageRequest, export_image
@@ -254,7 +255,7 @@ class FileActions(QtCore.QObject):
     def load(self, path: str) -> bool:
         """Read ``path`` into the window without asking about unsaved changes; on failure show the error."""
         try:
-            curve = io.load(path)
+            curve = load_editable(path)
         except io.DocumentError as exc:
             self.show_error("Cannot open document", str(exc))
             if not os.path.exists(path):
