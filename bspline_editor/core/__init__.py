@@ -12,8 +12,34 @@ from .curve import Curve
 from .knots import clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
 from .sampling import SpanSampler
 from .operations import add_point, can_elevate_degree, delete_point, elevate_degree, insert_knot, remove_knot
+from .construction import (
+    BezierPieces,
+    BlossomLabels,
+    CornerCutting,
+    DeBoorConstruction,
+    bezier_pieces,
+    bezier_segments,
+    blossom,
+    blossom_arguments,
+    corner_cutting,
+    de_boor,
+    de_boor_construction,
+    format_blossom,
+)
 
 __all__ = [
+    "BezierPieces",
+    "BlossomLabels",
+    "CornerCutting",
+    "DeBoorConstruction",
+    "bezier_pieces",
+    "bezier_segments",
+    "blossom",
+    "blossom_arguments",
+    "corner_cutting",
+    "de_boor",
+    "de_boor_construction",
+    "format_blossom",
     "Curve",
     "SpanSampler",
     "add_point",
