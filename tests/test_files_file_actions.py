@@ -421,3 +421,37 @@ def test_open_then_edit_then_reopen_restores_exactly(window, answers, tmp_path):
     answers.save_answer = "discard"
     window.file_actions.open(str(path))
     assert window.curve == curve
+
+
+def collapse_basis_plot(window, qtbot):
+    """Drag the splitter between the plots until the basis plot has no height (what a user can do)."""
+    window.splitter.setSizes([0, 1000])
+    qtbot.wait(20)
+    assert window.basis_plot.viewport().height() == 0
+
+
+def test_export_with_a_collapsed_plot_says_why_and_writes_nothing(window, answers, tmp_path, qtbot):
+    collapse_basis_plot(window, qtbot)
+    for name in ("basis.png", "basis.svg"):
+        assert not window.file_actions.export_image(str(tmp_path / name), "basis")
+        assert not (tmp_path / name).exists()  # no empty SVG left behind
+    assert len(answers.errors) == 2 and "splitter" in answers.errors[0][1]
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]  # no temporary files either
+    # "both" draws what is on screen: the curve plot
+    assert window.file_actions.export_image(str(tmp_path / "both.png"), "both", (400, 300))
+    assert len(_colours(QtGui.QImage(str(tmp_path / "both.png")))) > 5
+
+
+def test_a_collapsed_plot_computes_nothing_and_catches_up(window, qtbot):
+    collapse_basis_plot(window, qtbot)
+    view = window.basis_view
+    assert view.pixel_size() is None
+    drawn = [np.array(view.curves.line(c)[1]) for c in range(len(view.curves.pens))]
+    moved = window.curve.with_knots(np.where(np.arange(13) == 5, 3.5, window.curve.knots))
+    window.document.apply(moved, "Move knot")  # the basis plot has no pixels: it waits
+    assert all(np.array_equal(a, np.array(view.curves.line(c)[1])) for c, a in enumerate(drawn))
+    window.splitter.setSizes([400, 600])
+    qtbot.wait(30)
+    assert view.pixel_size() is not None
+    assert view.sampler.curve is window.curve  # caught up with the knot move
+    assert view.knot_dots.positions()[5, 0] == 3.5
