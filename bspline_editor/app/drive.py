@@ -1,8 +1,9 @@
 """Drive the plots with real mouse events (for tests, the drag benchmark and scripts).
 
 Events go to a ``PlotWidget``'s viewport through ``QTest``, exactly as a user's
-mouse would: press, moves, release. pyqtgraph drops moves that come less than
-10 ms apart, so callers pause between moves (``pause`` below).
+mouse would: press, moves, release; clicks, double-clicks (press, release,
+double-click, release, as a mouse sends them), the wheel. pyqtgraph drops moves
+that come less than 10 ms apart, so callers pause between moves (``pause`` below).
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ import time
 from PySide6 import QtCore, QtWidgets
 from PySide6.QtTest import QTest
 
-__all__ = ["viewport_point", "press", "move", "release", "drag", "pause"]
+__all__ = ["viewport_point", "press", "move", "release", "drag", "pause", "click", "double_click", "wheel"]
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
 NO_MODIFIER = QtCore.Qt.KeyboardModifier.NoModifier
@@ -34,16 +35,51 @@ def pause(ms: float = 15.0) -> None:
         time.sleep(0.001)
 
 
-def press(plot_widget, point: QtCore.QPoint, button=LEFT) -> None:
-    QTest.mousePress(plot_widget.viewport(), button, NO_MODIFIER, point)
+def press(plot_widget, point: QtCore.QPoint, button=LEFT, modifiers=NO_MODIFIER) -> None:
+    QTest.mousePress(plot_widget.viewport(), button, modifiers, point)
 
 
 def move(plot_widget, point: QtCore.QPoint) -> None:
     QTest.mouseMove(plot_widget.viewport(), point)
 
 
-def release(plot_widget, point: QtCore.QPoint, button=LEFT) -> None:
-    QTest.mouseRelease(plot_widget.viewport(), button, NO_MODIFIER, point)
+def release(plot_widget, point: QtCore.QPoint, button=LEFT, modifiers=NO_MODIFIER) -> None:
+    QTest.mouseRelease(plot_widget.viewport(), button, modifiers, point)
+
+
+def click(plot_widget, point: QtCore.QPoint, modifiers=NO_MODIFIER, wait_ms: float = 15.0) -> None:
+    """Press and release the left button at ``point`` (with ``modifiers``, e.g. Ctrl)."""
+    press(plot_widget, point, modifiers=modifiers)
+    pause(wait_ms)
+    release(plot_widget, point, modifiers=modifiers)
+    pause(wait_ms)
+
+
+def double_click(plot_widget, point: QtCore.QPoint, wait_ms: float = 15.0) -> None:
+    """What a mouse sends for a double-click: press, release, double-click (the second press), release."""
+    click(plot_widget, point, wait_ms=wait_ms)
+    QTest.mouseDClick(plot_widget.viewport(), LEFT, NO_MODIFIER, point)
+    pause(wait_ms)
+    release(plot_widget, point)
+    pause(wait_ms)
+
+
+def wheel(plot_widget, point: QtCore.QPoint, steps: int, modifiers=NO_MODIFIER) -> None:
+    """Turn the wheel by ``steps`` notches (positive: away from the user, zoom in) over ``point``."""
+    from PySide6 import QtGui
+
+    viewport = plot_widget.viewport()
+    event = QtGui.QWheelEvent(
+        QtCore.QPointF(point),
+        QtCore.QPointF(viewport.mapToGlobal(point)),
+        QtCore.QPoint(0, 0),
+        QtCore.QPoint(0, 120 * int(steps)),
+        QtCore.Qt.MouseButton.NoButton,
+        modifiers,
+        QtCore.Qt.ScrollPhase.NoScrollPhase,
+        False,
+    )
+    QtWidgets.QApplication.sendEvent(viewport, event)
 
 
 def drag(plot_widget, start: QtCore.QPoint, end: QtCore.QPoint, steps: int = 8, during=None, wait_ms: float = 15.0):

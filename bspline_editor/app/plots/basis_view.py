@@ -80,6 +80,13 @@ class BasisView(PlotView):
         k = self.curve.knots
         self.view_box.setRange(xRange=(float(k[0]), float(k[-1])), yRange=(-0.06, 1.1), padding=0.03)
 
+    def shows(self, curve: Curve) -> bool:
+        """The basis functions depend on the degree, the kind and the knots only (not on the points)."""
+        drawn = self.sampler.curve
+        return (drawn.degree, drawn.closed, drawn.n) == (curve.degree, curve.closed, curve.n) and np.array_equal(
+            drawn.knots, curve.knots
+        )
+
     def knot_scene_position(self, index: int) -> QtCore.QPointF:
         """Where knot ``index``'s dot is drawn, in scene coordinates (for tests and scripts)."""
         return self.knot_dots.scene_position(index)

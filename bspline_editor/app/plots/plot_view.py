@@ -82,6 +82,10 @@ class PlotView(QtCore.QObject):
             return None
         return float(px), float(py)
 
+    def shows(self, curve) -> bool:
+        """Whether what the plot draws is ``curve`` (for checks; a plot without pixels may lag behind)."""
+        return self.sampler is not None and self.sampler.curve is curve
+
     def cancel_drag(self) -> bool:
         """Cancel this view's drag in progress (the curve goes back); True if there was one."""
         gesture = self.gesture

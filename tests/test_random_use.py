@@ -1,0 +1,39 @@
+"""Random use of the real window (see ``tests/random_user.py``): a short seeded run in every
+test run; ``BSPLINE_RANDOM_STEPS`` and ``BSPLINE_RANDOM_SEED`` make it a long run or a replay::
+
+    BSPLINE_RANDOM_STEPS=10000 BSPLINE_RANDOM_SEED=7 python -m pytest tests/test_random_use.py -s
+"""
+
+import os
+
+import pytest
+
+from bspline_editor.app import MainWindow
+from random_user import RandomUser
+
+#: The short run of the normal test run: about a minute on the CI machine.
+SHORT_STEPS = 250
+DEFAULT_SEED = 20261214
+
+
+@pytest.fixture
+def window(qtbot, tmp_path):
+    w = MainWindow()
+    qtbot.addWidget(w)
+    w.resize(1200, 800)
+    w.show()
+    qtbot.waitExposed(w)
+    w.activateWindow()
+    qtbot.waitActive(w)
+    qtbot.wait(20)
+    return w
+
+
+def test_random_use_keeps_every_document_valid(window, qtbot, tmp_path):
+    steps = int(os.environ.get("BSPLINE_RANDOM_STEPS", SHORT_STEPS))
+    seed = int(os.environ.get("BSPLINE_RANDOM_SEED", DEFAULT_SEED))
+    user = RandomUser(window, qtbot, seed, str(tmp_path))
+    counts = user.run(steps)
+    print(f"\nrandom use: {steps} steps ({user.idle_steps} idle), seed {seed}, no failure; rules: {dict(sorted(counts.items()))}")
+    assert sum(counts.values()) == steps
+    assert len(counts) >= min(len(user.rules), steps // 20)  # the run really tried most rules
