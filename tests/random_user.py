@@ -293,7 +293,9 @@ class RandomUser:
         rect = plot.viewport().rect()
         return QtCore.QPoint(int(self.rng.integers(5, max(6, rect.width() - 5))), int(self.rng.integers(5, max(6, rect.height() - 5))))
 
-    def _drag(self, plot, start: QtCore.QPoint, end: QtCore.QPoint, escape_at: int | None = None, steps: int = 5) -> None:
+    def _drag(self, plot, start: QtCore.QPoint, end: QtCore.QPoint, escape_at: int | None = None, steps: int = 5) -> bool:
+        """Press, ``steps`` moves, release; Esc after move ``escape_at``. True if Esc met a drag in progress."""
+        escaped = False
         drive.press(plot, start)
         drive.pause(12)
         for i in range(1, steps + 1):
@@ -301,10 +303,12 @@ class RandomUser:
             drive.move(plot, QtCore.QPoint(round(start.x() + (end.x() - start.x()) * f), round(start.y() + (end.y() - start.y()) * f)))
             drive.pause(12)
             if escape_at == i:
+                escaped = self.window.document.gesture is not None
                 QTest.keyClick(self.window, Key.Key_Escape)
                 drive.pause(5)
         drive.release(plot, end)
         drive.pause(12)
+        return escaped
 
     def _key(self, key, modifiers=NONE) -> None:
         QTest.keyClick(self.window.curve_plot, key, modifiers)
@@ -343,10 +347,11 @@ class RandomUser:
         end, kind = self._drag_end(start, other, horizontal=False)
         escape = int(self.rng.integers(1, 5)) if self.rng.random() < 0.15 else None
         before = w.curve
-        self._drag(w.curve_plot, start, end, escape)
-        if escape is not None:
+        escaped = self._drag(w.curve_plot, start, end, escape)
+        self._note(f"p{index} {kind}{' esc' if escape else ''}{' (before the drag began)' if escape and not escaped else ''}")
+        if escaped:
             assert w.curve is before, "Esc did not put the point back"
-        return f"p{index} {kind}{' esc' if escape else ''}"
+        return None
 
     def _knot_drag(self):
         w = self.window
@@ -358,10 +363,11 @@ class RandomUser:
         end, kind = self._drag_end(start, neighbour, horizontal=True)
         escape = int(self.rng.integers(1, 5)) if self.rng.random() < 0.15 else None
         before = w.curve
-        self._drag(w.basis_plot, start, end, escape)
-        if escape is not None:
+        escaped = self._drag(w.basis_plot, start, end, escape)
+        self._note(f"t{index} {kind}{' esc' if escape else ''}{' (before the drag began)' if escape and not escaped else ''}")
+        if escaped:
             assert w.curve is before, "Esc did not put the knot back"
-        return f"t{index} {kind}{' esc' if escape else ''}"
+        return None
 
     def _cursor_drag(self):
         w = self.window

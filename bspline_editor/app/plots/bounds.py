@@ -37,9 +37,6 @@ class PaddedBounds(pg.GraphicsObject):
         self._stale = True
         self.informViewBoundsChanged()
 
-    def data_box(self):
-        return self._box
-
     def viewTransformChanged(self):
         super().viewTransformChanged()
         self.prepareGeometryChange()

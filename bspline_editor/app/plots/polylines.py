@@ -61,10 +61,6 @@ class Polylines(PaddedBounds):
         self.set_line(0, x, y, connect)
         self.finish()
 
-    def set_pen(self, k: int, pen: QtGui.QPen) -> None:
-        self.pens[k] = pen
-        self.update()
-
     def set_pens(self, pens) -> None:
         """Use ``pens`` (one line each); lines beyond the old count start empty."""
         pens = list(pens)
@@ -101,10 +97,6 @@ class Polylines(PaddedBounds):
     def getData(self):
         """``(x, y)`` of line 0, as pyqtgraph's line items have it."""
         return self._data[0]
-
-    @property
-    def point_count(self) -> int:
-        return int(sum(len(x) for x, _ in self._data))
 
     # -- QGraphicsItem ------------------------------------------------------
     def shape(self) -> QtGui.QPainterPath:
