@@ -34,6 +34,7 @@ from bspline_editor import io
 from bspline_editor.app import drive
 from bspline_editor.core import Curve
 from bspline_editor.editing.limits import editable_problem
+from plot_checks import drawn_curve_error_px
 
 CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
 SHIFT = QtCore.Qt.KeyboardModifier.ShiftModifier
@@ -197,39 +198,8 @@ class RandomUser:
 
     def check_drawn_curve(self, tolerance_px: float = 1.0) -> None:
         """The drawn polyline lies on the true curve within ``tolerance_px`` where it is on screen."""
-        view = self.window.curve_view
-        pixel = view.pixel_size()
-        if pixel is None:
-            return
-        px, py = pixel
-        curve = self.window.curve
-        x, y = view.curve_item.line(0)
-        t = view.sampler.t
-        assert len(x) == len(t)
-        (x0, x1), (y0, y1) = view.view_box.viewRange()
-        true = curve.evaluate(t)
-        on_screen = (x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)
-        vertex_error = np.hypot((x - true[:, 0]) / px, (y - true[:, 1]) / py)
-        assert np.all(vertex_error[on_screen] <= tolerance_px), f"a drawn vertex is {vertex_error[on_screen].max():.3g} px off"
-        # the chords: the curve at each chord's middle parameter lies within a pixel of the chord
-        same_block = view.sampler.block[1:] == view.sampler.block[:-1]
-        a = np.column_stack([x[:-1], y[:-1]])[same_block]
-        b = np.column_stack([x[1:], y[1:]])[same_block]
-        mid_t = 0.5 * (t[:-1] + t[1:])[same_block]
-        if mid_t.size == 0:
-            return
-        c = curve.evaluate(mid_t)
-        scale = np.array([px, py])
-        a, b, c = a / scale, b / scale, c / scale
-        ab = b - a
-        length2 = np.einsum("ij,ij->i", ab, ab)
-        s = np.clip(np.einsum("ij,ij->i", c - a, ab) / np.where(length2 > 0, length2, 1.0), 0.0, 1.0)
-        sag = np.hypot(*(c - (a + s[:, None] * ab)).T)
-        mid = 0.5 * (a + b) * scale
-        visible = (mid[:, 0] >= x0) & (mid[:, 0] <= x1) & (mid[:, 1] >= y0) & (mid[:, 1] <= y1)
-        if np.any(visible):
-            worst = float(sag[visible].max())
-            assert worst <= tolerance_px, f"a drawn chord is {worst:.3g} px off the curve"
+        worst = drawn_curve_error_px(self.window)
+        assert worst <= tolerance_px, f"the drawn curve is {worst:.3g} px off the true curve"
 
     def check_history(self) -> None:
         """Undo all the way: the first curve, bit for bit; redo all the way: the last one."""

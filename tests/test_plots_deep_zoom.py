@@ -1,0 +1,50 @@
+"""The curve plot at any zoom: from 1x to 1e8x the drawn curve stays within half a pixel of the
+true curve, also with a control point a million units away, and the number of drawn points
+stays set by the screen."""
+
+import numpy as np
+import pytest
+from PySide6 import QtCore
+
+from bspline_editor.app import MainWindow
+from bspline_editor.examples import figure_6_7
+from plot_checks import drawn_curve_error_px, true_to_drawn_px
+
+
+@pytest.fixture
+def window(qtbot):
+    w = MainWindow()
+    qtbot.addWidget(w)
+    w.resize(1200, 800)
+    w.show()
+    qtbot.waitExposed(w)
+    qtbot.wait(20)
+    return w
+
+
+def zoom_to(window, qtbot, centre, width):
+    box = window.curve_view.view_box
+    box.setRange(xRange=(centre[0] - width / 2, centre[0] + width / 2), yRange=(centre[1] - width / 4, centre[1] + width / 4), padding=0)
+    qtbot.wait(10)
+
+
+@pytest.mark.xfail(reason="the visible part of a span is sampled once the new level of detail lands", strict=True)
+@pytest.mark.parametrize("far_point", [False, True])
+def test_half_a_pixel_at_every_zoom(window, qtbot, far_point):
+    if far_point:
+        c = window.curve
+        window.document.apply(c.with_point(7, (1e6, 1e6)), "far")
+    curve = window.curve
+    full = 10.0
+    for t in (0.37, 2.5, 4.81, 7.2):
+        centre = curve.evaluate([t])[0]
+        speed = float(np.hypot(*curve.evaluate([t], 1)[0]))
+        for zoom in (1, 1e2, 1e4, 1e6, 1e8):
+            width = full / zoom
+            zoom_to(window, qtbot, centre, width)
+            reach = 2.0 * width / speed  # a parameter range that covers the view and more
+            error, seen = true_to_drawn_px(window, t - reach, t + reach)
+            assert seen > 100, "the true curve crosses the view"
+            assert error <= 0.5, f"zoom {zoom:g} at t = {t}: the true curve is {error:.3g} px from the drawn one"
+            assert drawn_curve_error_px(window) <= 0.5
+            assert len(window.curve_view.sampler.t) <= 20 * window.curve_plot.width() + 40 * curve.n
