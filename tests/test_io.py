@@ -134,7 +134,17 @@ BAD_DOCUMENTS = [
     (modified(format=KeyError), ['missing field "format"']),
     (modified(format="svg"), ['"format" must be "bspline-editor"', '"svg"']),
     (modified(version=KeyError), ['missing field "version"']),
-    (modified(version=2), ["version 2", "newer", "version 1"]),
+    (modified(version=3), ["version 3", "newer", "version 2"]),
+    (modified(fit={"points": [[0, 0], [1, 1]], "parametrization": "chordal"}), ['"fit" belongs to version 2', "says version 1"]),
+    (modified(version=2, fit=[1, 2]), ['"fit" must be an object']),
+    (modified(version=2, fit={"points": [[0, 0], [1, 1]]}), ['missing field "fit.parametrization"']),
+    (modified(version=2, fit={"points": [[0, 0], [1, "x"]], "parametrization": "chordal"}), ["fit.points[1][1] (y) must be a number"]),
+    (modified(version=2, fit={"points": [[0, 0], [1, 1]], "parametrization": "random"}), ['"fit.parametrization" must be one of']),
+    (modified(version=2, fit={"points": [[0, 0]], "parametrization": "uniform"}), ["at least 2 data points"]),
+    (modified(version=2, background={"x": 0}), ['missing field "background.path"']),
+    (modified(version=2, background={"path": "a.png", "scale": -1}), ['"background"', "scale must be positive"]),
+    (modified(version=2, background={"path": "a.png", "opacity": 2}), ["opacity must be between 0 and 1"]),
+    (modified(version=2, background={"path": 7}), ['"background.path" must be a file name']),
     (modified(version="1"), ['"version" must be an integer', 'string "1"']),
     (modified(version=0), ['"version" must be 1']),
     (modified(degree=KeyError), ['missing field "degree"']),
@@ -353,3 +363,23 @@ def test_export_points_csv_closed_and_repeated_knots(tmp_path):
     np.testing.assert_allclose(data[0, 1:], data[-1, 1:], atol=1e-12)  # closed: the ends meet
     with pytest.raises(ValueError, match="samples_per_span"):
         bio.export_points_csv(curve, path, samples_per_span=0)
+
+
+def test_version_two_fields_round_trip_and_plain_curves_stay_version_one(tmp_path):
+    from bspline_editor.drawing import Background, Drawing, ThroughPoints
+
+    curve = figure_6_7()
+    plain = json.loads(bio.dumps(curve))
+    assert plain["version"] == 1 and set(plain) == {"format", "version", "degree", "closed", "knots", "points"}
+    fit = ThroughPoints(np.array([[0.0, 0.0], [1.0, 2.0], [3.0, -1.0], [4.0, 0.5]]), "chordal")
+    image = tmp_path / "pictures" / "trace.png"
+    drawing = Drawing(curve, fit, Background(str(image), x=-1.5, y=2.0, scale=0.02, opacity=0.3))
+    path = tmp_path / "d.bspline.json"
+    bio.save_drawing(drawing, path)
+    data = json.loads(path.read_text())
+    assert data["version"] == 2 and data["background"]["path"] == "pictures/trace.png"  # relative to the document
+    assert data["fit"] == {"points": fit.points.tolist(), "parametrization": "chordal"}
+    back = bio.load_drawing(path)
+    assert back == drawing and same_bits(back.curve, curve)
+    assert back.background.path == str(image)
+    assert bio.load(path) == curve  # the curve alone, as before

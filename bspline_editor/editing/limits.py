@@ -43,10 +43,13 @@ def clamp_position(xy) -> np.ndarray:
     return np.clip(np.asarray(xy, dtype=float), -MAX_COORDINATE, MAX_COORDINATE)
 
 
-def load_editable(path) -> Curve:
-    """:func:`bspline_editor.io.load`, refusing also a valid document the editor cannot take (a :class:`~bspline_editor.io.DocumentError`)."""
-    curve = io.load(path)
-    problem = editable_problem(curve)
+def load_editable(path):
+    """:func:`bspline_editor.io.load_drawing`, refusing also a valid document the editor cannot take.
+
+    Returns the :class:`~bspline_editor.drawing.Drawing`; problems are :class:`~bspline_editor.io.DocumentError`.
+    """
+    drawing = io.load_drawing(path)
+    problem = editable_problem(drawing.curve)
     if problem:
         raise io.DocumentError(f"{path}: {problem}")
-    return curve
+    return drawing

@@ -153,16 +153,16 @@ class Autosave(QtCore.QObject):
             self.timer.stop()
             self.remove()
             return False
-        curve = doc.curve
-        if self._written is not None and curve == self._written:
+        drawing = doc.drawing
+        if self._written is not None and drawing == self._written:
             return False
         try:
-            io.save(curve, self.recovery_path)
+            io.save_drawing(drawing, self.recovery_path)
             _write_json_atomic(self.meta_path, {"document": doc.path, "saved_at": time.time(), "pid": os.getpid()})
         except (OSError, ValueError) as exc:
             self.show_status(f"Autosave failed: {exc}")
             return False
-        self._written = curve
+        self._written = drawing
         self.written.emit(str(self.recovery_path))
         return True
 
@@ -239,7 +239,7 @@ class Autosave(QtCore.QObject):
         Unsaved changes of the open document are asked about first.
         """
         try:
-            curve = load_editable(recovery.path)
+            drawing = load_editable(recovery.path)
         except io.DocumentError as exc:
             self.files.show_error("Cannot restore autosaved work", str(exc))
             recovery.discard()
@@ -247,14 +247,14 @@ class Autosave(QtCore.QObject):
         if not self.files.may_discard_changes("restoring the autosaved work"):
             recovery.lock.unlock()  # kept for the next start
             return False
-        base, path = self.document.curve, None
+        base, path = self.document.drawing, None
         if recovery.document:
             try:
                 base, path = load_editable(recovery.document), os.path.abspath(recovery.document)
             except io.DocumentError:
                 pass  # the file is gone or broken: the work comes back untitled
         self.document.replace(base, path)
-        self.document.apply(curve, "Restore autosaved changes")
+        self.document.apply_drawing(drawing, "Restore autosaved changes")
         if not self.document.modified:  # the file on disk already has these changes
             recovery.discard()
             return True

@@ -255,14 +255,14 @@ class FileActions(QtCore.QObject):
     def load(self, path: str) -> bool:
         """Read ``path`` into the window without asking about unsaved changes; on failure show the error."""
         try:
-            curve = load_editable(path)
+            drawing = load_editable(path)
         except io.DocumentError as exc:
             self.show_error("Cannot open document", str(exc))
             if not os.path.exists(path):
                 self._forget(path)
             return False
         path = os.path.abspath(path)
-        self.document.replace(curve, path)
+        self.document.replace(drawing, path)
         self._remember(path)
         self.show_status(f"Opened {path}")
         self.fileChanged.emit(path)
@@ -286,15 +286,14 @@ class FileActions(QtCore.QObject):
     def _write(self, path: str) -> bool:
         if self.document.in_gesture:
             self.document.end_gesture()
-        curve = self.document.curve
+        drawing = self.document.drawing
         try:
-            io.save(curve, path)
+            io.save_drawing(drawing, path)
         except (OSError, ValueError) as exc:
             self.show_error("Cannot save document", f"{path}: {exc}")
             return False
         path = os.path.abspath(path)
-        if self.document.curve == curve:
-            self.document.mark_saved(path)
+        self.document.mark_saved(path, drawing)
         self._remember(path)
         self.show_status(f"Saved {path}")
         self.fileChanged.emit(path)

@@ -1,0 +1,51 @@
+"""Files: the ``.bspline.json`` document format (:mod:`.document`), atomic writing and
+bounded reading (:mod:`.files`), and sampled points as CSV (:mod:`.points_csv`).
+
+Every reader refuses a bad file with a :class:`DocumentError` that names the
+problem and where it is; every writer writes a temporary file in the target's
+folder, flushes it and renames it over the target, so a crash never leaves a
+half-written file.
+"""
+
+from .document import (
+    EXTENSION,
+    FORMAT,
+    VERSION,
+    curve_from_dict,
+    curve_to_dict,
+    drawing_from_dict,
+    drawing_to_dict,
+    dumps,
+    dumps_drawing,
+    load,
+    load_drawing,
+    loads,
+    loads_drawing,
+    save,
+    save_drawing,
+)
+from .errors import DocumentError
+from .files import MAX_BYTES
+from .points_csv import export_points_csv, sample_parameters
+
+__all__ = [
+    "DocumentError",
+    "EXTENSION",
+    "FORMAT",
+    "VERSION",
+    "MAX_BYTES",
+    "curve_from_dict",
+    "curve_to_dict",
+    "drawing_from_dict",
+    "drawing_to_dict",
+    "dumps",
+    "dumps_drawing",
+    "export_points_csv",
+    "load",
+    "load_drawing",
+    "loads",
+    "loads_drawing",
+    "sample_parameters",
+    "save",
+    "save_drawing",
+]
