@@ -18,3 +18,27 @@ def own_user_settings(tmp_path_factory):
     for fmt in (QtCore.QSettings.Format.NativeFormat, QtCore.QSettings.Format.IniFormat):
         QtCore.QSettings.setPath(fmt, QtCore.QSettings.Scope.UserScope, folder)
     yield
+
+
+@pytest.fixture
+def make_window(qtbot):
+    """``make_window(curve=None, size=(1200, 800))``: the real editor window, shown (offscreen) and settled."""
+
+    def make(curve=None, size=(1200, 800)):
+        from bspline_editor.app import MainWindow
+
+        w = MainWindow(curve)
+        qtbot.addWidget(w)
+        w.resize(*size)
+        w.show()
+        qtbot.waitExposed(w)
+        qtbot.wait(20)  # let the first layout (docks, plot ranges) settle, as a user's first look would
+        return w
+
+    return make
+
+
+@pytest.fixture
+def window(make_window):
+    """The editor window on the page's curve, 1200 x 800."""
+    return make_window()

@@ -4,7 +4,6 @@ import os
 import subprocess
 import sys
 
-import pytest
 from PySide6 import QtGui
 
 from bspline_editor.__main__ import build_parser, main

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from scipy.interpolate import BSpline
 
-from bspline_editor.core import Curve, SpanSampler, clamped_uniform_knots
+from bspline_editor.core import Curve, SpanSampler
 from bspline_editor.core.differential import (
     comb_from_samples,
     curvature,

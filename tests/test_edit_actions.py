@@ -8,22 +8,9 @@ from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
 from bspline_editor import examples
-from bspline_editor.app import MainWindow
 from bspline_editor.app.drive import drag, viewport_point
 from bspline_editor.core import Curve
 from bspline_editor.editing.nearest import dense_parameters
-
-
-@pytest.fixture
-def window(qtbot, tmp_path):
-    w = MainWindow()
-    w.file_actions.settings = QtCore.QSettings(str(tmp_path / "settings.ini"), QtCore.QSettings.Format.IniFormat)
-    qtbot.addWidget(w)
-    w.resize(1200, 800)
-    w.show()
-    qtbot.waitExposed(w)
-    qtbot.wait(20)
-    return w
 
 
 def drag_point(window, index, dx=30, dy=-25):

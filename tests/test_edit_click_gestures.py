@@ -9,7 +9,6 @@ from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
 from bspline_editor import examples
-from bspline_editor.app import MainWindow
 from bspline_editor.app.drive import viewport_point
 from bspline_editor.core import Curve
 from bspline_editor.editing.nearest import dense_parameters, nearest_parameter
@@ -17,18 +16,6 @@ from bspline_editor.editing.nearest import dense_parameters, nearest_parameter
 LEFT = QtCore.Qt.MouseButton.LeftButton
 NONE = QtCore.Qt.KeyboardModifier.NoModifier
 CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
-
-
-@pytest.fixture
-def window(qtbot, tmp_path):
-    w = MainWindow()
-    w.file_actions.settings = QtCore.QSettings(str(tmp_path / "settings.ini"), QtCore.QSettings.Format.IniFormat)
-    qtbot.addWidget(w)
-    w.resize(1200, 800)
-    w.show()
-    qtbot.waitExposed(w)
-    qtbot.wait(20)
-    return w
 
 
 def click(qtbot, plot, point, modifiers=NONE):

@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from bspline_editor import examples
-from bspline_editor.core import Curve, multiplicities
+from bspline_editor.core import multiplicities
 from bspline_editor.editing import drag_knot, knot_stack, movable_knot_mask, resolve_stack_index, stack_levels
 
 

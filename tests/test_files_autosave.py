@@ -10,9 +10,8 @@ import sys
 import textwrap
 from pathlib import Path
 
-import numpy as np
 import pytest
-from PySide6 import QtCore, QtGui
+from PySide6 import QtCore
 
 from bspline_editor import examples, io
 from bspline_editor.app import MainWindow

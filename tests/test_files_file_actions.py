@@ -12,7 +12,6 @@ from PySide6 import QtCore, QtGui
 from PySide6.QtTest import QTest
 
 from bspline_editor import examples, io
-from bspline_editor.app import MainWindow
 from bspline_editor.app.files.file_actions import add_recent, title_for, with_document_extension
 from bspline_editor.core import Curve
 
@@ -41,15 +40,9 @@ class Answers:
 
 
 @pytest.fixture
-def window(qtbot, tmp_path):
-    w = MainWindow()
-    w.file_actions.settings = QtCore.QSettings(str(tmp_path / "settings.ini"), QtCore.QSettings.Format.IniFormat)
+def window(make_window):
+    w = make_window()
     w.file_actions.clear_recent()
-    qtbot.addWidget(w)
-    w.resize(1200, 800)
-    w.show()
-    qtbot.waitExposed(w)
-    qtbot.wait(20)  # let the first layout (docks, plot ranges) settle, as a user's first look would
     return w
 
 

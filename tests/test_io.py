@@ -7,7 +7,6 @@ import csv
 import json
 import math
 import os
-import struct
 
 import numpy as np
 import pytest

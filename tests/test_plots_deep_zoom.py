@@ -4,22 +4,8 @@ stays set by the screen."""
 
 import numpy as np
 import pytest
-from PySide6 import QtCore
 
-from bspline_editor.app import MainWindow
-from bspline_editor.examples import figure_6_7
 from plot_checks import drawn_curve_error_px, true_to_drawn_px
-
-
-@pytest.fixture
-def window(qtbot):
-    w = MainWindow()
-    qtbot.addWidget(w)
-    w.resize(1200, 800)
-    w.show()
-    qtbot.waitExposed(w)
-    qtbot.wait(20)
-    return w
 
 
 def zoom_to(window, qtbot, centre, width):

@@ -7,18 +7,11 @@ from PySide6 import QtCore, QtGui
 from bspline_editor import examples
 from bspline_editor.app import MainWindow
 from bspline_editor.app.drive import drag, viewport_point
-from bspline_editor.core import Curve
 
 
 @pytest.fixture
-def window(qtbot):
-    w = MainWindow()
-    qtbot.addWidget(w)
-    w.resize(1400, 900)
-    w.show()
-    qtbot.waitExposed(w)
-    qtbot.wait(20)
-    return w
+def window(make_window):
+    return make_window(size=(1400, 900))
 
 
 def knot_point(window, index):

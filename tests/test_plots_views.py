@@ -1,8 +1,6 @@
 """The views' level of detail and linking: drawn points bounded by the screen, resampled on zoom."""
 
 import numpy as np
-import pytest
-from PySide6 import QtCore
 
 from bspline_editor import examples
 from bspline_editor.app import MainWindow

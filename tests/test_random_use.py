@@ -8,7 +8,6 @@ import os
 
 import pytest
 
-from bspline_editor.app import MainWindow
 from random_user import RandomUser
 
 #: The short run of the normal test run: about a minute on the CI machine.
@@ -17,15 +16,10 @@ DEFAULT_SEED = 20261214
 
 
 @pytest.fixture
-def window(qtbot, tmp_path):
-    w = MainWindow()
-    qtbot.addWidget(w)
-    w.resize(1200, 800)
-    w.show()
-    qtbot.waitExposed(w)
+def window(make_window, qtbot):
+    w = make_window()
     w.activateWindow()
     qtbot.waitActive(w)
-    qtbot.wait(20)
     return w
 
 
