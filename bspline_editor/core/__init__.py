@@ -12,6 +12,8 @@ from .curve import Curve
 from .knots import clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
 from .sampling import SpanSampler
 from .operations import add_point, can_elevate_degree, delete_point, elevate_degree, insert_knot, remove_knot
+from .fitting import Fit, approximate, interpolate, interpolation
+from .parametrization import greville, parameters
 
 __all__ = [
     "Curve",
@@ -29,4 +31,10 @@ __all__ = [
     "find_spans",
     "multiplicities",
     "periodic_uniform_knots",
+    "Fit",
+    "approximate",
+    "interpolate",
+    "interpolation",
+    "greville",
+    "parameters",
 ]
