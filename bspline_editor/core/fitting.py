@@ -6,22 +6,24 @@ Given data points ``Q_0 .. Q_{m-1}``, each gets a parameter ``u_k``
 
 * :func:`interpolation` / :func:`interpolate`: ``n = m`` control points and
   ``C(u_k) = Q_k`` for every ``k``: the square collocation system
-  ``sum_i b_{d,i}(u_k) p_i = Q_k`` (Piegl & Tiller, *The NURBS Book*, 2nd ed., §9.2.1,
-  eq. 9.9; de Boor, *A Practical Guide to Splines*, rev. ed., ch. XIII);
+  ``sum_i b_{d,i}(u_k) p_i = Q_k`` (Piegl & Tiller, *The NURBS Book*, 2nd ed., §9.2.1;
+  de Boor, *A Practical Guide to Splines*, rev. ed., ch. XIII);
 * :func:`approximate`: ``n < m`` control points minimising
   ``sum_k |Q_k - C(u_k)|^2`` through the normal equations ``(B^T B) P = B^T R``
-  (P&T §9.4.1, eqs. 9.63 to 9.67), with the end points kept, ``p_0 = Q_0`` and
+  (P&T §9.4.1), with the end points kept, ``p_0 = Q_0`` and
   ``p_{n-1} = Q_{m-1}``, on an open curve; on a closed curve every control point is
   free. Or, given a ``tolerance``, the fewest control points found whose fit is within it.
 
-Where the parameters are. *Open*: ``u_0 = 0 < .. < u_{m-1} = 1``, clamped knots, the
-domain is ``[0, 1]`` and data point ``k`` is ``C(u_k)``. *Closed*: ``u_0 = 0 < .. <
-u_{m-1} < 1``, periodic knots of period 1, and data point ``k`` is ``C(u_k)`` with
-``u_k`` inside the domain ``[t_d, t_d + 1]``: ``t_d = 0`` (the domain is ``[0, 1]`` and
-data point 0 sits on the seam) for odd degree, and for even degree
-``t_d = (u_{m-1} - 1) / 2 < 0`` when interpolating (the seam halfway between the last
-point and the first), in general the last knot ``<= 0``
-(:func:`.parametrization.periodic_fit_knots`). ``Fit.parameters`` holds the ``u_k``.
+Where the parameters are (``Fit.parameters`` holds the ``u_k``; data point ``k`` is
+``C(u_k)``, to rounding when interpolating):
+
+* *open*: ``u_0 = 0 < .. < u_{m-1} = 1``, clamped knots, the domain is ``[0, 1]``;
+* *closed*: ``u_0 = 0 < .. < u_{m-1} < 1``, periodic knots of period 1, the domain
+  ``[t_d, t_d + 1]`` holds every ``u_k``. Odd degree: ``t_d = 0``, the domain is
+  ``[0, 1]`` and data point 0 sits on the seam. Even degree: ``t_d = (u_{m-1} - 1) / 2``,
+  the seam is halfway along the closing leg (from ``Q_{m-1}`` to ``Q_0``) and the domain
+  is ``[(u_{m-1} - 1) / 2, (u_{m-1} + 1) / 2]``
+  (:func:`.parametrization.periodic_fit_knots`).
 
 The systems are banded (cyclic-banded when closed) and solved as such by
 :func:`.banded.solve_banded`: about ``10^4`` points take milliseconds. The data are
@@ -144,7 +146,7 @@ def _interpolating_points(q, u, knots, d, closed):
 
 
 def _least_squares_points(q, u, knots, n, d, closed):
-    """The control points of the least-squares fit: banded SPD normal equations (P&T eq. 9.67)."""
+    """The control points of the least-squares fit: the banded SPD normal equations (P&T §9.4.1)."""
     spans, values = basis(knots, d, u)
     values = values[0]
     centre = 0.5 * (q.min(axis=0) + q.max(axis=0))
@@ -156,7 +158,7 @@ def _least_squares_points(q, u, knots, n, d, closed):
     else:
         ends = np.zeros((n, 2))
         ends[0], ends[-1] = data[0], data[-1]
-        r = data - np.einsum("kj,kjc->kc", values, ends[cols])  # R_k of P&T eq. 9.63
+        r = data - np.einsum("kj,kjc->kc", values, ends[cols])  # R_k of P&T §9.4.1: the ends' share removed
         free, unknowns = cols - 1, n - 2  # p_1 .. p_{n-2}
     keep = (free >= 0) & (free < unknowns)
     weight = np.where(keep, values, 0.0)
@@ -243,8 +245,10 @@ def approximate(
     Give exactly one of ``n_control`` and ``tolerance``.
 
     ``n_control`` (``d + 1 .. m``): minimise ``sum_k |Q_k - C(u_k)|^2``. *Open*: the
-    clamped knots of P&T eqs. 9.68 and 9.69, ``p_0 = Q_0`` and ``p_{n-1} = Q_{m-1}``
-    kept, the other ``n - 2`` points from the banded SPD normal equations (P&T §9.4.1).
+    clamped knots of P&T eqs. 9.68 and 9.69 (from ``n > m/2 + d`` on, where those lose
+    rank, eq. 9.8's averaging generalised: :func:`.parametrization.approximation_knots`),
+    ``p_0 = Q_0`` and ``p_{n-1} = Q_{m-1}`` kept, the other ``n - 2`` points from the
+    banded SPD normal equations (P&T §9.4.1).
     *Closed*: periodic knots spread over the parameters
     (:func:`.parametrization.periodic_fit_knots`) and all ``n`` points free in the
     cyclic-banded normal equations. ``n_control = m`` is :func:`interpolation`.
@@ -285,7 +289,7 @@ def approximate(
         if n == m:
             message = (
                 f"even interpolation ({m} control points) misses the tolerance {tol:.3g}: "
-                f"max error {trial.max_error:.3g}, below it is rounding"
+                f"its max error {trial.max_error:.3g} is rounding error"
             )
             return replace(trial, message=message)
         n = min(2 * n, m)
