@@ -26,6 +26,8 @@ from .construction import (
     de_boor_construction,
     format_blossom,
 )
+from .fitting import Fit, approximate, interpolate, interpolation
+from .parametrization import greville, parameters
 
 __all__ = [
     "BezierPieces",
@@ -55,4 +57,10 @@ __all__ = [
     "find_spans",
     "multiplicities",
     "periodic_uniform_knots",
+    "Fit",
+    "approximate",
+    "interpolate",
+    "interpolation",
+    "greville",
+    "parameters",
 ]
