@@ -1,20 +1,24 @@
 """The mathematics of bspline-editor: pure numpy, no Qt.
 
 Knot vectors (:mod:`.knots`), basis functions by the page's Algorithm 3 and the
-book's Algorithm 4 (:mod:`.basis`), the curve value (:mod:`.curve`) and the
-span-by-span samplers the editor draws from (:mod:`.sampling` with a fixed count per
-span, :mod:`.lod_sampling` with a count per span chosen by the views), shape-preserving
-editing (:mod:`.operations`) and curvature (:mod:`.differential`).
+book's Algorithm 4 (:mod:`.basis`), the Bezier form of every span's piece
+(:mod:`.bezier`, :mod:`.pieces`), the curve value (:mod:`.curve`,
+:mod:`.evaluation`), the one span-by-span sampler the editor draws from
+(:mod:`.sampling`) and the level of detail that lays it out for a view
+(:mod:`.level_of_detail`), shape-preserving editing (:mod:`.operations` over
+the kernels :mod:`.insertion`, :mod:`.elevation`, :mod:`.removal`,
+:mod:`.point_editing`, :mod:`.periodic`) and curvature (:mod:`.differential`).
 """
 
 from .basis import basis, basis_factors, basis_matrix
 from .curve import Curve
 from .knots import clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
-from .sampling import SpanSampler
 from .operations import add_point, can_elevate_degree, delete_point, elevate_degree, insert_knot, remove_knot
+from .sampling import LodSampler, SpanSampler, sample_parameters
 
 __all__ = [
     "Curve",
+    "LodSampler",
     "SpanSampler",
     "add_point",
     "can_elevate_degree",
@@ -29,4 +33,5 @@ __all__ = [
     "find_spans",
     "multiplicities",
     "periodic_uniform_knots",
+    "sample_parameters",
 ]

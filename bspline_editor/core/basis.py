@@ -15,38 +15,17 @@ matrix, never a Python loop over sample points.
 
 from __future__ import annotations
 
-import numbers
-
 import numpy as np
 
-from .knots import check_degree, check_knots, find_spans
+from .checks import check_degree, check_derivative, domain_parameters, finite_parameters, one_parameter
+from .knots import check_knots, find_spans
 
 __all__ = ["basis", "basis_matrix", "basis_factors", "check_parameters", "finite_parameters", "basis_on_spans"]
 
 
-def finite_parameters(t) -> np.ndarray:
-    """Return ``t`` as a 1-D float array, or raise ``ValueError`` unless it is numbers, all finite."""
-    try:
-        t = np.array(t, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"t must be a number or a sequence of numbers: {exc}") from None
-    if t.ndim > 1:
-        raise ValueError(f"t must be a number or a one-dimensional sequence, got shape {t.shape}")
-    t = np.atleast_1d(t)
-    bad = np.flatnonzero(~np.isfinite(t))
-    if bad.size:
-        raise ValueError(f"t must be finite, t[{bad[0]}] is {t[bad[0]]}")
-    return t
-
-
 def check_parameters(knots: np.ndarray, degree: int, t) -> np.ndarray:
     """Return ``t`` as a 1-D float array, or raise ``ValueError`` if any value is not finite or outside ``[t_d, t_N]``."""
-    t = finite_parameters(t)
-    lo, hi = knots[degree], knots[len(knots) - degree - 1]
-    out = np.flatnonzero((t < lo) | (t > hi))
-    if out.size:
-        raise ValueError(f"t[{out[0]}] = {t[out[0]]} is outside the domain [{lo}, {hi}]")
-    return t
+    return domain_parameters(t, knots[degree], knots[len(knots) - degree - 1])
 
 
 def _weights(knots: np.ndarray, spans: np.ndarray, t: np.ndarray, k: int):
@@ -102,12 +81,6 @@ def basis_on_spans(knots: np.ndarray, degree: int, t: np.ndarray, spans: np.ndar
     return values
 
 
-def _check_derivatives(derivatives) -> int:
-    if isinstance(derivatives, bool) or not isinstance(derivatives, numbers.Integral) or derivatives < 0:
-        raise ValueError(f"derivatives must be an integer >= 0, got {derivatives!r}")
-    return int(derivatives)
-
-
 def basis(knots, degree: int, t, derivatives: int = 0):
     """The ``d + 1`` non-zero basis values (and derivatives) at each parameter.
 
@@ -118,7 +91,7 @@ def basis(knots, degree: int, t, derivatives: int = 0):
     Derivatives above the degree are zero.
     """
     d = check_degree(degree)
-    derivatives = _check_derivatives(derivatives)
+    derivatives = check_derivative(derivatives)
     knots = check_knots(knots, d)
     t = check_parameters(knots, d, t)
     spans = find_spans(knots, d, t)
@@ -127,7 +100,7 @@ def basis(knots, degree: int, t, derivatives: int = 0):
 
 def basis_matrix(knots, degree: int, t, derivative: int = 0) -> np.ndarray:
     """Dense ``(len(t), N)`` matrix of all ``N = len(knots) - degree - 1`` basis functions (or one derivative)."""
-    derivative = _check_derivatives(derivative)
+    derivative = check_derivative(derivative)
     spans, values = basis(knots, degree, t, derivative)
     d = check_degree(degree)
     N = np.size(knots) - d - 1
@@ -148,8 +121,7 @@ def basis_factors(knots, degree: int, t: float):
     """
     d = check_degree(degree)
     knots = check_knots(knots, d)
-    if np.ndim(t) != 0:
-        raise ValueError(f"basis_factors takes one parameter t, got shape {np.shape(t)}")
+    one_parameter(t, "basis_factors takes one parameter t")
     tt = check_parameters(knots, d, [t])
     i = int(find_spans(knots, d, tt)[0])
     factors = []

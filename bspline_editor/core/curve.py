@@ -2,39 +2,39 @@
 
 from __future__ import annotations
 
-import numbers
-
 import numpy as np
 
-from .basis import _check_derivatives, basis_on_spans, check_parameters, finite_parameters
-from .knots import (
+from . import elevation, insertion, point_editing, removal
+from .checks import (
+    check_closed,
     check_degree,
+    check_derivative,
+    check_index,
+    check_points,
+    check_xy,
+    domain_parameters,
+    reduced_parameters,
+)
+from .evaluation import spline_derivatives
+from .knots import (
+    as_knot_array,
     check_knots,
+    check_moved_knots,
+    check_moved_periodic,
     check_periodic,
     clamped_uniform_knots,
-    find_spans,
     periodic_uniform_knots,
 )
+from .pieces import LOCAL_LIMIT, BasisPieces, CurvePieces, knot_blocks, point_blocks
 
-__all__ = ["Curve", "check_points"]
+__all__ = ["Curve", "check_curve"]
 
 
-def check_points(points, degree: int) -> np.ndarray:
-    """Return ``points`` as a read-only ``(n, 2)`` float array, or raise ``ValueError``."""
-    try:
-        p = np.array(points, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"points must be an (n, 2) array of numbers: {exc}") from None
-    if p.ndim != 2 or p.shape[1] != 2:
-        raise ValueError(f"points must have shape (n, 2), got {p.shape}")
-    bad = np.argwhere(~np.isfinite(p))
-    if bad.size:
-        i, c = bad[0]
-        raise ValueError(f"points must be finite, point {i} has {'xy'[c]} = {p[i, c]}")
-    if len(p) < degree + 1:
-        raise ValueError(f"a degree-{degree} curve needs at least {degree + 1} control points, got {len(p)}")
-    p.setflags(write=False)
-    return p
+def check_curve(curve) -> "Curve":
+    """``curve`` itself if it is a :class:`Curve`, else ``ValueError``."""
+    if not isinstance(curve, Curve):
+        raise ValueError(f"expected a Curve, got {type(curve).__name__}")
+    return curve
 
 
 class Curve:
@@ -50,21 +50,22 @@ class Curve:
 
     ``knots=None`` picks the uniform vector of the curve's kind
     (:func:`clamped_uniform_knots` or :func:`periodic_uniform_knots`).
-    Arrays are read-only; the ``with_*`` methods return changed copies.
+    Arrays are read-only; the ``with_*`` methods return changed copies and check
+    only what changed (:meth:`construct_fast` is the trusted path behind them).
+    A curve keeps the polynomial pieces of its spans once they are computed
+    (:attr:`basis_pieces`, :attr:`pieces`), and a copy with a few knots or points
+    moved recomputes only the spans those reach.
     """
 
-    __slots__ = ("_points", "_degree", "_knots", "_closed", "_coefficients", "_period")
+    __slots__ = ("_points", "_degree", "_knots", "_closed", "_coefficients", "_period", "_basis", "_pieces")
 
     def __init__(self, points, degree: int, knots=None, closed: bool = False):
         d = check_degree(degree)
-        if not isinstance(closed, (bool, np.bool_)):
-            raise ValueError(f"closed must be True or False, got {closed!r}")
-        closed = bool(closed)
+        closed = check_closed(closed)
         p = check_points(points, d)
         n = len(p)
         if knots is None:
             k = periodic_uniform_knots(n, d) if closed else clamped_uniform_knots(n, d)
-            k.setflags(write=False)
         else:
             if closed and np.size(knots) != n + 2 * d + 1:
                 raise ValueError(
@@ -72,15 +73,36 @@ class Curve:
                     f"periodic knots, got {np.size(knots)}"
                 )
             k = check_knots(knots, d, n + d if closed else n)
+        period = check_periodic(k, d, n) if closed else None
+        self._init(p, d, k, closed, period)
+
+    @classmethod
+    def construct_fast(cls, points: np.ndarray, degree: int, knots: np.ndarray, closed: bool = False, period=None):
+        """A curve from arrays known to be valid, checking nothing (as scipy's ``BSpline.construct_fast``).
+
+        For internal use: ``points`` ``(n, 2)`` and ``knots`` must be float arrays
+        the caller no longer writes to (they are made read-only), the knots valid
+        for the degree and kind, ``period`` the closed curve's ``t_{n+d} - t_d``
+        (computed when ``None``).
+        """
+        self = object.__new__(cls)
+        self._init(points, int(degree), knots, bool(closed), period)
+        return self
+
+    def _init(self, p: np.ndarray, d: int, k: np.ndarray, closed: bool, period) -> None:
+        p.setflags(write=False)
+        k.setflags(write=False)
+        n = len(p)
         if closed:
-            self._period = check_periodic(k, d, n)
-            coeffs = p[np.arange(n + d) % n]
-            coeffs.setflags(write=False)
+            coefficients = p[np.arange(n + d) % n]
+            coefficients.setflags(write=False)
+            period = float(k[n + d] - k[d]) if period is None else period
         else:
-            self._period = None
-            coeffs = p
+            coefficients, period = p, None
         self._points, self._degree, self._knots, self._closed = p, d, k, closed
-        self._coefficients = coeffs
+        self._coefficients, self._period = coefficients, period
+        self._basis: BasisPieces | None = None
+        self._pieces: CurvePieces | None = None
 
     # -- attributes ---------------------------------------------------------
     @property
@@ -121,24 +143,44 @@ class Curve:
         """``t_{n+d} - t_d`` for a closed curve, ``None`` for an open one."""
         return self._period
 
+    @property
+    def span_count(self) -> int:
+        """The number of spans ``t_d .. t_N`` of the domain (empty ones included): ``N - d``."""
+        return len(self._coefficients) - self._degree
+
+    @property
+    def basis_pieces(self) -> BasisPieces:
+        """The Bezier form of the basis on every span (computed on first use, shared with copies of the same knots)."""
+        if self._basis is None:
+            self._basis = BasisPieces(self._knots, self._degree)
+        return self._basis
+
+    @property
+    def pieces(self) -> CurvePieces:
+        """The Bezier form of the curve on every span (computed on first use)."""
+        if self._pieces is None:
+            self._pieces = CurvePieces(self.basis_pieces, self._coefficients)
+        return self._pieces
+
     # -- evaluation ---------------------------------------------------------
     def reduce_parameters(self, t) -> np.ndarray:
         """``t`` as a checked 1-D array in the domain; a closed curve first reduces it modulo its period."""
-        if not self._closed:
-            return check_parameters(self._knots, self._degree, t)
         lo, hi = self.domain
-        t = finite_parameters(t)
-        inside = (t >= lo) & (t <= hi)
-        reduced = np.where(inside, t, lo + np.mod(t - lo, self._period))
-        return np.clip(reduced, lo, hi)
+        if self._closed:
+            return reduced_parameters(t, lo, hi, self._period)
+        return domain_parameters(t, lo, hi)
 
     def evaluate(self, t, derivative: int = 0) -> np.ndarray:
-        """``C^(r)(t)`` for each parameter, shape ``(len(t), 2)``; ``r = derivative``."""
-        r = _check_derivatives(derivative)
+        """``C^(r)(t)`` for each parameter, shape ``(len(t), 2)``; ``r = derivative`` (zero above the degree).
+
+        Algorithm 3 / 4 for a few parameters, the cached per-span Taylor form for
+        many (see :mod:`.evaluation`); exact to rounding either way.
+        """
+        r = check_derivative(derivative)
         t = self.reduce_parameters(t)
-        spans = find_spans(self._knots, self._degree, t)
-        values = basis_on_spans(self._knots, self._degree, t, spans, r)[r]
-        return self.combine(spans, values)
+        if r > self._degree:
+            return np.zeros((len(t), 2))
+        return spline_derivatives(self.pieces, t, [r])[0]
 
     def combine(self, spans: np.ndarray, values: np.ndarray) -> np.ndarray:
         """``sum_k values[..., k] * c_{i-d+k}`` with ``i = spans``: basis values times the control points."""
@@ -148,34 +190,68 @@ class Curve:
 
     def knot_points(self) -> np.ndarray:
         """``C(t_j)`` for ``j = d .. n`` (open) or ``d .. n+d`` (closed): the page's red markers."""
-        d = self._degree
-        return self.evaluate(self._knots[d : len(self._coefficients) + 1])
+        return self.evaluate(self.knot_values_in_domain())
 
     def knot_values_in_domain(self) -> np.ndarray:
         """The knots ``t_d .. t_N`` that bound the spans of the domain."""
         return self._knots[self._degree : len(self._coefficients) + 1]
 
-    # -- changed copies -----------------------------------------------------
+    # -- changed copies (trusted: only what changed is checked) -------------
     def with_points(self, points) -> "Curve":
         """The same knots and degree with other control points (same count)."""
         p = check_points(points, self._degree)
         if len(p) != self.n:
             raise ValueError(f"expected {self.n} points, got {len(p)}; use Curve(...) to change their number")
-        return Curve(p, self._degree, self._knots, self._closed)
+        moved = np.flatnonzero(np.any(p != self._points, axis=1))
+        return self._moved_points(p, moved)
 
     def with_point(self, index: int, xy) -> "Curve":
-        """A copy with control point ``index`` moved to ``xy``."""
-        if isinstance(index, (bool, np.bool_)) or not isinstance(index, numbers.Integral):
-            raise ValueError(f"point index must be an integer, got {index!r}")
-        if not -self.n <= index < self.n:
-            raise ValueError(f"point index {index} is out of range for {self.n} points")
+        """A copy with control point ``index`` moved to ``xy`` (only the new point is checked)."""
+        i = check_index("point", index, self.n)
         p = np.array(self._points)
-        p[index] = xy
-        return self.with_points(p)
+        p[i] = check_xy(xy, i)
+        return self._moved_points(p, np.array([i]))
+
+    def _moved_points(self, p: np.ndarray, moved: np.ndarray) -> "Curve":
+        new = Curve.construct_fast(p, self._degree, self._knots, self._closed, self._period)
+        new._basis = self._basis
+        if self._pieces is not None and moved.size <= LOCAL_LIMIT:
+            coefficients = moved
+            if self._closed:
+                coefficients = np.concatenate([moved, moved + self.n])
+                coefficients = coefficients[coefficients < len(self._coefficients)]
+            basis = self._pieces.basis
+            new._pieces = self._pieces.moved(basis, new._coefficients, point_blocks(basis, coefficients))
+        return new
 
     def with_knots(self, knots) -> "Curve":
-        """The same points and degree with another knot vector of the same length."""
-        return Curve(self._points, self._degree, knots, self._closed)
+        """The same points and degree with another knot vector of the same length.
+
+        Only the knots that moved are checked, with their neighbours (and, on a
+        closed curve, their periodic copies); another length goes through the
+        full check of :class:`Curve`.
+        """
+        k = as_knot_array(knots)
+        if k.shape != self._knots.shape:
+            return Curve(self._points, self._degree, k, self._closed)
+        moved = np.flatnonzero(k != self._knots)
+        if moved.size == 0:
+            k = self._knots
+        else:
+            check_moved_knots(k, self._degree, moved)
+        period = self._period
+        if self._closed and moved.size:
+            period = check_moved_periodic(k, self._degree, self.n, moved, period)
+        new = Curve.construct_fast(self._points, self._degree, k, self._closed, period)
+        if moved.size == 0:
+            new._basis, new._pieces = self._basis, self._pieces
+        elif self._basis is not None and self._basis.computed() and moved.size <= LOCAL_LIMIT:
+            basis = BasisPieces(k, self._degree)
+            ranges = knot_blocks(self._degree, moved, self._basis.empty, basis.empty)
+            new._basis = basis.adopt(self._basis, ranges)
+            if self._pieces is not None:
+                new._pieces = self._pieces.moved(basis, self._coefficients, ranges)
+        return new
 
     # -- value semantics ----------------------------------------------------
     def __eq__(self, other):
@@ -197,39 +273,34 @@ class Curve:
         kind = "closed" if self._closed else "open"
         return f"Curve(n={self.n}, degree={self._degree}, {kind}, domain={self.domain})"
 
-    # -- editing operations (see :mod:`.operations`) ------------------------
-    def insert_knot(self, t, times: int = 1) -> "Curve":
-        """The same curve with knot ``t`` inserted ``times`` times (Boehm); see :func:`.operations.insert_knot`."""
-        from .operations import insert_knot
+    # -- editing operations (kernels in insertion, elevation, removal, point_editing) --
+    def _edited(self, knots: np.ndarray, rows: np.ndarray, degree: int | None = None) -> "Curve":
+        """The curve of a shape operation's result (valid by construction: nothing re-checked)."""
+        return Curve.construct_fast(rows, self._degree if degree is None else degree, knots, self._closed)
 
-        return insert_knot(self, t, times)
+    def insert_knot(self, t, times: int = 1) -> "Curve":
+        """The same curve with knot ``t`` inserted ``times`` times (Boehm); see :func:`.insertion.insert_knot`."""
+        return self._edited(*insertion.insert_knot(self._knots, self._points, self._degree, self._closed, t, times))
 
     def elevate_degree(self) -> "Curve":
-        """The same curve one degree higher; see :func:`.operations.elevate_degree`."""
-        from .operations import elevate_degree
-
-        return elevate_degree(self)
+        """The same curve one degree higher (Prautzsch); see :func:`.elevation.elevate_degree`."""
+        knots, rows = elevation.elevate_degree(self._knots, self._points, self._degree, self._closed)
+        return self._edited(knots, rows, self._degree + 1)
 
     def can_elevate_degree(self) -> tuple[bool, str]:
-        """``(True, "")`` if :meth:`elevate_degree` applies, else ``(False, reason)``."""
-        from .operations import can_elevate_degree
-
-        return can_elevate_degree(self)
+        """``(True, "")``: every curve can be raised one degree, exactly (kept for the UI's action state)."""
+        return True, ""
 
     def remove_knot(self, index: int) -> "Curve":
-        """The curve with knot ``index`` removed (Tiller); see :func:`.operations.remove_knot`."""
-        from .operations import remove_knot
-
-        return remove_knot(self, index)
+        """The curve with knot ``index`` removed (Tiller); see :func:`.removal.remove_knot`."""
+        return self._edited(*removal.remove_knot(self._knots, self._points, self._degree, self._closed, index))
 
     def delete_point(self, index: int) -> "Curve":
-        """The curve without control point ``index``; see :func:`.operations.delete_point`."""
-        from .operations import delete_point
-
-        return delete_point(self, index)
+        """The curve without control point ``index``; see :func:`.point_editing.delete_point`."""
+        return self._edited(*point_editing.delete_point(self._knots, self._points, self._degree, self._closed, index))
 
     def add_point(self, xy) -> "Curve":
-        """The curve with a new control point at ``xy``; see :func:`.operations.add_point`."""
-        from .operations import add_point
-
-        return add_point(self, xy)
+        """The curve with a new control point at ``xy``; see :func:`.point_editing.add_point`."""
+        p = check_xy(xy)
+        q = point_editing.added_point_index(self._points, self._closed, p)
+        return self._edited(*point_editing.add_point(self._knots, self._points, self._degree, self._closed, q, p))

@@ -1,4 +1,4 @@
-"""Knot vectors: the uniform ones of the editor, validation, and span lookup.
+"""Knot vectors: the uniform ones of the editor, validation (whole or near moved knots), span lookup.
 
 Conventions are the book's: a knot vector ``t_0 <= t_1 <= ... <= t_{N+d}`` of a
 degree-``d`` spline with ``N`` coefficients has the domain ``[t_d, t_N]``; the
@@ -8,40 +8,26 @@ right end of the domain belongs to the last non-empty span.
 
 from __future__ import annotations
 
-import numbers
-
 import numpy as np
+
+from .checks import check_degree, check_integer
 
 __all__ = [
     "clamped_uniform_knots",
     "periodic_uniform_knots",
-    "check_degree",
     "check_knots",
+    "check_moved_knots",
     "check_periodic",
+    "check_moved_periodic",
     "domain_spans",
     "find_spans",
+    "knot_run",
     "last_span",
+    "merged_ranges",
     "multiplicities",
+    "multiplicity",
+    "parameter_grid",
 ]
-
-
-def check_degree(degree) -> int:
-    """Return ``degree`` as an int, or raise ``ValueError`` unless it is an integer >= 1."""
-    if isinstance(degree, bool) or not isinstance(degree, numbers.Integral):
-        if isinstance(degree, float) and degree.is_integer():
-            degree = int(degree)
-        else:
-            raise ValueError(f"degree must be an integer >= 1, got {degree!r}")
-    degree = int(degree)
-    if degree < 1:
-        raise ValueError(f"degree must be an integer >= 1, got {degree}")
-    return degree
-
-
-def _check_count(name: str, value) -> int:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"{name} must be an integer, got {value!r}")
-    return int(value)
 
 
 def clamped_uniform_knots(n: int, degree: int) -> np.ndarray:
@@ -52,7 +38,7 @@ def clamped_uniform_knots(n: int, degree: int) -> np.ndarray:
     ``{0,0,0,1,2,3,4,5,6,7,8,8,8}``.
     """
     d = check_degree(degree)
-    n = _check_count("n", n)
+    n = check_integer("n", n)
     if n < d + 1:
         raise ValueError(f"a degree-{d} curve needs at least {d + 1} control points, got n={n}")
     inner = np.arange(1, n - d, dtype=float)
@@ -66,10 +52,13 @@ def periodic_uniform_knots(n: int, degree: int) -> np.ndarray:
     and the period is ``n``.
     """
     d = check_degree(degree)
-    n = _check_count("n", n)
+    n = check_integer("n", n)
     if n < d + 1:
         raise ValueError(f"a closed degree-{d} curve needs at least {d + 1} control points, got n={n}")
     return np.arange(-d, n + d + 1, dtype=float)
+
+
+# -- validation ---------------------------------------------------------------------
 
 
 def check_knots(knots, degree: int, n_coefficients: int | None = None) -> np.ndarray:
@@ -81,12 +70,7 @@ def check_knots(knots, degree: int, n_coefficients: int | None = None) -> np.nda
     domain ``[t_d, t_N]``.
     """
     d = check_degree(degree)
-    try:
-        k = np.array(knots, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"knots must be a sequence of numbers: {exc}") from None
-    if k.ndim != 1:
-        raise ValueError(f"knots must be one-dimensional, got shape {k.shape}")
+    k = as_knot_array(knots)
     bad = np.flatnonzero(~np.isfinite(k))
     if bad.size:
         raise ValueError(f"knots must be finite numbers, knot {bad[0]} is {k[bad[0]]}")
@@ -97,39 +81,96 @@ def check_knots(knots, degree: int, n_coefficients: int | None = None) -> np.nda
         )
     if k.size < 2 * d + 2:
         raise ValueError(f"a degree-{d} knot vector needs at least {2 * d + 2} knots, got {k.size}")
+    _check_range(k, d, 0, k.size, ends=True)
+    k.setflags(write=False)
+    return k
+
+
+def as_knot_array(knots) -> np.ndarray:
+    """``knots`` as a new one-dimensional float array (nothing else checked)."""
+    try:
+        k = np.array(knots, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"knots must be a sequence of numbers: {exc}") from None
+    if k.ndim != 1:
+        raise ValueError(f"knots must be one-dimensional, got shape {k.shape}")
+    return k
+
+
+def check_moved_knots(k: np.ndarray, degree: int, moved: np.ndarray) -> None:
+    """The checks of :func:`check_knots` near the knots ``moved`` of a vector that was valid before.
+
+    ``k`` has the valid vector's length and differs from it only at the
+    indices ``moved``; a knot reaches the gaps on either side of it and the
+    runs of ``d + 2`` knots it belongs to, so only those are checked, with the
+    same messages. The domain and, when an end knot moved, the total width are
+    checked too.
+    """
+    d = degree
+    values = k[moved]
+    bad = np.flatnonzero(~np.isfinite(values))
+    if bad.size:
+        j = int(moved[bad[0]])
+        raise ValueError(f"knots must be finite numbers, knot {j} is {k[j]}")
+    ends = bool(moved[0] == 0 or moved[-1] == k.size - 1)
+    for lo, hi in merged_ranges(moved - d - 1, moved + d + 2, k.size):
+        _check_range(k, d, lo, hi, ends)
+
+
+def _check_range(k: np.ndarray, d: int, lo: int, hi: int, ends: bool) -> None:
+    """Order, multiplicity and gaps of the knots ``lo .. hi-1``; with ``ends`` the total width; the domain."""
+    part = k[lo:hi]
     with np.errstate(over="ignore"):
-        gaps = np.diff(k)
-        total = k[-1] - k[0]
+        gaps = np.diff(part)
     dec = np.flatnonzero(gaps < 0)
     if dec.size:
-        j = dec[0]
+        j = lo + int(dec[0])
         raise ValueError(f"knots must be non-decreasing, but knot {j + 1} ({k[j + 1]}) < knot {j} ({k[j]})")
     # sorted, so a value repeated more than d+1 times has k[j] == k[j+d+1] somewhere
-    over = np.flatnonzero(k[d + 1 :] == k[: -(d + 1)])
-    if over.size:
-        j = int(over[0])
+    over = np.flatnonzero(part[d + 1 :] == part[: -(d + 1)]) if part.size > d + 1 else []
+    if len(over):
+        j = lo + int(over[0])
         count = int(np.searchsorted(k, k[j], side="right") - j)
         raise ValueError(
             f"knot {k[j]} is repeated {count} times (from index {j}); "
             f"at most degree + 1 = {d + 1} is allowed"
         )
-    if not np.isfinite(total):
-        raise ValueError(f"the knots span [{k[0]}, {k[-1]}], too wide to subtract in floating point")
+    if ends:
+        with np.errstate(over="ignore"):
+            total = k[-1] - k[0]
+        if not np.isfinite(total):
+            raise ValueError(f"the knots span [{k[0]}, {k[-1]}], too wide to subtract in floating point")
     tiny = np.flatnonzero((gaps > 0) & (gaps < np.finfo(float).tiny))
     if tiny.size:
-        j = int(tiny[0])
+        j = lo + int(tiny[0])
         raise ValueError(
-            f"knots {j} and {j + 1} differ by {gaps[j]:.3g}, too little to divide by; make them equal or move them apart"
+            f"knots {j} and {j + 1} differ by {gaps[j - lo]:.3g}, too little to divide by; "
+            "make them equal or move them apart"
         )
     N = k.size - d - 1
     if not k[d] < k[N]:
         raise ValueError(f"the domain [t_{d}, t_{N}] = [{k[d]}, {k[N]}] is empty")
-    k.setflags(write=False)
-    return k
+
+
+def merged_ranges(starts, stops, limit: int) -> list[tuple[int, int]]:
+    """The union of the index ranges ``[starts[i], stops[i])`` clipped to ``[0, limit)``, sorted and merged."""
+    out: list[tuple[int, int]] = []
+    for a, b in sorted(zip(np.maximum(starts, 0).tolist(), np.minimum(stops, limit).tolist())):
+        if b <= a:
+            continue
+        if out and a <= out[-1][1]:
+            out[-1] = (out[-1][0], max(out[-1][1], b))
+        else:
+            out.append((a, b))
+    return out
+
+
+def _period_tolerance(knots: np.ndarray) -> float:
+    return 1e-9 * max(1.0, abs(float(knots[0])), abs(float(knots[-1])))
 
 
 def check_periodic(knots: np.ndarray, degree: int, n: int) -> float:
-    """Check that ``knots`` is periodic for ``n`` points and return the period.
+    """Check that ``knots`` (sorted) is periodic for ``n`` points and return the period.
 
     A closed curve's knot vector has ``n + 2*degree + 1`` knots with
     ``knots[j + n] - knots[j]`` the same for every valid ``j`` (to rounding).
@@ -139,19 +180,40 @@ def check_periodic(knots: np.ndarray, degree: int, n: int) -> float:
         raise ValueError(
             f"a closed curve of {n} points and degree {d} needs {n + 2 * d + 1} knots, got {knots.size}"
         )
-    gaps = knots[n:] - knots[:-n]
-    period = gaps[d]
-    tol = 1e-9 * max(1.0, float(np.max(np.abs(knots))))
-    off = np.flatnonzero(np.abs(gaps - period) > tol)
+    period = float(knots[n + d] - knots[d])
+    _check_period_gaps(knots, n, d, np.arange(knots.size - n), period)
+    return period
+
+
+def check_moved_periodic(knots: np.ndarray, degree: int, n: int, moved: np.ndarray, period: float) -> float:
+    """:func:`check_periodic` for a vector that was periodic with ``period`` and differs at ``moved`` only.
+
+    Only the pairs ``(j, j + n)`` that hold a moved knot are compared, unless the
+    period itself changed (``t_d`` or ``t_{n+d}`` moved alone): then all of them.
+    """
+    d = degree
+    new = float(knots[n + d] - knots[d])
+    if new != period:
+        return check_periodic(knots, d, n)
+    pairs = np.unique(np.concatenate([moved, moved - n]))
+    _check_period_gaps(knots, n, d, pairs[(pairs >= 0) & (pairs < knots.size - n)], period)
+    return period
+
+
+def _check_period_gaps(knots: np.ndarray, n: int, d: int, j: np.ndarray, period: float) -> None:
+    gaps = knots[j + n] - knots[j]
+    off = np.flatnonzero(np.abs(gaps - period) > _period_tolerance(knots))
     if off.size:
-        j = off[0]
+        i = int(j[off[0]])
         raise ValueError(
-            f"closed knot vector is not periodic: knots[{j + n}] - knots[{j}] = {gaps[j]}, "
+            f"closed knot vector is not periodic: knots[{i + n}] - knots[{i}] = {gaps[off[0]]}, "
             f"but the period t_{n + d} - t_{d} is {period}"
         )
     if not period > 0:
         raise ValueError(f"closed knot vector has a non-positive period {period}")
-    return float(period)
+
+
+# -- spans --------------------------------------------------------------------------
 
 
 def multiplicities(knots: np.ndarray) -> np.ndarray:
@@ -187,3 +249,21 @@ def find_spans(knots: np.ndarray, degree: int, t: np.ndarray) -> np.ndarray:
     """Span index ``i`` with ``t_i <= t < t_{i+1}`` for each ``t`` (domain assumed checked)."""
     spans = np.searchsorted(knots, t, side="right") - 1
     return np.minimum(spans, last_span(knots, degree))
+
+
+def parameter_grid(edges: np.ndarray, samples_per_span: int) -> np.ndarray:
+    """``samples_per_span`` even parameters in each interval of the sorted distinct ``edges``, plus the last edge."""
+    s = np.arange(samples_per_span) / samples_per_span
+    t = (edges[:-1, None] + s[None, :] * np.diff(edges)[:, None]).reshape(-1)
+    return np.concatenate([t, edges[-1:]])
+
+
+def multiplicity(knots: np.ndarray, t: float) -> int:
+    """How many knots equal ``t``."""
+    return int(np.searchsorted(knots, t, "right") - np.searchsorted(knots, t, "left"))
+
+
+def knot_run(knots: np.ndarray, j: int) -> tuple[int, int]:
+    """Index range ``lo <= i < hi`` of the knots equal to ``knots[j]``."""
+    v = knots[j]
+    return int(np.searchsorted(knots, v, "left")), int(np.searchsorted(knots, v, "right"))

@@ -1,101 +1,80 @@
-"""Span-by-span sampling of a curve for drawing, with a cached basis and local updates.
+"""The one span-by-span sampler the editor draws from: a count (and a window) per span, derivatives, local updates.
 
-Every knot span ``[t_s, t_{s+1}]`` of the domain gets the same number ``P`` of
-parameters ``t = t_s + h u``, ``h = t_{s+1} - t_s``, ``u = 0, 1/(P-1), .., 1``,
-evaluated with span ``s``'s own polynomial piece (an empty span, ``h = 0``,
-repeats the point ``C(t_s)``). The samples of span ``s`` form block ``s - d`` of
-arrays shaped ``(spans, P, ...)``.
+Block ``b`` is span ``s = b + d`` of the domain. It gets ``counts[b] >= 2``
+samples at ``u = u0 + (u1 - u0) v``, ``v = 0, 1/(P-1), .., 1``, of the span's own
+polynomial piece, where ``[u0, u1] = windows[b]`` is the part of the span to draw
+(the whole span by default; a view zoomed far into a span draws only the part on
+screen, see :mod:`.level_of_detail`). The blocks lie one after another in flat
+arrays (``offsets[b] .. offsets[b+1]``).
 
-On a span each basis function is a polynomial of degree ``d`` in ``u``. The
-sampler evaluates the page's Algorithm 3 at ``d + 1`` Chebyshev-Lobatto nodes
-of the span and turns those values into Bezier (Bernstein) coefficients
-``Z_s`` (a well-conditioned ``(d+1) x (d+1)`` solve, condition number below 65
-for ``d <= 7``). Then
+Every piece comes from the curve's cached Bezier form (:mod:`.pieces`): the
+curve's control points ``Q_r[b]`` of ``C^(r)`` on the span, restricted to the
+window by a blossom matrix (:func:`.bezier.window_matrices`), then evaluated for
+all blocks with the same count by one matrix product with the fixed Bernstein
+matrix ``E_P[p, j] = B_{m,j}(v_p)``. A sample therefore stands for the exact local
+parameter, not for ``t`` rounded to a double (``t`` holds that rounded value, which
+on a tiny window would repeat). Moved control points redo only those products
+for the blocks they reach (``d + 1`` per point); a moved knot redoes ``2d`` blocks
+(more next to empty spans), and the curve's pieces themselves were updated just
+as locally when the new curve was made. :meth:`LodSampler.update` takes the
+:class:`~bspline_editor.core.changes.CurveChange` the document computed (or
+computes it once).
 
-* the curve piece is the Bezier curve with points ``Q_s = Z_s [c_{s-d} .. c_s]``,
-  and all samples are one product with the fixed Bernstein matrix
-  ``E[p, k] = B_{d,k}(u_p)``. The ``r``-th derivative is a polynomial of degree
-  ``d - r``: its own Bezier form comes the same way from Algorithm 4's
-  derivative values at ``d - r + 1`` nodes (differentiating the Bezier form
-  instead would lose digits at high degree);
-* moving control points reuses ``Z_s``: only ``Q_s`` and the product are redone;
-* moving one knot ``t_j`` changes only the pieces of spans ``j-d .. j+d-1``
-  (span ``s`` uses knots ``t_{s-d+1} .. t_{s+d}``), so only those blocks (and
-  empty spans that borrow a neighbour's piece) are evaluated again: the cost
-  does not grow with the number of points.
-
-A sample stands for the exact parameter ``t_s + h u_p``; ``t`` holds it rounded
-to a double, which on a very short span moves ``u`` by about ``eps |t| / h``.
+:class:`SpanSampler` is the fixed-count front of the same sampler, with
+``(spans, P, ...)``-shaped views.
 """
 
 from __future__ import annotations
 
-import numbers
-from math import comb
-
 import numpy as np
 
-from .basis import basis_on_spans
-from .curve import Curve
-from .knots import domain_spans
+from .bezier import bernstein_matrix, window_matrices
+from .changes import CurveChange
+from .checks import check_integer, check_sample_counts
+from .curve import Curve, check_curve
+from .knots import merged_ranges, parameter_grid
+from .pieces import LOCAL_LIMIT, knot_blocks, own_columns, point_blocks
 
-__all__ = ["SpanSampler"]
-
-#: Above this many changed knots or points an update recomputes everything.
-_LOCAL_LIMIT = 8
-
-
-def bernstein_matrix(degree: int, u: np.ndarray, derivative: int = 0) -> np.ndarray:
-    """``E[p, k] = d^r/du^r B_{d,k}(u_p)``, the Bernstein polynomials of degree ``d`` (or a derivative)."""
-    d, r = degree, derivative
-    u = np.asarray(u, dtype=float)[:, None]
-    if r > d:
-        return np.zeros((u.shape[0], d + 1))
-    # d^r/du^r B_{d,k} = d!/(d-r)! sum_j (-1)^(r-j) C(r,j) B_{d-r,k-j}
-    m = d - r
-    k = np.arange(m + 1)
-    low = np.array([comb(m, i) for i in k], dtype=float) * u**k * (1.0 - u) ** (m - k)
-    out = np.zeros((u.shape[0], d + 1))
-    scale = 1.0
-    for i in range(r):
-        scale *= d - i
-    for j in range(r + 1):
-        out[:, j : j + m + 1] += (-1) ** (r - j) * comb(r, j) * low
-    return scale * out
+__all__ = ["LodSampler", "SpanSampler", "sample_parameters"]
 
 
-def _count(name: str, value, minimum: int) -> int:
-    """``value`` as an int >= ``minimum``, or a ``ValueError`` naming ``name``."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Integral,)):
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    if value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value}")
-    return int(value)
+def sample_parameters(curve: Curve, samples_per_span: int) -> np.ndarray:
+    """``samples_per_span`` even parameters in each non-empty span of the domain, plus its right end."""
+    return parameter_grid(np.unique(check_curve(curve).knot_values_in_domain()), samples_per_span)
 
 
-def _check_curve(curve) -> Curve:
-    if not isinstance(curve, Curve):
-        raise ValueError(f"expected a Curve, got {type(curve).__name__}")
-    return curve
+def _check_windows(windows, size: int) -> np.ndarray:
+    w = np.array(windows, dtype=float)
+    if w.shape != (size, 2):
+        raise ValueError(f"expected {size} sample windows (u0, u1), got shape {w.shape}")
+    good = np.isfinite(w).all(axis=1) & (w[:, 0] >= 0.0) & (w[:, 0] < w[:, 1]) & (w[:, 1] <= 1.0)
+    if not good.all():
+        b = int(np.argmin(good))
+        raise ValueError(f"sample windows need 0 <= u0 < u1 <= 1, window {b} is {tuple(w[b])}")
+    return w
 
 
-class SpanSampler:
-    """Samples of a :class:`Curve` (and of its derivatives) at ``P`` parameters per span.
+class LodSampler:
+    """Samples of a :class:`Curve` with a chosen count (and window) per span.
 
-    Attributes, shaped by blocks (one block per span of the domain):
-    ``t`` ``(S, P)`` the parameters, ``spans`` ``(S,)`` the span whose piece each
-    block uses, ``xy`` ``(R+1, S, P, 2)`` the curve and its first ``R``
-    derivatives (a view of ``planes``, ``(R+1, 2, S, P)``, where x and y are
-    each contiguous, as plotting wants them). :meth:`basis_values` gives the
-    non-zero basis values.
+    Arrays, ``M`` samples in all: ``t`` ``(M,)`` the parameters, ``block`` ``(M,)``
+    the block of each sample, ``xy`` ``(M, 2)`` the curve (``None`` when
+    ``with_points`` is False), :meth:`derivative_xy` its derivatives up to
+    ``derivatives``, ``values`` ``(M, d+1)`` the basis values with column ``k`` of
+    block ``b`` the function ``b_{d,b+k}`` (also in an empty span, where the
+    functions that are zero get 0), so that a view can draw function ``i`` from
+    column ``i - b`` of blocks ``i-d .. i``. ``spans[b] = b + d``. ``connect``
+    ``(M,)`` says which sample joins the next one in a drawn polyline (not across
+    a window's cut nor within blocks laid out as not drawn).
     """
 
-    def __init__(self, curve: Curve, samples_per_span: int = 32, derivatives: int = 0):
-        self.samples_per_span = _count("samples_per_span", samples_per_span, 2)
-        self.derivatives = _count("derivatives", derivatives, 0)
-        self._u = np.linspace(0.0, 1.0, self.samples_per_span)
-        self._degree = None
-        self._rebuild(_check_curve(curve))
+    def __init__(self, curve: Curve, counts=None, with_points: bool = True, default_count: int = 16,
+                 derivatives: int = 0, windows=None, drawn=None):
+        self.with_points = bool(with_points)
+        self.default_count = check_integer("default_count", default_count, 2)
+        self.derivatives = check_integer("derivatives", derivatives, 0)
+        self._curve = check_curve(curve)
+        self.set_counts(counts, windows, drawn)
 
     # -- public -------------------------------------------------------------
     @property
@@ -104,7 +83,278 @@ class SpanSampler:
 
     @property
     def span_count(self) -> int:
-        return self.t.shape[0]
+        """Number of blocks ``S``: spans ``t_d .. t_N`` of the domain."""
+        return self._curve.span_count
+
+    @property
+    def sample_count(self) -> int:
+        return len(self.t)
+
+    @property
+    def spans(self) -> np.ndarray:
+        """``spans[b] = b + d``: the span of each block."""
+        return np.arange(self.span_count) + self._curve.degree
+
+    @property
+    def xy(self) -> np.ndarray | None:
+        """``(M, 2)``: ``xy[m] = C(t[m])`` (a view of :attr:`planes`; ``xy[:, 0]`` is contiguous)."""
+        return self.planes[0].T if self.with_points else None
+
+    def derivative_xy(self, r: int) -> np.ndarray:
+        """``(M, 2)``: the ``r``-th derivative ``C^(r)`` at the samples, ``r <= derivatives``."""
+        r = check_integer("derivative", r, 0)
+        if r > self.derivatives or not self.with_points:
+            raise ValueError(f"this sampler keeps derivatives up to {self.derivatives}, asked for {r}")
+        return self.planes[r].T
+
+    @property
+    def values(self) -> np.ndarray:
+        """``(M, d+1)`` basis values (computed when first asked for after a change)."""
+        if self._values is None:
+            self._values = np.empty((self.sample_count, self._curve.degree + 1))
+            self._values_dirty = [(0, self.span_count)]
+        for lo, hi in self._values_dirty:
+            self._basis_blocks(0, lo, hi, self._values, own=True)
+        self._values_dirty = []
+        return self._values
+
+    def set_counts(self, counts=None, windows=None, drawn=None) -> None:
+        """Lay the samples out anew: ``counts[b]`` samples over ``windows[b]`` of block ``b`` (all recomputed).
+
+        ``drawn[b] = False`` marks a block the view does not draw (its samples
+        are not joined in :attr:`connect`).
+        """
+        S = self.span_count
+        counts = np.full(S, self.default_count, dtype=np.int64) if counts is None else check_sample_counts(counts, S)
+        whole = windows is None
+        w = np.tile([0.0, 1.0], (S, 1)) if whole else _check_windows(windows, S)
+        drawn = np.ones(S, dtype=bool) if drawn is None else np.asarray(drawn, dtype=bool).reshape(S)
+        self.counts, self.windows, self.drawn = counts, w, drawn
+        self.offsets = np.concatenate([[0], np.cumsum(counts)])
+        M = int(self.offsets[-1])
+        self.block = np.repeat(np.arange(S), counts)
+        v = (np.arange(M) - self.offsets[:-1][self.block]) / (counts[self.block] - 1)
+        self._last = self.offsets[1:] - 1
+        u = w[self.block, 0] + (w[self.block, 1] - w[self.block, 0]) * v
+        u[self._last] = w[:, 1]  # exactly the window's end
+        self._u = u
+        self._ends = np.flatnonzero(w[:, 1] == 1.0)  # blocks whose last sample is exactly t_{s+1}
+        self._windowed = np.flatnonzero((w[:, 0] != 0.0) | (w[:, 1] != 1.0))
+        self._window_matrices = {}
+        # blocks grouped by count: each group's samples are one product with E_P
+        sizes, inverse = np.unique(counts, return_inverse=True)
+        self._groups = [(int(P), np.flatnonzero(inverse == g)) for g, P in enumerate(sizes)]
+        self._bernstein = {}
+        joined = np.repeat(drawn, counts)
+        joined[self._last] = False
+        follow = drawn[:-1] & drawn[1:] & (w[:-1, 1] == 1.0) & (w[1:, 0] == 0.0)
+        joined[self._last[:-1]] = follow
+        self.connect = joined
+        self.t = np.empty(M)
+        self.planes = np.zeros((self.derivatives + 1, 2, M if self.with_points else 0))
+        self._values = None
+        self._values_dirty = []
+        self._parameters(0, S)
+        if self.with_points:
+            self._points(0, S)
+
+    def update(self, curve: Curve, change: CurveChange | None = None, counts=None) -> tuple[int, int]:
+        """Follow ``curve``; return the changed block range ``(lo, hi)`` (``(0, 0)``: nothing changed).
+
+        ``change`` is the :class:`CurveChange` from the sampler's curve to
+        ``curve`` (computed here when not given). Same layout: only blocks that
+        changed knots or points reach are recomputed. A new layout (degree, kind,
+        size) lays the samples out anew, with ``counts`` if given.
+        """
+        curve = check_curve(curve)
+        old = self._curve
+        if change is None:
+            change = CurveChange.between(old, curve)
+        self._curve = curve
+        if change.layout:
+            self.set_counts(counts)
+            return 0, self.span_count
+        d, S = curve.degree, self.span_count
+        ranges = []
+        if change.knots.size > LOCAL_LIMIT:
+            ranges = [(0, S)]
+        elif change.knots.size:
+            ranges = knot_blocks(d, change.knots, old.basis_pieces.empty, curve.basis_pieces.empty)
+        for lo, hi in ranges:
+            self._parameters(lo, hi)
+        if ranges and self._values is not None:
+            self._values_dirty = merged_ranges(*np.array(self._values_dirty + ranges).T, S)
+        if self.with_points:
+            moved = change.coefficients(curve)
+            if moved.size > LOCAL_LIMIT:
+                ranges = [(0, S)]
+            elif moved.size:
+                ranges = merged_ranges(*np.array(ranges + point_blocks(curve.basis_pieces, moved)).T, S)
+            for lo, hi in ranges:
+                self._points(lo, hi)
+        if not ranges:
+            return 0, 0
+        return ranges[0][0], ranges[-1][1]
+
+    def knot_points(self) -> np.ndarray:
+        """``C(t_d), .., C(t_N)``: the ends of every span's piece (exact, whatever the windows)."""
+        Q = self._curve.pieces.bezier(0)
+        return np.concatenate([Q[:, 0], Q[-1:, -1]])
+
+    def block_samples(self, lo: int, hi: int) -> slice:
+        """The sample slice of blocks ``lo .. hi-1``."""
+        return slice(int(self.offsets[lo]), int(self.offsets[hi]))
+
+    def basis_values(self, lo: int = 0, hi: int | None = None, derivative: int = 0) -> np.ndarray:
+        """The ``r``-th derivative of the non-zero basis functions at the samples of blocks ``lo .. hi-1``, ``(m, d+1)``.
+
+        Column ``k`` is ``b_{d,w+k}`` with ``w`` the block, or for an empty block the
+        block of the piece it repeats (``curve.basis_pieces.window_start``).
+        """
+        S = self.span_count
+        hi = S if hi is None else hi
+        if not (0 <= lo <= hi <= S):
+            raise ValueError(f"block range {lo}..{hi} is outside 0..{S}")
+        r = check_integer("derivative", derivative, 0)
+        sl = self.block_samples(lo, hi)
+        out = np.zeros((self.sample_count, self._curve.degree + 1))
+        if r <= self._curve.degree:
+            self._basis_blocks(r, lo, hi, out, own=False)
+        return out[sl]
+
+    # -- internals ----------------------------------------------------------
+    def _parameters(self, lo: int, hi: int) -> None:
+        """``t`` of blocks ``lo .. hi-1``: ``t_s + (t_{s+1} - t_s) u``, the span's end exactly."""
+        basis = self._curve.basis_pieces
+        sl = self.block_samples(lo, hi)
+        counts = self.counts[lo:hi]
+        self.t[sl] = np.repeat(basis.left[lo:hi], counts) + np.repeat(basis.width[lo:hi], counts) * self._u[sl]
+        a, b = np.searchsorted(self._ends, [lo, hi])
+        ends = self._ends[a:b]
+        self.t[self._last[ends]] = self._curve.knots[ends + self._curve.degree + 1]
+
+    def _bernstein_of(self, m: int, P: int) -> np.ndarray:
+        key = (m, P)
+        E = self._bernstein.get(key)
+        if E is None:
+            E = self._bernstein[key] = np.ascontiguousarray(bernstein_matrix(m, np.linspace(0.0, 1.0, P)).T)
+        return E
+
+    def _windowed_pieces(self, pieces: np.ndarray, m: int, lo: int) -> np.ndarray:
+        """``pieces`` (blocks ``lo ..``, Bezier coefficients of degree ``m``) restricted to the blocks' windows."""
+        a, b = np.searchsorted(self._windowed, [lo, lo + len(pieces)])
+        if a == b:
+            return pieces
+        W = self._window_matrices.get(m)
+        if W is None:
+            w = self.windows[self._windowed]
+            W = self._window_matrices[m] = window_matrices(m, w[:, 0], w[:, 1])
+        pieces = pieces.copy()
+        at = self._windowed[a:b] - lo
+        pieces[at] = np.matmul(W[a:b], pieces[at])
+        return pieces
+
+    def _evaluate_blocks(self, pieces: np.ndarray, lo: int, hi: int, out: np.ndarray, axis_last: bool) -> None:
+        """Samples of the Bezier ``pieces`` ``(hi-lo, m+1, K)`` of blocks ``lo .. hi-1`` into ``out``.
+
+        ``out`` is ``(M, K)`` (``axis_last``) or ``(K, M)``. One matrix product per
+        group of equal counts; an empty span's block is its constant exactly.
+        """
+        m = pieces.shape[1] - 1
+        pieces = self._windowed_pieces(pieces, m, lo)
+        for P, blocks in self._groups:
+            a, b = np.searchsorted(blocks, [lo, hi])
+            if a == b:
+                continue
+            E = self._bernstein_of(m, P)  # (m+1, P)
+            sel = blocks[a:b]
+            part = pieces[sel - lo]  # (k, m+1, K)
+            if b - a == hi - lo:  # every block in the range has this count: contiguous samples
+                sl = self.block_samples(lo, hi)
+                if axis_last:
+                    np.matmul(E.T, part, out=out[sl].reshape(b - a, P, -1))
+                else:
+                    target = out[:, sl].reshape(out.shape[0], b - a, P)
+                    np.matmul(part.transpose(2, 0, 1), E, out=target)
+                continue
+            idx = (self.offsets[sel][:, None] + np.arange(P)).ravel()
+            if axis_last:
+                out[idx] = np.matmul(E.T, part).reshape(-1, part.shape[2])
+            else:
+                out[:, idx] = np.matmul(part.transpose(2, 0, 1), E).reshape(part.shape[2], -1)
+        empty = np.flatnonzero(self._curve.basis_pieces.empty[lo:hi])
+        if empty.size:
+            counts = self.counts[lo + empty]
+            idx = _expand(self.offsets[lo + empty], counts)
+            constant = np.repeat(pieces[empty, 0], counts, axis=0)  # (samples, K)
+            if axis_last:
+                out[idx] = constant
+            else:
+                out[:, idx] = constant.T
+
+    def _basis_blocks(self, r: int, lo: int, hi: int, out: np.ndarray, own: bool) -> None:
+        """Basis values (``r``-th derivatives) of blocks ``lo .. hi-1``; with ``own`` an empty block's in its own columns."""
+        if hi <= lo:
+            return
+        basis = self._curve.basis_pieces
+        Z = basis.bezier(r)[lo:hi]
+        empty = np.flatnonzero(basis.empty[lo:hi])
+        if own and empty.size:
+            Z = Z.copy()
+            Z[empty] = own_columns(Z[empty], basis, lo + empty)
+        self._evaluate_blocks(Z, lo, hi, out, axis_last=True)
+
+    def _points(self, lo: int, hi: int) -> None:
+        """The curve and its derivatives on blocks ``lo .. hi-1``."""
+        if hi <= lo:
+            return
+        pieces = self._curve.pieces
+        for r in range(min(self.derivatives, self._curve.degree) + 1):
+            self._evaluate_blocks(pieces.bezier(r)[lo:hi], lo, hi, self.planes[r], axis_last=False)
+
+
+def _expand(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """``concatenate([arange(s, s + l) for s, l in zip(starts, lengths)])``, vectorised."""
+    begin = np.cumsum(lengths) - lengths
+    return np.repeat(starts - begin, lengths) + np.arange(int(lengths.sum()))
+
+
+class SpanSampler:
+    """Samples of a :class:`Curve` (and of its derivatives) at ``P`` parameters per span: the
+    fixed-count front of :class:`LodSampler`.
+
+    Views shaped by blocks (one block per span of the domain): ``t`` ``(S, P)``
+    the parameters, ``spans`` ``(S,)`` the span of each block, ``xy``
+    ``(R+1, S, P, 2)`` the curve and its first ``R`` derivatives (a view of
+    ``planes``, ``(R+1, 2, S, P)``, where x and y are each contiguous, as
+    plotting wants them). :meth:`basis_values` gives the non-zero basis values.
+    """
+
+    def __init__(self, curve: Curve, samples_per_span: int = 32, derivatives: int = 0):
+        self.samples_per_span = check_integer("samples_per_span", samples_per_span, 2)
+        self.derivatives = check_integer("derivatives", derivatives, 0)
+        self.lod = LodSampler(check_curve(curve), None, True, self.samples_per_span, self.derivatives)
+
+    @property
+    def curve(self) -> Curve:
+        return self.lod.curve
+
+    @property
+    def span_count(self) -> int:
+        return self.lod.span_count
+
+    @property
+    def spans(self) -> np.ndarray:
+        """The span whose polynomial piece each block uses: its own, or for an empty span the one holding ``t_s``."""
+        return self.curve.basis_pieces.window_start + self.curve.degree
+
+    @property
+    def t(self) -> np.ndarray:
+        return self.lod.t.reshape(self.span_count, self.samples_per_span)
+
+    @property
+    def planes(self) -> np.ndarray:
+        return self.lod.planes.reshape(self.derivatives + 1, 2, self.span_count, self.samples_per_span)
 
     @property
     def xy(self) -> np.ndarray:
@@ -113,191 +363,35 @@ class SpanSampler:
 
     def flat_t(self) -> np.ndarray:
         """All sample parameters as one ``(S*P,)`` array (a view)."""
-        return self.t.reshape(-1)
+        return self.lod.t
 
     def _check_derivative(self, derivative) -> int:
-        r = _count("derivative", derivative, 0)
+        r = check_integer("derivative", derivative, 0)
         if r > self.derivatives:
             raise ValueError(f"this sampler keeps derivatives up to {self.derivatives}, asked for {r}")
         return r
 
     def flat_xy(self, derivative: int = 0) -> np.ndarray:
         """All samples of ``C^(r)`` as one ``(S*P, 2)`` array (a copy)."""
-        r = self._check_derivative(derivative)
-        return self.planes[r].reshape(2, -1).T.copy()
+        return self.lod.planes[self._check_derivative(derivative)].T.copy()
 
     def flat_x(self, derivative: int = 0) -> np.ndarray:
         """All x coordinates of ``C^(r)`` samples, ``(S*P,)`` (a contiguous view)."""
-        return self.planes[self._check_derivative(derivative), 0].reshape(-1)
+        return self.lod.planes[self._check_derivative(derivative), 0]
 
     def flat_y(self, derivative: int = 0) -> np.ndarray:
         """All y coordinates of ``C^(r)`` samples, ``(S*P,)`` (a contiguous view)."""
-        return self.planes[self._check_derivative(derivative), 1].reshape(-1)
+        return self.lod.planes[self._check_derivative(derivative), 1]
 
     def basis_values(self, lo: int = 0, hi: int | None = None, derivative: int = 0) -> np.ndarray:
         """The non-zero basis values (or a derivative) at the samples of blocks ``lo .. hi-1``.
 
         Shape ``(B, P, d+1)``; entry ``[b, p, k]`` is ``b_{d, spans[b]-d+k}`` at ``t[b, p]``.
         """
-        S = self.span_count
-        hi = S if hi is None else hi
-        if not (0 <= lo <= hi <= S):
-            raise ValueError(f"block range {lo}..{hi} is outside 0..{S}")
         r = self._check_derivative(derivative)
-        d = self._degree
-        if r > d:
-            return np.zeros((hi - lo, self.samples_per_span, d + 1))
-        out = np.matmul(self._bernstein[r], self._bezier[r][lo:hi])
-        empty = np.flatnonzero(self._width[lo:hi] <= 0)
-        if empty.size:
-            out[empty] = self._point_values[r, lo + empty][:, None, :]
-        return out
+        values = self.lod.basis_values(lo, hi, r).reshape(-1, self.samples_per_span, self.curve.degree + 1)
+        return values
 
-    def update(self, curve: Curve) -> tuple[int, int]:
-        """Follow ``curve`` with as little work as possible; return the changed block range ``(lo, hi)``.
-
-        Same degree, kind and size: only the blocks whose polynomial piece
-        depends on a changed knot or point are recomputed (``2d`` blocks for
-        one knot, ``d + 1`` for one point, away from empty spans). Anything
-        else rebuilds everything.
-        """
-        old = self._curve
-        curve = _check_curve(curve)
-        if (
-            curve.degree != old.degree
-            or curve.closed != old.closed
-            or curve.knots.shape != old.knots.shape
-            or curve.points.shape != old.points.shape
-        ):
-            self._rebuild(curve)
-            return 0, self.span_count
-        self._curve = curve
-        d = curve.degree
-        moved_knots = np.flatnonzero(curve.knots != old.knots)
-        moved_coeffs = np.flatnonzero(np.any(curve.coefficients != old.coefficients, axis=1))
-        if moved_knots.size == 0 and moved_coeffs.size == 0:
-            return 0, 0
-        S = self.span_count
-        if moved_knots.size > _LOCAL_LIMIT or moved_coeffs.size > _LOCAL_LIMIT:
-            if moved_knots.size:
-                self._evaluate_blocks(0, S)
-            self._combine_blocks(0, S)
-            return 0, S
-        # the piece on span s uses knots t_{s-d+1} .. t_{s+d} and points c_{s-d} .. c_s
-        knot_pieces = [(j - d, j + d - 1) for j in moved_knots]
-        point_pieces = [(c, c + d) for c in moved_coeffs]
-        changed = self._blocks_of(knot_pieces + point_pieces)
-        if moved_knots.size:
-            for a, b in self._blocks_of(knot_pieces):
-                self._evaluate_blocks(a, b)
-        for a, b in changed:
-            self._combine_blocks(a, b)
-        if not changed:
-            return 0, 0
-        return changed[0][0], changed[-1][1]
-
-    # -- internals ----------------------------------------------------------
-    def _blocks_of(self, pieces):
-        """Merged block ranges of the spans in ``pieces`` (inclusive span ranges), plus every
-        span within ``d`` of them that is empty now or was before: an empty span borrows a
-        neighbour's piece (at most ``d`` spans away), so it follows that piece."""
-        d, S = self._degree, self.span_count
-        knots = self._curve.knots
-        blocks = []
-        for first, last in pieces:
-            blocks.append((max(0, first - d), min(S, last - d + 1)))
-            lo, hi = max(0, first - 2 * d), min(S, last + 1)
-            if lo >= hi:
-                continue
-            window = np.arange(lo, hi)
-            empty = (self._width[window] <= 0) | (knots[window + d + 1] <= knots[window + d])
-            blocks.extend((int(b), int(b) + 1) for b in window[empty])
-        return _merge(blocks, S)
-
-    def _rebuild(self, curve: Curve) -> None:
-        self._curve = curve
-        d = curve.degree
-        S = len(curve.coefficients) - d
-        P = self.samples_per_span
-        R = min(self.derivatives, d)
-        if d != self._degree:
-            self._degree = d
-            self._nodes, self._from_nodes, self._bernstein = [], [], []
-            for r in range(R + 1):
-                m = d - r  # degree of the r-th derivative's pieces
-                nodes = _chebyshev_lobatto(m)
-                self._nodes.append(nodes)
-                self._from_nodes.append(np.linalg.inv(bernstein_matrix(m, nodes)))
-                self._bernstein.append(bernstein_matrix(m, self._u))
-            self._bernstein_t = [np.ascontiguousarray(E.T) for E in self._bernstein]
-        self.t = np.empty((S, P))
-        self.spans = np.empty(S, dtype=np.intp)
-        self._width = np.empty(S)
-        # Bezier coefficients of each basis piece (and of its derivatives), per block
-        self._bezier = [np.empty((S, d - r + 1, d + 1)) for r in range(R + 1)]
-        self._point_values = np.empty((R + 1, S, d + 1))  # basis at t_s, for empty spans
-        self.planes = np.zeros((self.derivatives + 1, 2, S, P))
-        self._evaluate_blocks(0, S)
-        self._combine_blocks(0, S)
-
-    def _evaluate_blocks(self, lo: int, hi: int) -> None:
-        """Parameters and Bezier form of the basis on blocks ``lo .. hi-1`` (spans ``lo+d .. hi-1+d``)."""
-        if hi <= lo:
-            return
-        curve = self._curve
-        knots, d = curve.knots, curve.degree
-        s, left, right, empty, spans = domain_spans(knots, d, lo, hi)
-        width = right - left
-        t = self.t[lo:hi]
-        np.multiply(width[:, None], self._u, out=t)
-        t += left[:, None]
-        t[:, -1] = right  # exactly the knot, not left + (right - left) * 1
-        self.spans[lo:hi] = spans
-        self._width[lo:hi] = np.where(empty, 0.0, width)
-        for r, nodes in enumerate(self._nodes):
-            node_t = left[:, None] + width[:, None] * nodes
-            if nodes.size > 1:
-                node_t[:, -1] = right
-            at_nodes = basis_on_spans(knots, d, node_t, spans[:, None], r)[r]  # (B, nodes, d+1)
-            np.matmul(self._from_nodes[r], at_nodes, out=self._bezier[r][lo:hi])
-        if len(self._nodes) > 1 or empty.any():
-            self._point_values[:, lo:hi] = basis_on_spans(knots, d, left, spans, len(self._nodes) - 1)
-
-    def _combine_blocks(self, lo: int, hi: int) -> None:
-        """``xy[r, b] = E_r Z_{r,b} [c_{i-d} .. c_i]`` for blocks ``lo .. hi-1``: one GEMM per coordinate."""
-        if hi <= lo:
-            return
-        curve = self._curve
-        d = curve.degree
-        spans = self.spans[lo:hi]
-        windows = curve.coefficients[spans[:, None] - d + np.arange(d + 1)]  # (B, d+1, 2)
-        empty = np.flatnonzero(self._width[lo:hi] <= 0)
-        for r in range(len(self._nodes)):
-            bezier_points = np.matmul(self._bezier[r][lo:hi], windows)  # (B, m+1, 2)
-            for c in range(2):
-                out = self.planes[r, c, lo:hi]
-                np.matmul(bezier_points[:, :, c], self._bernstein_t[r], out=out)
-                if empty.size:
-                    out[empty] = np.einsum("bk,bk->b", self._point_values[r, lo + empty], windows[empty, :, c])[:, None]
-
-
-def _chebyshev_lobatto(m: int) -> np.ndarray:
-    """``m + 1`` Chebyshev-Lobatto nodes in ``[0, 1]`` (the midpoint when ``m = 0``)."""
-    if m == 0:
-        return np.array([0.5])
-    nodes = 0.5 - 0.5 * np.cos(np.pi * np.arange(m + 1) / m)
-    nodes[0], nodes[-1] = 0.0, 1.0
-    return nodes
-
-
-def _merge(ranges, limit):
-    """Sorted, merged, clipped block ranges."""
-    out = []
-    for a, b in sorted((max(0, a), min(limit, b)) for a, b in ranges):
-        if b <= a:
-            continue
-        if out and a <= out[-1][1]:
-            out[-1] = (out[-1][0], max(out[-1][1], b))
-        else:
-            out.append((a, b))
-    return out
+    def update(self, curve: Curve, change: CurveChange | None = None) -> tuple[int, int]:
+        """Follow ``curve`` with as little work as possible; return the changed block range ``(lo, hi)``."""
+        return self.lod.update(curve, change)

@@ -1,0 +1,233 @@
+"""The polynomial pieces of a spline, span by span, in Bezier form: computed once, updated locally.
+
+On span ``s`` of the domain (block ``b = s - d``, ``u = (t - t_s) / (t_{s+1} - t_s)``)
+each basis function ``b_{d,b+k}``, ``k = 0..d``, is a polynomial of degree ``d`` in
+``u``, and its ``r``-th derivative (in ``t``) one of degree ``m = d - r``.
+
+* :class:`BasisPieces` (the knots only) holds their Bezier coefficients
+  ``Z_r[b]`` ``(m+1, d+1)``: Algorithm 3 / 4 (:mod:`.basis`) at the ``m + 1``
+  Chebyshev-Lobatto nodes of the span, then the fixed well-conditioned
+  :func:`.bezier.from_nodes` solve. Each derivative order gets its own nodes:
+  differencing the values' Bezier form would lose digits at high degree.
+  Column ``k`` multiplies coefficient ``c_{w_b+k}``, ``w = window_start``: the
+  block's own ``w_b = b``, except on an empty span (``t_s = t_{s+1}``), whose block
+  is constant, the value (or derivative) at ``t_s`` of the piece that holds
+  ``t_s``, in that piece's columns (a derivative there needs functions the empty
+  span's own columns do not hold). :func:`own_columns` moves values (``r = 0``,
+  where those functions vanish) to the block's own columns.
+* :class:`CurvePieces` (knots and coefficient rows, any width) holds the curve's
+  Bezier control points ``Q_r[b] = Z_r[b] [c_{w_b} .. c_{w_b+d}]`` and, for
+  :mod:`.evaluation`, the same pieces in Taylor form about the span's middle.
+
+Both are built lazily, one derivative order at a time, and kept by the immutable
+:class:`~bspline_editor.core.Curve` they belong to. A curve derived by moving a
+few knots or points gets copies in which only the blocks those reach are
+recomputed: a knot ``t_j`` reaches the pieces of spans ``j-d .. j+d-1`` (blocks
+``j-2d .. j-1``) and empty spans within ``d`` of them, a coefficient ``c`` the
+blocks ``c-d .. c`` and the empty ones that borrow their pieces. Above :data:`LOCAL_LIMIT` moved values everything is
+recomputed when first needed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .basis import basis_on_spans
+from .bezier import chebyshev_lobatto, from_nodes, to_taylor
+from .knots import domain_spans, merged_ranges
+
+__all__ = ["BasisPieces", "CurvePieces", "LOCAL_LIMIT", "knot_blocks", "own_columns", "point_blocks"]
+
+#: Above this many moved knots or coefficients a derived curve recomputes its pieces from scratch.
+LOCAL_LIMIT = 8
+#: Bezier control points at least this large are not turned into Taylor coefficients.
+_TAYLOR_LIMIT = 1e300
+
+
+def knot_blocks(degree: int, moved: np.ndarray, empty_before: np.ndarray, empty_after: np.ndarray):
+    """Merged block ranges whose pieces (or parameters) change when the knots ``moved`` move.
+
+    The piece of span ``s`` uses knots ``t_{s-d+1} .. t_{s+d}``, so knot ``j``
+    changes blocks ``j-2d .. j-1``; an empty span borrows a piece up to ``d``
+    spans away, so every block within ``d`` of those that is empty before or
+    after follows too.
+    """
+    d, S = degree, len(empty_after)
+    empty = empty_before | empty_after
+    moved = np.asarray(moved)
+    starts, stops = [moved - 2 * d], [moved]
+    near = np.unique((moved[:, None] + np.arange(-3 * d, d)).ravel())
+    near = near[(near >= 0) & (near < S)]
+    near = near[empty[near]]
+    starts.append(near)
+    stops.append(near + 1)
+    return merged_ranges(np.concatenate(starts), np.concatenate(stops), S)
+
+
+def point_blocks(basis: "BasisPieces", moved: np.ndarray):
+    """Merged block ranges that coefficients ``moved`` reach: ``c`` is in blocks ``c-d .. c``, and in empty
+    blocks whose borrowed piece it is in."""
+    d, S = basis.degree, basis.block_count
+    moved = np.asarray(moved)
+    starts, stops = [moved - d], [moved + 1]
+    empty = np.flatnonzero(basis.empty)
+    if empty.size:
+        w = basis.window_start[empty]
+        hit = np.any((moved[None, :] >= w[:, None]) & (moved[None, :] <= w[:, None] + d), axis=1)
+        starts.append(empty[hit])
+        stops.append(empty[hit] + 1)
+    return merged_ranges(np.concatenate(starts), np.concatenate(stops), S)
+
+
+def own_columns(values: np.ndarray, basis: "BasisPieces", blocks: np.ndarray) -> np.ndarray:
+    """Rows of basis values ``(len(blocks), .., d+1)`` of empty ``blocks`` moved from their piece's columns to their own.
+
+    Column ``k`` becomes ``b_{d,b+k}``; functions the piece holds beyond them are
+    zero at ``t_s``, functions it lacks get 0.
+    """
+    d = basis.degree
+    cols = np.arange(d + 1) + (blocks - basis.window_start[blocks])[:, None]
+    inside = (cols >= 0) & (cols <= d)
+    shape = values.shape
+    flat = values.reshape(len(blocks), -1, d + 1)
+    moved = np.take_along_axis(flat, np.clip(cols, 0, d)[:, None, :].repeat(flat.shape[1], axis=1), axis=2)
+    return np.where(inside[:, None, :], moved, 0.0).reshape(shape)
+
+
+class BasisPieces:
+    """Bezier coefficients of every basis piece on each span of a knot vector's domain.
+
+    ``left`` and ``width`` are ``t_s`` and ``t_{s+1} - t_s`` of block ``b = s - d``
+    (``width = 0`` on an empty span, ``empty``). :meth:`bezier` gives ``Z_r``.
+    """
+
+    __slots__ = ("knots", "degree", "left", "width", "empty", "window_start", "_bezier")
+
+    def __init__(self, knots: np.ndarray, degree: int):
+        self.knots, self.degree = knots, degree
+        S = len(knots) - 2 * degree - 1
+        s, self.left, right, self.empty, piece = domain_spans(knots, degree, 0, S)
+        self.width = np.where(self.empty, 0.0, right - self.left)
+        self.window_start = piece - degree  # the first coefficient each block's columns multiply
+        self._bezier: dict[int, np.ndarray] = {}
+
+    @property
+    def block_count(self) -> int:
+        return len(self.left)
+
+    def computed(self) -> list[int]:
+        """The derivative orders computed so far."""
+        return sorted(self._bezier)
+
+    def bezier(self, r: int) -> np.ndarray:
+        """``Z_r`` ``(S, d-r+1, d+1)`` (read-only); ``r <= d``."""
+        Z = self._bezier.get(r)
+        if Z is None:
+            Z = np.empty((self.block_count, self.degree - r + 1, self.degree + 1))
+            self._fill(Z, r, 0, self.block_count)
+            Z.setflags(write=False)
+            self._bezier[r] = Z
+        return Z
+
+    def adopt(self, old: "BasisPieces", ranges) -> "BasisPieces":
+        """Take every order ``old`` computed, recomputing only the block ``ranges`` (see :func:`knot_blocks`)."""
+        for r, Z in old._bezier.items():
+            Z = Z.copy()
+            for lo, hi in ranges:
+                self._fill(Z, r, lo, hi)
+            Z.setflags(write=False)
+            self._bezier[r] = Z
+        return self
+
+    def _fill(self, out: np.ndarray, r: int, lo: int, hi: int) -> None:
+        """``out[lo:hi] = Z_r`` of blocks ``lo .. hi-1``."""
+        if hi <= lo:
+            return
+        knots, d = self.knots, self.degree
+        m = d - r
+        s, left, right, empty, piece = domain_spans(knots, d, lo, hi)
+        nodes = chebyshev_lobatto(m)
+        width = self.width[lo:hi]
+        node_t = left[:, None] + width[:, None] * nodes
+        if m > 0:
+            node_t[:, -1] = np.where(empty, left, right)  # exactly the knot
+        values = basis_on_spans(knots, d, node_t, piece[:, None], r)[r]  # (B, m+1, d+1)
+        np.matmul(from_nodes(m), values, out=out[lo:hi])
+        at = np.flatnonzero(empty)
+        if at.size:
+            out[lo + at] = values[at, :1]  # the piece at t_s, exactly constant (not a solve of equal values)
+
+
+class CurvePieces:
+    """The Bezier control points of every span's piece of a spline with coefficient rows ``rows``.
+
+    ``rows`` ``(N, D)`` are the coefficients ``c_i`` (points, or homogeneous
+    coordinates of a rational curve). :meth:`bezier` gives ``Q_r`` ``(S, m+1, D)``,
+    :meth:`taylor` the table :mod:`.evaluation` evaluates.
+    """
+
+    __slots__ = ("basis", "rows", "_bezier", "_taylor")
+
+    def __init__(self, basis: BasisPieces, rows: np.ndarray):
+        self.basis, self.rows = basis, rows
+        self._bezier: dict[int, np.ndarray] = {}
+        self._taylor: dict[int, np.ndarray] = {}
+
+    def bezier(self, r: int) -> np.ndarray:
+        """``Q_r`` ``(S, d-r+1, D)`` (read-only)."""
+        Q = self._bezier.get(r)
+        if Q is None:
+            Q = np.empty((self.basis.block_count, self.basis.degree - r + 1, self.rows.shape[1]))
+            self._fill(Q, r, 0, len(Q))
+            Q.setflags(write=False)
+            self._bezier[r] = Q
+        return Q
+
+    def windows(self, lo: int, hi: int) -> np.ndarray:
+        """``(hi-lo, d+1, D)``: the coefficients ``c_{w_b} .. c_{w_b+d}`` that the columns of blocks ``lo .. hi-1`` multiply."""
+        d = self.basis.degree
+        start = self.basis.window_start[lo:hi]
+        if not self.basis.empty[lo:hi].any():
+            return np.lib.stride_tricks.sliding_window_view(self.rows[lo : hi + d], d + 1, axis=0).transpose(0, 2, 1)
+        return self.rows[start[:, None] + np.arange(d + 1)]
+
+    def _fill(self, out: np.ndarray, r: int, lo: int, hi: int) -> None:
+        if hi > lo:
+            np.matmul(self.basis.bezier(r)[lo:hi], self.windows(lo, hi), out=out[lo:hi])
+
+    def moved(self, basis: BasisPieces, rows: np.ndarray, ranges) -> "CurvePieces":
+        """The pieces for new ``basis`` / ``rows`` that differ from these only on the block ``ranges``."""
+        new = CurvePieces(basis, rows)
+        for r, Q in self._bezier.items():
+            Q = Q.copy()
+            for lo, hi in ranges:
+                new._fill(Q, r, lo, hi)
+            Q.setflags(write=False)
+            new._bezier[r] = Q
+        return new
+
+    def taylor(self, r: int) -> np.ndarray:
+        """The evaluation table of ``C^(r)``: ``(2 + (m+1) D, S)``, one column per block.
+
+        Rows: ``t_s``, ``2 / (t_{s+1} - t_s)`` (0 on an empty span), then the
+        coefficients ``a_m, a_{m-1}, .., a_0`` (``D`` rows each) of the piece in
+        ``x = 2u - 1 in [-1, 1]``, ready for Horner's scheme. ``None`` when the
+        control points are so large that the Taylor coefficients (up to ``2^m``
+        times larger) could overflow.
+        """
+        if r in self._taylor:
+            return self._taylor[r]
+        basis = self.basis
+        Q = self.bezier(r)
+        S, m1, D = Q.shape
+        T = None
+        if np.all(np.abs(Q) < _TAYLOR_LIMIT):
+            a = np.matmul(to_taylor(m1 - 1), Q)  # (S, m+1, D): a_0 .. a_m
+            T = np.empty((2 + m1 * D, S))
+            T[0] = basis.left
+            np.divide(2.0, basis.width, out=T[1], where=basis.width > 0)
+            T[1, basis.empty] = 0.0
+            T[2:] = a[:, ::-1, :].reshape(S, m1 * D).T
+            T.setflags(write=False)
+        self._taylor[r] = T
+        return T
