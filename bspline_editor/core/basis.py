@@ -15,6 +15,8 @@ matrix, never a Python loop over sample points.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from .checks import check_degree, check_derivative, domain_parameters, finite_parameters, one_parameter
@@ -28,55 +30,74 @@ def check_parameters(knots: np.ndarray, degree: int, t) -> np.ndarray:
     return domain_parameters(t, knots[degree], knots[len(knots) - degree - 1])
 
 
-def _weights(knots: np.ndarray, spans: np.ndarray, t: np.ndarray, k: int):
-    """``w_{k,j}(t)`` and ``1/(t_{j+k} - t_j)`` for ``j = i-k+1 .. i``; shapes ``(..., k)``.
-
-    ``spans`` broadcasts against ``t``: per-sample spans, or one span per row of
-    a block of samples (the sampler's case, which gathers far fewer knots).
-    A zero width becomes infinite, so ``0/0 = 0`` as the book has it.
-    """
-    idx = spans[..., None] + np.arange(k)
-    left = knots[idx - (k - 1)]
-    width = knots[idx + 1] - left
-    width[width <= 0] = np.inf
-    return (t[..., None] - left) / width, 1.0 / width
+def _knot_windows(knots: np.ndarray, spans: np.ndarray, d: int) -> np.ndarray:
+    """``(..., 2d)``: ``t_{i-d+1} .. t_{i+d}`` for each span ``i``: every knot span ``i``'s weights divide by."""
+    return knots[spans[..., None] + _window(d)]
 
 
-def _apply(b: np.ndarray, a: np.ndarray, c: np.ndarray) -> np.ndarray:
-    """Row vector ``b`` (..., k) times a ``k x (k+1)`` two-diagonal matrix with ``a`` on the diagonal, ``c`` above."""
-    ba = b * a
-    out = np.empty(ba.shape[:-1] + (ba.shape[-1] + 1,))
-    out[..., :-1] = ba
-    out[..., -1] = 0.0
-    out[..., 1:] += b * c
-    return out
+@lru_cache(maxsize=None)
+def _window(d: int) -> np.ndarray:
+    return np.arange(1 - d, d + 1)
+
+
+@lru_cache(maxsize=None)
+def _level_indices(d: int):
+    """Where level ``k``'s ``t_j`` and ``t_{j+k}``, ``j = i-k+1 .. i``, sit in :func:`_knot_windows`,
+    all levels one after another (level ``k`` at ``k(k-1)/2 .. k(k+1)/2``)."""
+    left = np.concatenate([np.arange(d - k, d) for k in range(1, d + 1)])
+    right = np.concatenate([np.arange(d, d + k) for k in range(1, d + 1)])
+    return left, right
 
 
 def basis_on_spans(knots: np.ndarray, degree: int, t: np.ndarray, spans: np.ndarray, derivatives: int = 0) -> np.ndarray:
     """The kernel of :func:`basis`, with spans already known and nothing checked.
 
     ``t`` and ``spans`` broadcast together to a shape ``S``; the result has shape
-    ``(derivatives + 1,) + S + (degree + 1,)``.
+    ``(derivatives + 1,) + S + (degree + 1,)``. ``spans`` may hold one span per
+    row of a block of samples (the samplers' case, which gathers far fewer
+    knots). The weights ``w_{k,j}(t) = (t - t_j) / (t_{j+k} - t_j)`` of every level
+    ``k`` come from one gathered window of ``2d`` knots in a few array
+    operations; a zero width counts as infinite, so ``0/0 = 0`` as the book has it.
     """
     d = degree
-    shape = np.broadcast_shapes(np.shape(t), np.shape(spans))
-    values = np.zeros((derivatives + 1,) + shape + (d + 1,))
-    b = np.ones(shape + (1,))
-    weights = [None]
-    prefix = [b]  # prefix[k] = T_1 ... T_k
-    for k in range(1, d + 1):
-        w, inv = _weights(knots, spans, t, k)
-        weights.append(inv)
-        b = _apply(b, 1.0 - w, w)
+    t = np.asarray(t, dtype=float)
+    spans = np.asarray(spans)
+    K = _knot_windows(knots, spans, d)
+    li, ri = _level_indices(d)
+    left = K[..., li]
+    width = K[..., ri] - left
+    width[width <= 0] = np.inf
+    w = (t[..., None] - left) / width  # every level's weights, shape S + (d(d+1)/2,)
+    shape = w.shape[:-1]
+    b = np.empty(shape + (2,))  # level 1: [1 - w_{1,i}, w_{1,i}]
+    np.subtract(1.0, w[..., 0], out=b[..., 0])
+    b[..., 1] = w[..., 0]
+    prefix = [None, b]  # prefix[k] = T_1 ... T_k
+    for k in range(2, d + 1):
+        bw = b * w[..., k * (k - 1) // 2 : k * (k + 1) // 2]
+        out = np.empty(shape + (k + 1,))
+        np.subtract(b, bw, out=out[..., :k])  # (1 - w) b
+        out[..., k] = 0.0
+        out[..., 1:] += bw
+        b = out
         prefix.append(b)
+    if derivatives == 0:
+        return b[None]
+    prefix[0] = np.ones(shape + (1,))
+    values = np.zeros((derivatives + 1,) + shape + (d + 1,))
     values[0] = b
+    inverse = 1.0 / width
     scale = 1.0
     for r in range(1, min(derivatives, d) + 1):
         scale *= d - r + 1  # d! / (d-r)!
         db = prefix[d - r]
         for k in range(d - r + 1, d + 1):
-            inv = weights[k]
-            db = _apply(db, -inv, inv)
+            di = db * inverse[..., k * (k - 1) // 2 : k * (k + 1) // 2]  # T_k': -1/(t_{j+k} - t_j), +1/(..)
+            out = np.empty(di.shape[:-1] + (k + 1,))
+            np.negative(di, out=out[..., :k])
+            out[..., k] = 0.0
+            out[..., 1:] += di
+            db = out
         values[r] = scale * db
     return values
 
@@ -125,8 +146,11 @@ def basis_factors(knots, degree: int, t: float):
     tt = check_parameters(knots, d, [t])
     i = int(find_spans(knots, d, tt)[0])
     factors = []
+    K = _knot_windows(knots, np.array(i), d)
     for k in range(1, d + 1):
-        w, _ = _weights(knots, np.array(i), np.array(tt[0]), k)
+        left = K[d - k : d]
+        width = K[d : d + k] - left
+        w = (tt[0] - left) / np.where(width > 0, width, np.inf)
         T = np.zeros((k, k + 1))
         rows = np.arange(k)
         T[rows, rows] = 1.0 - w

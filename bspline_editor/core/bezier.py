@@ -58,12 +58,16 @@ def bernstein_matrix(degree: int, u: np.ndarray, derivative: int = 0) -> np.ndar
     return scale * out
 
 
+@lru_cache(maxsize=None)
 def chebyshev_lobatto(m: int) -> np.ndarray:
     """``m + 1`` Chebyshev-Lobatto nodes in ``[0, 1]``, ends exact (the midpoint when ``m = 0``)."""
     if m == 0:
-        return np.array([0.5])
+        nodes = np.array([0.5])
+        nodes.setflags(write=False)
+        return nodes
     nodes = 0.5 - 0.5 * np.cos(np.pi * np.arange(m + 1) / m)
     nodes[0], nodes[-1] = 0.0, 1.0
+    nodes.setflags(write=False)
     return nodes
 
 

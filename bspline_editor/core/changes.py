@@ -10,12 +10,14 @@ result to the change it announces, so no listener compares arrays again.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .curve import Curve
+if TYPE_CHECKING:  # the curve records its change from the curve it was derived from: no import at run time
+    from .curve import Curve
 
-__all__ = ["CurveChange"]
+__all__ = ["CurveChange", "moved_rows"]
 
 _NONE = np.zeros(0, dtype=np.intp)
 _NONE.setflags(write=False)
@@ -37,10 +39,18 @@ class CurveChange:
     points: np.ndarray = field(default_factory=lambda: _NONE)
 
     @classmethod
-    def between(cls, old: Curve, new: Curve) -> "CurveChange":
-        """The change from ``old`` to ``new`` (two array comparisons, no copies)."""
+    def between(cls, old: "Curve", new: "Curve") -> "CurveChange":
+        """The change from ``old`` to ``new``.
+
+        Free when ``new`` was made from ``old`` by a ``with_*`` method (which
+        recorded it); otherwise at most two array comparisons, none for an array
+        the two curves share.
+        """
         if old is new:
             return NO_CHANGE
+        known = new.change_from(old)
+        if known is not None:
+            return known
         if (
             old.degree != new.degree
             or old.closed != new.closed
@@ -48,9 +58,9 @@ class CurveChange:
             or old.knots.shape != new.knots.shape
         ):
             return LAYOUT_CHANGE
-        knots = np.flatnonzero(old.knots != new.knots)
-        points = np.flatnonzero(np.any(old.points != new.points, axis=1))
-        return cls(False, _frozen(knots), _frozen(points))
+        knots = _NONE if old.knots is new.knots else frozen(np.flatnonzero(old.knots != new.knots))
+        points = _NONE if old.points is new.points else frozen(moved_rows(old.points, new.points))
+        return cls(False, knots, points)
 
     @property
     def empty(self) -> bool:
@@ -65,7 +75,7 @@ class CurveChange:
     def points_moved(self) -> bool:
         return self.layout or self.points.size > 0
 
-    def coefficients(self, curve: Curve) -> np.ndarray:
+    def coefficients(self, curve: "Curve") -> np.ndarray:
         """Indices into ``curve.coefficients`` that moved: the points, and on a closed curve their wrapped copies ``i + n``."""
         if self.layout:
             return np.arange(len(curve.coefficients))
@@ -76,7 +86,15 @@ class CurveChange:
         return np.concatenate([self.points, copies[copies < count]])  # ascending: points < n <= copies
 
 
-def _frozen(a: np.ndarray) -> np.ndarray:
+def moved_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Indices of the rows where two ``(n, 2)`` float arrays differ (each row compared as one complex number)."""
+    if a.dtype == b.dtype == np.float64 and a.ndim == b.ndim == 2 and a.shape[1] == 2:
+        a, b = np.ascontiguousarray(a).view(np.complex128), np.ascontiguousarray(b).view(np.complex128)
+        return np.flatnonzero(a[:, 0] != b[:, 0])
+    return np.flatnonzero((a != b).reshape(len(a), -1).any(axis=1))
+
+
+def frozen(a: np.ndarray) -> np.ndarray:
     a.setflags(write=False)
     return a
 

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 
 from . import elevation, insertion, point_editing, removal
+from .changes import CurveChange, frozen, moved_rows
 from .checks import (
     check_closed,
     check_degree,
@@ -25,9 +28,11 @@ from .knots import (
     clamped_uniform_knots,
     periodic_uniform_knots,
 )
-from .pieces import LOCAL_LIMIT, BasisPieces, CurvePieces, knot_blocks, point_blocks
+from .pieces import LOCAL_LIMIT, BasisPieces, CurvePieces, point_blocks
 
 __all__ = ["Curve", "check_curve"]
+
+_NO_INDEX = np.zeros(0, dtype=np.intp)
 
 
 def check_curve(curve) -> "Curve":
@@ -57,7 +62,10 @@ class Curve:
     moved recomputes only the spans those reach.
     """
 
-    __slots__ = ("_points", "_degree", "_knots", "_closed", "_coefficients", "_period", "_basis", "_pieces")
+    __slots__ = (
+        "_points", "_degree", "_knots", "_closed", "_coefficients", "_period", "_basis", "_pieces", "_origin",
+        "__weakref__",
+    )
 
     def __init__(self, points, degree: int, knots=None, closed: bool = False):
         d = check_degree(degree)
@@ -103,6 +111,7 @@ class Curve:
         self._coefficients, self._period = coefficients, period
         self._basis: BasisPieces | None = None
         self._pieces: CurvePieces | None = None
+        self._origin = None  # (weak reference to the curve this one was derived from, the CurveChange)
 
     # -- attributes ---------------------------------------------------------
     @property
@@ -162,6 +171,12 @@ class Curve:
             self._pieces = CurvePieces(self.basis_pieces, self._coefficients)
         return self._pieces
 
+    def change_from(self, other: "Curve") -> CurveChange | None:
+        """The :class:`CurveChange` from ``other`` if this curve was made from it by a ``with_*`` method, else ``None``."""
+        if self._origin is None or self._origin[0]() is not other:
+            return None
+        return self._origin[1]
+
     # -- evaluation ---------------------------------------------------------
     def reduce_parameters(self, t) -> np.ndarray:
         """``t`` as a checked 1-D array in the domain; a closed curve first reduces it modulo its period."""
@@ -202,18 +217,21 @@ class Curve:
         p = check_points(points, self._degree)
         if len(p) != self.n:
             raise ValueError(f"expected {self.n} points, got {len(p)}; use Curve(...) to change their number")
-        moved = np.flatnonzero(np.any(p != self._points, axis=1))
+        moved = moved_rows(self._points, p)
         return self._moved_points(p, moved)
 
     def with_point(self, index: int, xy) -> "Curve":
         """A copy with control point ``index`` moved to ``xy`` (only the new point is checked)."""
         i = check_index("point", index, self.n)
+        xy = check_xy(xy, i)
         p = np.array(self._points)
-        p[i] = check_xy(xy, i)
-        return self._moved_points(p, np.array([i]))
+        p[i] = xy
+        moved = _NO_INDEX if np.array_equal(xy, self._points[i]) else np.array([i])
+        return self._moved_points(p, moved)
 
     def _moved_points(self, p: np.ndarray, moved: np.ndarray) -> "Curve":
         new = Curve.construct_fast(p, self._degree, self._knots, self._closed, self._period)
+        new._origin = (weakref.ref(self), CurveChange(False, points=frozen(moved)))
         new._basis = self._basis
         if self._pieces is not None and moved.size <= LOCAL_LIMIT:
             coefficients = moved
@@ -243,14 +261,13 @@ class Curve:
         if self._closed and moved.size:
             period = check_moved_periodic(k, self._degree, self.n, moved, period)
         new = Curve.construct_fast(self._points, self._degree, k, self._closed, period)
+        new._origin = (weakref.ref(self), CurveChange(False, knots=frozen(moved)))
         if moved.size == 0:
             new._basis, new._pieces = self._basis, self._pieces
-        elif self._basis is not None and self._basis.computed() and moved.size <= LOCAL_LIMIT:
-            basis = BasisPieces(k, self._degree)
-            ranges = knot_blocks(self._degree, moved, self._basis.empty, basis.empty)
-            new._basis = basis.adopt(self._basis, ranges)
+        elif self._basis is not None and moved.size <= LOCAL_LIMIT:
+            new._basis = BasisPieces.moved(self._basis, k, moved)
             if self._pieces is not None:
-                new._pieces = self._pieces.moved(basis, self._coefficients, ranges)
+                new._pieces = self._pieces.moved(new._basis, self._coefficients, new._basis.changed_from(self._basis))
         return new
 
     # -- value semantics ----------------------------------------------------

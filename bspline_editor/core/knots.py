@@ -107,12 +107,21 @@ def check_moved_knots(k: np.ndarray, degree: int, moved: np.ndarray) -> None:
     checked too.
     """
     d = degree
-    values = k[moved]
-    bad = np.flatnonzero(~np.isfinite(values))
-    if bad.size:
-        j = int(moved[bad[0]])
+    finite = np.isfinite(k[moved])
+    if not finite.all():
+        j = int(moved[np.argmin(finite)])
         raise ValueError(f"knots must be finite numbers, knot {j} is {k[j]}")
     ends = bool(moved[0] == 0 or moved[-1] == k.size - 1)
+    if len(moved) == 1:
+        j = int(moved[0])
+        if 0 < j < k.size - 1:
+            # strictly between its neighbours and not too close: order, multiplicity (1), gaps
+            # and the domain (which keeps t_d < t_{d+1} <= .. <= t_N) are all fine
+            a, v, b = k[j - 1 : j + 2].tolist()
+            if a < v < b and v - a >= _TINY and b - v >= _TINY:
+                return
+        _check_range(k, d, max(0, j - d - 1), min(k.size, j + d + 2), ends)
+        return
     for lo, hi in merged_ranges(moved - d - 1, moved + d + 2, k.size):
         _check_range(k, d, lo, hi, ends)
 
@@ -122,14 +131,13 @@ def _check_range(k: np.ndarray, d: int, lo: int, hi: int, ends: bool) -> None:
     part = k[lo:hi]
     with np.errstate(over="ignore"):
         gaps = np.diff(part)
-    dec = np.flatnonzero(gaps < 0)
-    if dec.size:
-        j = lo + int(dec[0])
+    suspicious = ((gaps < _TINY) & (gaps != 0.0)).any()  # decreasing, or too close to divide by
+    if suspicious and (gaps < 0).any():
+        j = lo + int(np.flatnonzero(gaps < 0)[0])
         raise ValueError(f"knots must be non-decreasing, but knot {j + 1} ({k[j + 1]}) < knot {j} ({k[j]})")
     # sorted, so a value repeated more than d+1 times has k[j] == k[j+d+1] somewhere
-    over = np.flatnonzero(part[d + 1 :] == part[: -(d + 1)]) if part.size > d + 1 else []
-    if len(over):
-        j = lo + int(over[0])
+    if part.size > d + 1 and (part[d + 1 :] == part[: -(d + 1)]).any():
+        j = lo + int(np.flatnonzero(part[d + 1 :] == part[: -(d + 1)])[0])
         count = int(np.searchsorted(k, k[j], side="right") - j)
         raise ValueError(
             f"knot {k[j]} is repeated {count} times (from index {j}); "
@@ -140,9 +148,8 @@ def _check_range(k: np.ndarray, d: int, lo: int, hi: int, ends: bool) -> None:
             total = k[-1] - k[0]
         if not np.isfinite(total):
             raise ValueError(f"the knots span [{k[0]}, {k[-1]}], too wide to subtract in floating point")
-    tiny = np.flatnonzero((gaps > 0) & (gaps < np.finfo(float).tiny))
-    if tiny.size:
-        j = lo + int(tiny[0])
+    if suspicious:  # not decreasing: a positive gap below the smallest normal double
+        j = lo + int(np.flatnonzero((gaps > 0) & (gaps < _TINY))[0])
         raise ValueError(
             f"knots {j} and {j + 1} differ by {gaps[j - lo]:.3g}, too little to divide by; "
             "make them equal or move them apart"
@@ -152,10 +159,16 @@ def _check_range(k: np.ndarray, d: int, lo: int, hi: int, ends: bool) -> None:
         raise ValueError(f"the domain [t_{d}, t_{N}] = [{k[d]}, {k[N]}] is empty")
 
 
+_TINY = np.finfo(float).tiny
+
+
 def merged_ranges(starts, stops, limit: int) -> list[tuple[int, int]]:
     """The union of the index ranges ``[starts[i], stops[i])`` clipped to ``[0, limit)``, sorted and merged."""
     out: list[tuple[int, int]] = []
-    for a, b in sorted(zip(np.maximum(starts, 0).tolist(), np.minimum(stops, limit).tolist())):
+    if not isinstance(starts, list):
+        starts, stops = np.asarray(starts).tolist(), np.asarray(stops).tolist()
+    for a, b in sorted(zip(starts, stops)):
+        a, b = max(a, 0), min(b, limit)
         if b <= a:
             continue
         if out and a <= out[-1][1]:

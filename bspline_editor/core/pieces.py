@@ -30,6 +30,9 @@ recomputed when first needed.
 
 from __future__ import annotations
 
+import weakref
+from functools import lru_cache
+
 import numpy as np
 
 from .basis import basis_on_spans
@@ -53,15 +56,16 @@ def knot_blocks(degree: int, moved: np.ndarray, empty_before: np.ndarray, empty_
     after follows too.
     """
     d, S = degree, len(empty_after)
-    empty = empty_before | empty_after
-    moved = np.asarray(moved)
-    starts, stops = [moved - 2 * d], [moved]
-    near = np.unique((moved[:, None] + np.arange(-3 * d, d)).ravel())
-    near = near[(near >= 0) & (near < S)]
-    near = near[empty[near]]
-    starts.append(near)
-    stops.append(near + 1)
-    return merged_ranges(np.concatenate(starts), np.concatenate(stops), S)
+    starts, stops = [], []
+    for j in np.asarray(moved).tolist():
+        starts.append(j - 2 * d)
+        stops.append(j)
+        lo, hi = max(0, j - 3 * d), min(S, j + d)
+        if lo < hi and (empty_before[lo:hi].any() or empty_after[lo:hi].any()):
+            near = lo + np.flatnonzero(empty_before[lo:hi] | empty_after[lo:hi])
+            starts.extend(near.tolist())
+            stops.extend((near + 1).tolist())
+    return merged_ranges(starts, stops, S)
 
 
 def point_blocks(basis: "BasisPieces", moved: np.ndarray):
@@ -94,6 +98,11 @@ def own_columns(values: np.ndarray, basis: "BasisPieces", blocks: np.ndarray) ->
     return np.where(inside[:, None, :], moved, 0.0).reshape(shape)
 
 
+@lru_cache(maxsize=None)
+def _window_offsets(d: int) -> np.ndarray:
+    return np.arange(d + 1)
+
+
 class BasisPieces:
     """Bezier coefficients of every basis piece on each span of a knot vector's domain.
 
@@ -101,15 +110,56 @@ class BasisPieces:
     (``width = 0`` on an empty span, ``empty``). :meth:`bezier` gives ``Z_r``.
     """
 
-    __slots__ = ("knots", "degree", "left", "width", "empty", "window_start", "_bezier")
+    __slots__ = ("knots", "degree", "left", "width", "empty", "window_start", "_origin", "_bezier", "__weakref__")
 
-    def __init__(self, knots: np.ndarray, degree: int):
+    def __init__(self, knots: np.ndarray, degree: int, _arrays=None):
         self.knots, self.degree = knots, degree
-        S = len(knots) - 2 * degree - 1
-        s, self.left, right, self.empty, piece = domain_spans(knots, degree, 0, S)
-        self.width = np.where(self.empty, 0.0, right - self.left)
-        self.window_start = piece - degree  # the first coefficient each block's columns multiply
+        if _arrays is None:
+            S = len(knots) - 2 * degree - 1
+            s, self.left, right, self.empty, piece = domain_spans(knots, degree, 0, S)
+            self.width = np.where(self.empty, 0.0, right - self.left)
+            self.window_start = piece - degree  # the first coefficient each block's columns multiply
+        else:
+            self.left, self.width, self.empty, self.window_start = _arrays
+        self._origin = None  # (weak reference to the pieces these were derived from, the block ranges that differ)
         self._bezier: dict[int, np.ndarray] = {}
+
+    @classmethod
+    def moved(cls, old: "BasisPieces", knots: np.ndarray, moved: np.ndarray) -> "BasisPieces":
+        """The pieces of ``knots``, which differ from ``old.knots`` only at the indices ``moved`` (ascending, few).
+
+        Spans, emptiness and borrowed pieces are patched near the moved knots;
+        every order ``old`` computed is copied with only :func:`knot_blocks`' ranges
+        recomputed; :meth:`changed_from` remembers those ranges.
+        """
+        d = old.degree
+        S = old.block_count
+        arrays = [a.copy() for a in (old.left, old.width, old.empty, old.window_start)]
+        new = cls(knots, d, arrays)
+        # knot j bounds the spans j-1 and j (blocks j-d-1, j-d)
+        b = np.array(sorted({min(max(j - i, 0), S - 1) for j in moved.tolist() for i in (d, d + 1)}))
+        left, right = knots[b + d], knots[b + d + 1]
+        empty = ~(right > left)
+        new.left[b], new.empty[b], new.width[b] = left, empty, np.where(empty, 0.0, right - left)
+        # an empty span borrows the piece of a span up to d away
+        for lo, hi in merged_ranges(moved - 3 * d - 1, moved + d + 1, S):
+            if old.empty[lo:hi].any() or new.empty[lo:hi].any():
+                new.window_start[lo:hi] = domain_spans(knots, d, lo, hi)[4] - d
+        ranges = knot_blocks(d, moved, old.empty, new.empty)
+        for r, Z in old._bezier.items():
+            Z = Z.copy()
+            for lo, hi in ranges:
+                new._fill(Z, r, lo, hi)
+            Z.setflags(write=False)
+            new._bezier[r] = Z
+        new._origin = (weakref.ref(old), ranges)
+        return new
+
+    def changed_from(self, other: "BasisPieces"):
+        """The block ranges that differ from ``other`` if these pieces were derived from it by :meth:`moved`, else ``None``."""
+        if self._origin is None or self._origin[0]() is not other:
+            return None
+        return self._origin[1]
 
     @property
     def block_count(self) -> int:
@@ -129,29 +179,18 @@ class BasisPieces:
             self._bezier[r] = Z
         return Z
 
-    def adopt(self, old: "BasisPieces", ranges) -> "BasisPieces":
-        """Take every order ``old`` computed, recomputing only the block ``ranges`` (see :func:`knot_blocks`)."""
-        for r, Z in old._bezier.items():
-            Z = Z.copy()
-            for lo, hi in ranges:
-                self._fill(Z, r, lo, hi)
-            Z.setflags(write=False)
-            self._bezier[r] = Z
-        return self
-
     def _fill(self, out: np.ndarray, r: int, lo: int, hi: int) -> None:
         """``out[lo:hi] = Z_r`` of blocks ``lo .. hi-1``."""
         if hi <= lo:
             return
         knots, d = self.knots, self.degree
         m = d - r
-        s, left, right, empty, piece = domain_spans(knots, d, lo, hi)
-        nodes = chebyshev_lobatto(m)
-        width = self.width[lo:hi]
-        node_t = left[:, None] + width[:, None] * nodes
+        left, width, empty = self.left[lo:hi], self.width[lo:hi], self.empty[lo:hi]
+        node_t = left[:, None] + width[:, None] * chebyshev_lobatto(m)
         if m > 0:
-            node_t[:, -1] = np.where(empty, left, right)  # exactly the knot
-        values = basis_on_spans(knots, d, node_t, piece[:, None], r)[r]  # (B, m+1, d+1)
+            node_t[:, -1] = knots[lo + d + 1 : hi + d + 1]  # exactly the knot (t_s on an empty span)
+        piece = self.window_start[lo:hi, None] + d
+        values = basis_on_spans(knots, d, node_t, piece, r)[r]  # (B, m+1, d+1)
         np.matmul(from_nodes(m), values, out=out[lo:hi])
         at = np.flatnonzero(empty)
         if at.size:
@@ -186,10 +225,11 @@ class CurvePieces:
     def windows(self, lo: int, hi: int) -> np.ndarray:
         """``(hi-lo, d+1, D)``: the coefficients ``c_{w_b} .. c_{w_b+d}`` that the columns of blocks ``lo .. hi-1`` multiply."""
         d = self.basis.degree
-        start = self.basis.window_start[lo:hi]
-        if not self.basis.empty[lo:hi].any():
-            return np.lib.stride_tricks.sliding_window_view(self.rows[lo : hi + d], d + 1, axis=0).transpose(0, 2, 1)
-        return self.rows[start[:, None] + np.arange(d + 1)]
+        if hi - lo > 64 and not self.basis.empty[lo:hi].any():  # a strided view: no copy
+            rows = self.rows[lo : hi + d]
+            step, across = rows.strides
+            return np.lib.stride_tricks.as_strided(rows, (hi - lo, d + 1, rows.shape[1]), (step, step, across), writeable=False)
+        return self.rows[self.basis.window_start[lo:hi, None] + _window_offsets(d)]
 
     def _fill(self, out: np.ndarray, r: int, lo: int, hi: int) -> None:
         if hi > lo:

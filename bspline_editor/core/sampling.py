@@ -179,17 +179,19 @@ class LodSampler:
         if change.knots.size > LOCAL_LIMIT:
             ranges = [(0, S)]
         elif change.knots.size:
-            ranges = knot_blocks(d, change.knots, old.basis_pieces.empty, curve.basis_pieces.empty)
+            ranges = curve.basis_pieces.changed_from(old.basis_pieces)  # known when the curve was made from old
+            if ranges is None:
+                ranges = knot_blocks(d, change.knots, old.basis_pieces.empty, curve.basis_pieces.empty)
         for lo, hi in ranges:
             self._parameters(lo, hi)
         if ranges and self._values is not None:
-            self._values_dirty = merged_ranges(*np.array(self._values_dirty + ranges).T, S)
+            self._values_dirty = _union(self._values_dirty, ranges, S)
         if self.with_points:
             moved = change.coefficients(curve)
             if moved.size > LOCAL_LIMIT:
                 ranges = [(0, S)]
             elif moved.size:
-                ranges = merged_ranges(*np.array(ranges + point_blocks(curve.basis_pieces, moved)).T, S)
+                ranges = _union(ranges, point_blocks(curve.basis_pieces, moved), S)
             for lo, hi in ranges:
                 self._points(lo, hi)
         if not ranges:
@@ -226,12 +228,15 @@ class LodSampler:
     def _parameters(self, lo: int, hi: int) -> None:
         """``t`` of blocks ``lo .. hi-1``: ``t_s + (t_{s+1} - t_s) u``, the span's end exactly."""
         basis = self._curve.basis_pieces
-        sl = self.block_samples(lo, hi)
+        a, b = int(self.offsets[lo]), int(self.offsets[hi])
         counts = self.counts[lo:hi]
-        self.t[sl] = np.repeat(basis.left[lo:hi], counts) + np.repeat(basis.width[lo:hi], counts) * self._u[sl]
-        a, b = np.searchsorted(self._ends, [lo, hi])
-        ends = self._ends[a:b]
-        self.t[self._last[ends]] = self._curve.knots[ends + self._curve.degree + 1]
+        t = self.t[a:b]
+        np.multiply(np.repeat(basis.width[lo:hi], counts), self._u[a:b], out=t)
+        t += np.repeat(basis.left[lo:hi], counts)
+        i, j = self._ends.searchsorted(lo), self._ends.searchsorted(hi)
+        if i < j:
+            ends = self._ends[i:j]
+            self.t[self._last[ends]] = self._curve.knots[ends + self._curve.degree + 1]
 
     def _bernstein_of(self, m: int, P: int) -> np.ndarray:
         key = (m, P)
@@ -242,7 +247,7 @@ class LodSampler:
 
     def _windowed_pieces(self, pieces: np.ndarray, m: int, lo: int) -> np.ndarray:
         """``pieces`` (blocks ``lo ..``, Bezier coefficients of degree ``m``) restricted to the blocks' windows."""
-        a, b = np.searchsorted(self._windowed, [lo, lo + len(pieces)])
+        a, b = self._windowed.searchsorted(lo), self._windowed.searchsorted(lo + len(pieces))
         if a == b:
             return pieces
         W = self._window_matrices.get(m)
@@ -262,28 +267,33 @@ class LodSampler:
         """
         m = pieces.shape[1] - 1
         pieces = self._windowed_pieces(pieces, m, lo)
+        single = len(self._groups) == 1
         for P, blocks in self._groups:
-            a, b = np.searchsorted(blocks, [lo, hi])
-            if a == b:
-                continue
+            if single:
+                k, part, contiguous = hi - lo, pieces, True
+            else:
+                a, b = blocks.searchsorted(lo), blocks.searchsorted(hi)
+                if a == b:
+                    continue
+                k = b - a
+                contiguous = k == hi - lo  # every block in the range has this count
+                part = pieces if contiguous else pieces[blocks[a:b] - lo]  # (k, m+1, K)
             E = self._bernstein_of(m, P)  # (m+1, P)
-            sel = blocks[a:b]
-            part = pieces[sel - lo]  # (k, m+1, K)
-            if b - a == hi - lo:  # every block in the range has this count: contiguous samples
+            if contiguous:
                 sl = self.block_samples(lo, hi)
                 if axis_last:
-                    np.matmul(E.T, part, out=out[sl].reshape(b - a, P, -1))
+                    np.matmul(E.T, part, out=out[sl].reshape(k, P, -1))
                 else:
-                    target = out[:, sl].reshape(out.shape[0], b - a, P)
-                    np.matmul(part.transpose(2, 0, 1), E, out=target)
+                    np.matmul(part.transpose(2, 0, 1), E, out=out[:, sl].reshape(out.shape[0], k, P))
                 continue
-            idx = (self.offsets[sel][:, None] + np.arange(P)).ravel()
+            idx = (self.offsets[blocks[a:b]][:, None] + np.arange(P)).ravel()
             if axis_last:
                 out[idx] = np.matmul(E.T, part).reshape(-1, part.shape[2])
             else:
                 out[:, idx] = np.matmul(part.transpose(2, 0, 1), E).reshape(part.shape[2], -1)
-        empty = np.flatnonzero(self._curve.basis_pieces.empty[lo:hi])
-        if empty.size:
+        empty = self._curve.basis_pieces.empty[lo:hi]
+        if empty.any():
+            empty = np.flatnonzero(empty)
             counts = self.counts[lo + empty]
             idx = _expand(self.offsets[lo + empty], counts)
             constant = np.repeat(pieces[empty, 0], counts, axis=0)  # (samples, K)
@@ -311,6 +321,12 @@ class LodSampler:
         pieces = self._curve.pieces
         for r in range(min(self.derivatives, self._curve.degree) + 1):
             self._evaluate_blocks(pieces.bezier(r)[lo:hi], lo, hi, self.planes[r], axis_last=False)
+
+
+def _union(a: list, b: list, limit: int) -> list:
+    """The union of two lists of block ranges, merged."""
+    both = a + b
+    return merged_ranges([r[0] for r in both], [r[1] for r in both], limit)
 
 
 def _expand(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
