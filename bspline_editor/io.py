@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .core import Curve
+from .core import Curve, sample_parameters  # sample_parameters: re-exported, public here too
 
 __all__ = [
     "DocumentError",
@@ -351,11 +351,3 @@ def export_points_csv(curve: Curve, path, samples_per_span: int = 32) -> None:
     for ti, (x, y) in zip(t.tolist(), xy.tolist()):
         out.write(f"{ti!r},{x!r},{y!r}\n")
     _write_atomic(path, out.getvalue())
-
-
-def sample_parameters(curve: Curve, samples_per_span: int) -> np.ndarray:
-    """``samples_per_span`` even parameters per non-empty span, plus the domain's right end."""
-    edges = np.unique(curve.knot_values_in_domain())
-    s = np.arange(samples_per_span) / samples_per_span
-    t = (edges[:-1, None] + s[None, :] * np.diff(edges)[:, None]).reshape(-1)
-    return np.concatenate([t, edges[-1:]])

@@ -1,15 +1,18 @@
-"""The core benchmark (issue 2, item 6): the span sampler and ``Curve.evaluate`` against scipy.
+"""The core benchmark: the one sampler and ``Curve.evaluate`` against scipy.
 
 ``python -m bspline_editor.bench [--json] [--quick]`` times, in one process and on
 the same work, for open uniform curves of ``n = 10, 100, 1000`` control points,
 degree 3 and 5, and ``10^4, 10^5, 10^6`` samples:
 
-* cold: ``SpanSampler(curve, samples // spans)`` from scratch;
+* cold: a new ``LodSampler(curve, counts)`` (``samples // spans`` per span) on a
+  new curve, its pieces computed from scratch;
 * warm: ``sampler.update(curve.with_points(new))`` with every point moved (the
   cached basis is reused);
 * knot move: ``sampler.update(curve.with_knots(k))`` with the middle knot
   alternating between two positions (a local update);
-* evaluate: ``Curve.evaluate(t)``, the general path with its span search;
+* evaluate: ``Curve.evaluate(t)`` on sorted parameters, the general path with its
+  span search (the curve's pieces cached); evaluate_random the same parameters in
+  random order; evaluate_cold a new curve's first ``evaluate`` (its pieces built);
 * copy: ``numpy.copyto`` of an output-sized ``(samples, 2)`` array, a memory-bandwidth
   reference;
 
@@ -18,8 +21,9 @@ knot move, the sampler's new ``t``). Core and scipy timings alternate within eac
 repeat and the ratio is taken per repeat, so load from other processes on a shared
 machine hits both alike; the table shows medians. Ratios below 1 mean faster than
 scipy. ``--json`` prints one JSON object whose keys ``cold_vs_scipy``,
-``warm_vs_scipy`` and ``knot_move_vs_scipy`` are the median ratios for
-``n = 1000``, degree 3, ``10^5`` samples (targets 1.0, 0.1 and 0.05), plus the table.
+``warm_vs_scipy``, ``knot_move_vs_scipy``, ``evaluate_vs_scipy`` and
+``evaluate_random_vs_scipy`` are the median ratios for ``n = 1000``, degree 3,
+``10^5`` samples (:data:`TARGETS` and :data:`EVALUATE_TARGETS`), plus the table.
 scipy is imported here only: the editor itself never imports it.
 """
 
@@ -37,7 +41,7 @@ import time
 
 import numpy as np
 
-__all__ = ["main", "run", "HEADLINE", "TARGETS"]
+__all__ = ["main", "run", "HEADLINE", "TARGETS", "EVALUATE_TARGETS"]
 
 SIZES = (10, 100, 1000)
 DEGREES = (3, 5)
@@ -49,8 +53,10 @@ QUICK_REPEATS = 5
 
 #: The case the JSON's headline ratios come from.
 HEADLINE = {"n": 1000, "degree": 3, "samples": 10**5}
-#: Targets of the issue, for the headline case.
-TARGETS = {"cold_vs_scipy": 1.0, "warm_vs_scipy": 0.1, "knot_move_vs_scipy": 0.05}
+#: Targets of the sampler, for the headline case.
+TARGETS = {"cold_vs_scipy": 1.0, "warm_vs_scipy": 0.06, "knot_move_vs_scipy": 0.03}
+#: Targets of the general evaluation, for the headline case.
+EVALUATE_TARGETS = {"evaluate_vs_scipy": 2.0, "evaluate_random_vs_scipy": 2.0}
 
 #: Each timing runs its work often enough to last about this long (seconds).
 _MIN_TIME = 0.002
@@ -102,14 +108,15 @@ def bench_case(n: int, degree: int, samples: int, repeats: int) -> dict:
     """All measurements for one curve size, degree and sample count."""
     from scipy.interpolate import BSpline
 
-    from ..core import SpanSampler
+    from ..core import Curve, LodSampler
     from ..examples import wave
 
     curve = wave(n, degree)
     spans = len(curve.coefficients) - degree
     per_span = max(2, samples // spans)
-    sampler = SpanSampler(curve, per_span)
-    t = sampler.flat_t().copy()
+    counts = np.full(spans, per_span)
+    sampler = LodSampler(curve, counts)
+    t = sampler.t.copy()
     knots, coefficients = curve.knots, curve.coefficients
     row = {
         "n": n,
@@ -122,11 +129,15 @@ def bench_case(n: int, degree: int, samples: int, repeats: int) -> dict:
 
     # sanity: the sampler and scipy compute the same curve (so the timings compare the same work)
     reference = BSpline(knots, coefficients, degree)(t)
-    row["max_abs_difference"] = float(np.abs(sampler.flat_xy() - reference).max())
+    row["max_abs_difference"] = float(np.abs(sampler.xy - reference).max())
 
-    # cold: a sampler from scratch
+    def fresh() -> Curve:
+        """The same curve, new: nothing of its pieces computed yet."""
+        return Curve.construct_fast(curve.points.copy(), degree, knots.copy())
+
+    # cold: a sampler from scratch on a new curve
     row["cold"] = compare(
-        lambda: SpanSampler(curve, per_span),
+        lambda: LodSampler(fresh(), counts),
         lambda: BSpline(knots, coefficients, degree)(t),
         repeats,
     )
@@ -147,13 +158,13 @@ def bench_case(n: int, degree: int, samples: int, repeats: int) -> dict:
     row["warm"] = compare(warm_core, warm_scipy, repeats)
 
     # knot move: the middle knot alternates between two positions
-    sampler = SpanSampler(curve, per_span)
+    sampler = LodSampler(curve, counts)
     j = len(knots) // 2
     moved = np.array(knots)
     moved[j] = 0.5 * (knots[j] + knots[j + 1])  # halfway to its right neighbour: still valid
     curves = [curve, curve.with_knots(moved)]
     knot_vectors = [curve.knots, curves[1].knots]
-    ts = [t, SpanSampler(curves[1], per_span).flat_t().copy()]
+    ts = [t, LodSampler(curves[1], counts).t.copy()]
     knot_state = {"k": 0}
     changed_blocks = []
 
@@ -169,9 +180,20 @@ def bench_case(n: int, degree: int, samples: int, repeats: int) -> dict:
     row["knot_move"] = compare(knot_core, knot_scipy, repeats)
     row["knot_move_blocks"] = int(max(changed_blocks))
 
-    # the general path: evaluate with a span search, at the same t
+    # the general path: evaluate with a span search, at the same t, sorted and in random order
+    shuffled = t[np.random.default_rng(0).permutation(t.size)]
     row["evaluate"] = compare(
         lambda: curve.evaluate(t),
+        lambda: BSpline(knots, coefficients, degree)(t),
+        repeats,
+    )
+    row["evaluate_random"] = compare(
+        lambda: curve.evaluate(shuffled),
+        lambda: BSpline(knots, coefficients, degree)(shuffled),
+        repeats,
+    )
+    row["evaluate_cold"] = compare(
+        lambda: fresh().evaluate(t),
         lambda: BSpline(knots, coefficients, degree)(t),
         repeats,
     )
@@ -210,10 +232,16 @@ def run(quick: bool = False, progress=None) -> dict:
         "warm_vs_scipy": round(headline["warm"]["ratio"], 4),
         "knot_move_vs_scipy": round(headline["knot_move"]["ratio"], 4),
         "evaluate_vs_scipy": round(headline["evaluate"]["ratio"], 4),
+        "evaluate_random_vs_scipy": round(headline["evaluate_random"]["ratio"], 4),
+        "evaluate_cold_vs_scipy": round(headline["evaluate_cold"]["ratio"], 4),
         "copy_vs_scipy": round(headline["copy"]["ratio"], 4),
         "headline": dict(HEADLINE, samples_measured=headline["samples"]),
         "targets": TARGETS,
-        "meets_targets": {key: bool(headline[key.replace("_vs_scipy", "")]["ratio"] <= limit) for key, limit in TARGETS.items()},
+        "evaluate_targets": EVALUATE_TARGETS,
+        "meets_targets": {
+            key: bool(headline[key.replace("_vs_scipy", "")]["ratio"] <= limit)
+            for key, limit in {**TARGETS, **EVALUATE_TARGETS}.items()
+        },
         "quick": quick,
         "table": rows,
         "seconds": round(time.perf_counter() - start, 1),
@@ -228,7 +256,7 @@ def run(quick: bool = False, progress=None) -> dict:
     return result
 
 
-COLUMNS = ("cold", "warm", "knot_move", "evaluate", "copy")
+COLUMNS = ("cold", "warm", "knot_move", "evaluate", "evaluate_random", "evaluate_cold", "copy")
 
 
 def format_table(rows) -> str:
@@ -248,11 +276,11 @@ def format_table(rows) -> str:
 def format_summary(result: dict) -> str:
     h = result["headline"]
     lines = [f"headline (n={h['n']}, degree {h['degree']}, {h['samples_measured']} samples), median core/scipy:"]
-    for key, limit in result["targets"].items():
+    for key, limit in {**result["targets"], **result["evaluate_targets"]}.items():
         verdict = "ok" if result["meets_targets"][key] else "MISSES"
-        lines.append(f"  {key:<20} {result[key]:>8.4f}   target <= {limit:<5} {verdict}")
-    lines.append(f"  {'evaluate_vs_scipy':<20} {result['evaluate_vs_scipy']:>8.4f}")
-    lines.append(f"  {'copy_vs_scipy':<20} {result['copy_vs_scipy']:>8.4f}   (memory-bandwidth reference)")
+        lines.append(f"  {key:<26} {result[key]:>8.4f}   target <= {limit:<5} {verdict}")
+    lines.append(f"  {'evaluate_cold_vs_scipy':<26} {result['evaluate_cold_vs_scipy']:>8.4f}   (a new curve's first evaluate)")
+    lines.append(f"  {'copy_vs_scipy':<26} {result['copy_vs_scipy']:>8.4f}   (memory-bandwidth reference)")
     m = result["machine"]
     lines.append(
         f"python {m['python']}, numpy {m['numpy']}, scipy {m['scipy']}, {m['cpus']} cpus; {result['seconds']} s"

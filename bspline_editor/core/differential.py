@@ -13,8 +13,9 @@ The *curvature comb* draws at each sample a tooth from ``C(t)`` to
 
 i.e. away from the centre of curvature, on the convex side of the curve (the
 usual convention of CAD systems): tooth length ``scale * |kappa|``. It is built
-span by span (one block of samples per knot span, as :class:`SpanSampler`
-samples), so a curvature jump at a multiple knot shows as a break between the
+span by span from the one sampler (one block of samples per knot span: a
+:class:`SpanSampler`'s ``(spans, P)`` blocks, or a :class:`LodSampler`'s blocks of
+any count), so a curvature jump at a multiple knot shows as a break between the
 last tooth of one span and the first tooth of the next.
 
 Where ``|C'| = 0`` (a zero-length tangent, e.g. coinciding control points at a
@@ -28,8 +29,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .checks import check_number, one_parameter
 from .curve import Curve
-from .sampling import SpanSampler
+from .sampling import LodSampler, SpanSampler
 
 __all__ = [
     "CurvatureComb",
@@ -94,8 +96,7 @@ def left_normals(first: np.ndarray, zero_speed: float = 0.0) -> np.ndarray:
 
 
 def _at(curve: Curve, t: float, derivative: int) -> np.ndarray:
-    if np.ndim(t) != 0:
-        raise ValueError(f"expected one parameter t, got shape {np.shape(t)}")
+    one_parameter(t)
     return curve.evaluate([t], derivative)[0]
 
 
@@ -118,12 +119,14 @@ def curvature_at(curve: Curve, t) -> tuple[np.ndarray, np.ndarray]:
 
 @dataclass(frozen=True)
 class CurvatureComb:
-    """A curvature comb in blocks, one per non-empty knot span; arrays shaped ``(B, P, ...)``.
+    """A curvature comb in blocks, one per non-empty knot span.
 
     ``t`` parameters, ``base`` the points ``C(t)``, ``tips`` the tooth ends
     ``C - scale * kappa * N``, ``kappa`` signed curvature, ``singular`` where
     ``|C'| = 0`` (there ``kappa = 0`` and the tooth has length 0), ``spans`` the
-    knot span ``i`` of each block, ``scale`` the factor used.
+    knot span ``i`` of each block, ``scale`` the factor used. Arrays are shaped
+    ``(B, P, ...)``, or, from a :class:`LodSampler`, flat ``(M, ...)`` with
+    ``block`` the index (into ``spans``) of each sample's block.
     """
 
     t: np.ndarray
@@ -133,6 +136,7 @@ class CurvatureComb:
     singular: np.ndarray
     spans: np.ndarray
     scale: float
+    block: np.ndarray | None = None
 
     @property
     def lengths(self) -> np.ndarray:
@@ -141,13 +145,7 @@ class CurvatureComb:
 
 
 def _check_scale(scale) -> float:
-    try:
-        s = float(scale)
-    except (TypeError, ValueError):
-        raise ValueError(f"comb scale must be a number, got {scale!r}") from None
-    if not np.isfinite(s):
-        raise ValueError(f"comb scale must be finite, got {scale!r}")
-    return s
+    return check_number("comb scale", scale)
 
 
 def comb_from_samples(
@@ -157,18 +155,29 @@ def comb_from_samples(
     scale: float,
     zero_speed: float = 0.0,
     max_length: float | None = None,
+    block: np.ndarray | None = None,
 ) -> CurvatureComb:
     """The comb from sampled ``xy[r, b, p]`` = ``C^(r)(t[b, p])``, ``r = 0, 1, 2`` (a :class:`SpanSampler`'s ``xy``).
 
-    Blocks whose parameters are all equal (empty spans) are dropped. With
+    Flat samples ``t`` ``(M,)``, ``xy`` ``(3, M, 2)`` take ``block`` ``(M,)``, the
+    index into ``spans`` of each sample's block (a :class:`LodSampler`'s). Blocks
+    whose parameters are all equal (empty spans) are dropped. With
     ``max_length`` teeth are shortened to at most that length (their direction
     kept) so that a near-cusp does not throw the drawing to infinity.
     """
     scale = _check_scale(scale)
     if xy.shape[0] < 3:
         raise ValueError(f"the comb needs C, C' and C'' samples, got {xy.shape[0]} derivative levels")
-    keep = t[:, -1] > t[:, 0]
-    t, xy, spans = t[keep], xy[:, keep], spans[keep]
+    if block is None:
+        keep = t[:, -1] > t[:, 0]
+        t, xy, spans = t[keep], xy[:, keep], spans[keep]
+    else:
+        first = np.searchsorted(block, np.arange(len(spans)))
+        last = np.searchsorted(block, np.arange(len(spans)), side="right") - 1
+        empty = t[last] <= t[first]
+        keep = ~empty[block]
+        renumber = np.cumsum(~empty) - 1
+        t, xy, block, spans = t[keep], xy[:, keep], renumber[block[keep]], spans[~empty]
     base = xy[0]
     kappa, singular = curvature(xy[1], xy[2], zero_speed)
     normals = left_normals(xy[1], zero_speed)
@@ -177,7 +186,7 @@ def comb_from_samples(
         length = np.hypot(offset[..., 0], offset[..., 1])
         factor = np.where(length > max_length, max_length / np.where(length > 0, length, 1.0), 1.0)
         offset = offset * factor[..., None]
-    return CurvatureComb(t, base.copy(), base + offset, kappa, singular, spans.copy(), scale)
+    return CurvatureComb(t, base.copy(), base + offset, kappa, singular, spans.copy(), scale, block)
 
 
 def curvature_comb(
@@ -185,13 +194,15 @@ def curvature_comb(
     samples_per_span: int = 16,
     scale: float = 1.0,
     max_length: float | None = None,
-    sampler: SpanSampler | None = None,
+    sampler: SpanSampler | LodSampler | None = None,
 ) -> CurvatureComb:
     """The curvature comb of ``curve``, ``samples_per_span`` teeth per knot span, tooth = ``scale * kappa``.
 
     Pass a ``sampler`` (``derivatives >= 2``, already following ``curve``) to
-    reuse its samples (it is updated to ``curve`` if it follows another one);
-    otherwise one is made.
+    reuse its samples (it is updated to ``curve`` if it follows another one): a
+    :class:`SpanSampler` gives a comb in ``(spans, P)`` blocks, a
+    :class:`LodSampler` (a view's, at its level of detail) a flat one. Otherwise
+    a :class:`SpanSampler` is made.
     """
     scale = _check_scale(scale)
     if sampler is None:
@@ -200,9 +211,11 @@ def curvature_comb(
         raise ValueError(f"the comb needs a sampler with derivatives >= 2, got {sampler.derivatives}")
     elif sampler.curve is not curve:
         sampler.update(curve)
-    return comb_from_samples(
-        sampler.t, sampler.xy, sampler.spans, scale, singular_speed(sampler.curve), max_length
-    )
+    zero = singular_speed(sampler.curve)
+    if isinstance(sampler, LodSampler):
+        xy = sampler.planes[:3].transpose(0, 2, 1)
+        return comb_from_samples(sampler.t, xy, sampler.spans, scale, zero, max_length, sampler.block)
+    return comb_from_samples(sampler.t, sampler.xy, sampler.spans, scale, zero, max_length)
 
 
 def suggested_comb_scale(comb: CurvatureComb, size: float, fraction: float = 0.08) -> float:
@@ -218,13 +231,22 @@ def suggested_comb_scale(comb: CurvatureComb, size: float, fraction: float = 0.0
     return fraction * float(size) / big
 
 
-def comb_line_data(base: np.ndarray, tips: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def comb_line_data(base: np.ndarray, tips: np.ndarray, block: np.ndarray | None = None):
     """``(x, y, connect)`` for one ``PlotCurveItem``: per block the teeth then the tips' envelope.
 
     Block ``b`` contributes ``2P`` points ``base_0, tip_0, base_1, tip_1, ..`` (each
     pair a tooth) and the ``P`` tips joined as a polyline; nothing joins one
-    block to the next, so a curvature jump at a knot shows as a break.
+    block to the next, so a curvature jump at a knot shows as a break. Flat
+    ``(M, 2)`` arrays take the ``block`` of each sample (a flat comb's).
     """
+    if block is not None:
+        teeth = np.stack([base, tips], axis=1).reshape(-1, 2)
+        points = np.concatenate([teeth, tips])
+        M = len(base)
+        connect = np.zeros(3 * M, dtype=bool)
+        connect[0 : 2 * M : 2] = True
+        connect[2 * M : 3 * M - 1] = block[1:] == block[:-1]  # the envelope within a block
+        return points[:, 0].copy(), points[:, 1].copy(), connect
     B, P = base.shape[:2]
     teeth = np.stack([base, tips], axis=2).reshape(B, 2 * P, 2)
     points = np.concatenate([teeth, tips], axis=1)  # (B, 3P, 2)

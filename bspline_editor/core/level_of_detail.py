@@ -1,6 +1,429 @@
-"""Placeholder."""
+"""Level of detail: how many samples each span gets in a view, and which part of it (pure numpy).
+
+The views draw the curve (and the basis functions) as polylines through the
+samples of one :class:`~bspline_editor.core.LodSampler`. A plan says, for every
+block (span) of the domain, the part ``[u0, u1]`` of the span to sample
+(``windows``) and how many samples that part needs (``counts``), so that the
+polyline stays within a fraction of a pixel of the true curve at any zoom while
+the number of points drawn is set by the screen, not by ``n`` or the zoom:
+
+* *Where*: a span's piece lies in the convex hull of its Bezier control points
+  (for a rational curve with positive weights, of the projected ones), so a
+  piece whose control box misses the view is not drawn (2 samples). A piece
+  whose box is more than :data:`LARGE` times the view is subdivided at
+  ``u = 1/2`` (de Casteljau), keeping the halves whose boxes meet the view,
+  until the pieces are small (vectorised over all pieces; only spans far larger
+  than the screen loop). The block's window is the hull of the kept pieces,
+  widened by :data:`MARGIN` of its width on each side for panning.
+* *How many*: a chord of parameter step ``h`` over a piece ``C(v)``, ``v in [0, 1]``,
+  sags at most ``h^2/8 max |C''|``. For a polynomial piece of degree ``m`` with
+  control points ``X_j`` (in pixels) ``|C''| <= m(m-1) max |X_{j+2} - 2X_{j+1} + X_j|``;
+  for a rational one, with weights ``w_j``, ``C'' = (A'' - w''C - 2w'C')/w`` bounds
+  it from the differences of ``w_j X_j`` and ``w_j`` (:func:`_second_derivative_bound`).
+  The count keeps the sag under ``tolerance`` pixels and the chords under
+  ``px_per_segment`` pixels of the control polygon's length.
+
+Every length is computed in pixels relative to the view's centre from
+coordinates clipped to :data:`FAR` pixels first (the box test is unchanged by
+that clip, a far piece gets the most samples anyway), and every count is clipped
+before it is cast, so no finite input overflows or warns. A view without pixels
+(zero, NaN or infinite sizes) gets an empty plan: draw nothing, compute nothing.
+
+:func:`needs_relayout` is the rule for when a view lays its sampler out again,
+:func:`apply_plan` applies it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
 import numpy as np
 
-def counts_for_lengths(length_px, px_per_segment=3.0, most=256):
-    length_px = np.nan_to_num(np.asarray(length_px, float), nan=0.0, posinf=most * px_per_segment)
-    return np.clip(np.ceil(np.minimum(length_px, most*px_per_segment) / px_per_segment).astype(np.int64) + 1, 2, most)
+from .bezier import split_half, window_matrices
+from .curve import Curve, check_curve
+
+__all__ = [
+    "Plan",
+    "apply_plan",
+    "basis_plan",
+    "counts_for_lengths",
+    "curve_plan",
+    "headroom",
+    "needs_relayout",
+]
+
+#: Design sag of a chord, in pixels (the requirement is 0.5).
+TOLERANCE = 0.25
+#: A piece larger than this many view sizes is subdivided to find the part on screen.
+LARGE = 2.0
+#: A window is widened by this fraction of its width on each side.
+MARGIN = 0.5
+#: Samples per block at most.
+MOST = 4096
+#: Coordinates are clipped to this many pixels from the view's centre before lengths are taken.
+FAR = 2.0**40
+#: Windows narrower than this (in the span's parameter) are not split further: doubles resolve no finer.
+NARROWEST = 2.0**-46
+#: At most this many pieces are followed at once while looking for the part on screen.
+MOST_PIECES = 4096
+
+
+@dataclass(frozen=True)
+class Plan:
+    """What a view needs from its sampler: per block ``counts`` samples over ``windows``.
+
+    ``inner`` ``(S, 2)`` is the part of each span on screen (inside ``windows``),
+    ``visible`` ``(S,)`` whether there is one, ``drawn`` which blocks the view
+    draws (visible ones and empty spans, which join their neighbours). With
+    ``drawable`` False the view has no pixels: it draws nothing and computes
+    nothing until it has them again.
+    """
+
+    counts: np.ndarray
+    windows: np.ndarray
+    inner: np.ndarray
+    visible: np.ndarray
+    drawn: np.ndarray
+    drawable: bool = True
+
+    def layout(self):
+        """``(counts, windows, drawn)`` for :meth:`LodSampler.set_counts`: the counts with :func:`headroom`."""
+        return headroom(self.counts), self.windows, self.drawn
+
+    def counts_for(self, windows: np.ndarray) -> np.ndarray:
+        """The counts the plan's sample density asks for over other ``windows`` (a laid-out sampler's)."""
+        density = (self.counts - 1) / (self.windows[:, 1] - self.windows[:, 0])
+        wanted = np.minimum(density * (windows[:, 1] - windows[:, 0]), MOST)
+        return np.where(self.visible, np.maximum(np.ceil(wanted).astype(np.int64) + 1, 2), 2)
+
+
+def _nothing(S: int) -> Plan:
+    whole = np.tile([0.0, 1.0], (S, 1))
+    none = np.zeros(S, dtype=bool)
+    return Plan(np.full(S, 2, dtype=np.int64), whole, whole.copy(), none, none.copy(), drawable=False)
+
+
+def headroom(desired: np.ndarray) -> np.ndarray:
+    """Counts a little above ``desired`` (``1.25 x + 1``) so that a span growing under a drag does not
+    re-lay out at once, rounded up to 8 values per octave so that few distinct counts share the work."""
+    desired = np.asarray(desired, dtype=np.int64)
+    more = np.where(desired <= 2, 2, (desired * 5 + 3) // 4 + 1)
+    step = np.maximum(1, 2 ** np.maximum(0, np.floor(np.log2(np.maximum(more, 1))).astype(np.int64) - 3))
+    return np.minimum(-(-more // step) * step, MOST)
+
+
+def needs_relayout(plan: Plan, sampler) -> bool:
+    """Whether a view should lay ``sampler`` out again for ``plan``.
+
+    Yes when the number of blocks differs, a visible block is not drawn or its
+    part on screen leaves the laid-out window, or a block has fewer samples than
+    the plan's density asks for over its window, or more than ``3 x + 4`` of
+    them. Never for a plan that is not drawable.
+    """
+    if not plan.drawable:
+        return False
+    if sampler.span_count != len(plan.counts):
+        return True
+    vis = plan.visible
+    if np.any(vis & ~sampler.drawn):
+        return True
+    inner, window = plan.inner[vis], sampler.windows[vis]
+    if np.any(inner[:, 0] < window[:, 0]) or np.any(inner[:, 1] > window[:, 1]):
+        return True
+    desired = plan.counts_for(sampler.windows)
+    return bool(np.any(sampler.counts < desired) or np.any(sampler.counts > 3 * desired + 4))
+
+
+def apply_plan(sampler, plan: Plan, force: bool = False) -> bool:
+    """Lay ``sampler`` out for ``plan`` if :func:`needs_relayout` (or ``force``) says so; True if it did."""
+    if not plan.drawable or not (force or needs_relayout(plan, sampler)):
+        return False
+    sampler.set_counts(*plan.layout())
+    return True
+
+
+def counts_for_lengths(length_px, px_per_segment: float = 3.0, most: int = 256) -> np.ndarray:
+    """Samples per span for pieces ``length_px`` long on screen: one segment per few pixels, 2..``most``."""
+    length = np.nan_to_num(np.asarray(length_px, dtype=float), nan=0.0, posinf=np.inf, neginf=0.0)
+    segments = np.minimum(np.maximum(length, 0.0) / px_per_segment, most)
+    return np.clip(np.ceil(segments).astype(np.int64) + 1, 2, most)
+
+
+# -- the view --------------------------------------------------------------------------
+
+
+def _axis(lo, hi, pixel):
+    """``(centre, pixel, half-extent in pixels)`` of one axis, or ``None`` if it has no pixels."""
+    try:
+        lo, hi, pixel = float(lo), float(hi), float(pixel)
+    except (TypeError, ValueError):
+        return None
+    if not (math.isfinite(lo) and math.isfinite(hi) and math.isfinite(pixel) and hi > lo and 0.5 * pixel > 0.0):
+        return None
+    half = (0.5 * hi - 0.5 * lo) / pixel
+    if not (math.isfinite(half) and half >= 0.5):  # less than one pixel
+        return None
+    return 0.5 * lo + 0.5 * hi, pixel, half
+
+
+def _to_pixels(x: np.ndarray, centre: float, pixel: float) -> np.ndarray:
+    """``(x - centre) / pixel`` clipped to ``+-FAR`` (divided last, after the clip, so nothing overflows)."""
+    limit = FAR * (0.5 * pixel)  # a Python float: may be inf, without a warning
+    diff = 0.5 * x - 0.5 * centre
+    return np.clip(diff, -limit, limit) / (0.5 * pixel)
+
+
+def _projected(Q: np.ndarray):
+    """Control points ``(.., m+1, 2)`` and Bezier weights (``None`` for a polynomial curve) of pieces ``Q``."""
+    if Q.shape[-1] == 2:
+        return Q, None
+    w = Q[..., 2]
+    return Q[..., :2] / w[..., None], w
+
+
+# -- sample counts from the shape of a piece -----------------------------------------
+
+
+def _second_derivative_bound(X: np.ndarray, w: np.ndarray | None) -> np.ndarray:
+    """An upper bound of ``|C''(v)|`` on ``[0, 1]`` for Bezier pieces with control points ``X`` ``(K, m+1, D)``.
+
+    Polynomial: ``m(m-1) max |D^2 X|``. Rational (weights ``w`` ``(K, m+1)``, all
+    positive): with ``C`` centred in the box of its control points (radius
+    ``R``), ``A = wC``, ``|w'| <= m max|Dw| = W1``, ``|w''| <= m(m-1) max|D^2 w| = W2``,
+    ``|A'| <= m max|D(wX)| = A1``, ``|A''| <= m(m-1) max|D^2(wX)| = A2``, ``w >= min w_j``:
+    ``|C'| <= (A1 + W1 R) / min w = V1`` and ``|C''| <= (A2 + W2 R + 2 W1 V1) / min w``.
+    """
+    m = X.shape[1] - 1
+    if m < 2 and w is None:
+        return np.zeros(len(X))
+    if w is None:
+        d2 = X[:, 2:] - 2.0 * X[:, 1:-1] + X[:, :-2]
+        return m * (m - 1) * _over_points(np.maximum, _norms(d2))
+    w = w / _over_points(np.maximum, w)[:, None]  # the shape depends on ratios only
+    centre = 0.5 * _over_points(np.minimum, X) + 0.5 * _over_points(np.maximum, X)
+    X = X - centre[:, None, :]
+    R = _over_points(np.maximum, _norms(X))
+    wmin = np.maximum(_over_points(np.minimum, w), 1e-12)
+    A = w[..., None] * X
+    A1 = m * _over_points(np.maximum, _norms(np.diff(A, axis=1)))
+    W1 = m * _over_points(np.maximum, np.abs(np.diff(w, axis=1)))
+    if m >= 2:
+        A2 = m * (m - 1) * _over_points(np.maximum, _norms(A[:, 2:] - 2.0 * A[:, 1:-1] + A[:, :-2]))
+        W2 = m * (m - 1) * _over_points(np.maximum, np.abs(w[:, 2:] - 2.0 * w[:, 1:-1] + w[:, :-2]))
+    else:
+        A2 = W2 = np.zeros(len(X))
+    V1 = (A1 + W1 * R) / wmin
+    return (A2 + W2 * R + 2.0 * W1 * V1) / wmin
+
+
+def _over_points(ufunc, a: np.ndarray) -> np.ndarray:
+    """``ufunc.reduce(a, axis=1)`` over the few control points of each piece, as a loop of whole-array
+    operations (numpy's reduction over a short middle axis is many times slower)."""
+    out = a[:, 0].copy()
+    for j in range(1, a.shape[1]):
+        ufunc(out, a[:, j], out=out)
+    return out
+
+
+def _norms(v: np.ndarray) -> np.ndarray:
+    """Euclidean norms over the last axis (``hypot`` for 2-D: no overflow in the squares)."""
+    if v.shape[-1] == 2:
+        return np.hypot(v[..., 0], v[..., 1])
+    return np.abs(v[..., 0])
+
+
+def _counts(X: np.ndarray, w: np.ndarray | None, tolerance: float, px_per_segment: float) -> np.ndarray:
+    """Samples for pieces with control points ``X`` in pixels: sag under ``tolerance``, chords under ``px_per_segment``."""
+    length = _over_points(np.add, _norms(np.diff(X, axis=1)))
+    bound = _second_derivative_bound(X, w)
+    segments = np.maximum(length / px_per_segment, np.sqrt(bound / (8.0 * tolerance)))
+    return np.ceil(np.minimum(segments, MOST - 1)).astype(np.int64) + 1
+
+
+# -- where the view cuts a span ------------------------------------------------------
+
+
+def _visible_parts(Q: np.ndarray, blocks: np.ndarray, classify):
+    """For pieces ``Q`` ``(K, m+1, D)`` of ``blocks``: the hull ``[a, b]`` of their parts on screen.
+
+    ``classify(Q)`` says which pieces' boxes meet the view and which are small
+    enough to stop at. Returns ``(blocks, a, b)`` of the blocks with a part on screen.
+    """
+    a = np.zeros(len(blocks))
+    b = np.ones(len(blocks))
+    found_block, found_a, found_b = [], [], []
+    while len(blocks):
+        keep, small = classify(Q)
+        Q, blocks, a, b, small = Q[keep], blocks[keep], a[keep], b[keep], small[keep]
+        done = small | (b - a <= NARROWEST) | (2 * len(blocks) > MOST_PIECES)
+        found_block.append(blocks[done])
+        found_a.append(a[done])
+        found_b.append(b[done])
+        split = ~done
+        if not split.any():
+            break
+        Q, blocks, a, b = Q[split], blocks[split], a[split], b[split]
+        left, right = split_half(Q)
+        mid = 0.5 * a + 0.5 * b
+        Q = np.concatenate([left, right])
+        blocks = np.concatenate([blocks, blocks])
+        a, b = np.concatenate([a, mid]), np.concatenate([mid, b])
+    blocks = np.concatenate(found_block) if found_block else np.zeros(0, dtype=np.intp)
+    if blocks.size == 0:
+        return blocks, np.zeros(0), np.zeros(0)
+    a, b = np.concatenate(found_a), np.concatenate(found_b)
+    unique, first = np.unique(blocks, return_inverse=True)
+    lo = np.full(len(unique), np.inf)
+    hi = np.full(len(unique), -np.inf)
+    np.minimum.at(lo, first, a)
+    np.maximum.at(hi, first, b)
+    return unique, lo, hi
+
+
+def _widen(a: np.ndarray, b: np.ndarray):
+    width = b - a
+    return np.maximum(a - MARGIN * width, 0.0), np.minimum(b + MARGIN * width, 1.0)
+
+
+def _sub_pieces(Q: np.ndarray, windows: np.ndarray) -> np.ndarray:
+    """The pieces ``Q`` ``(K, m+1, D)`` restricted to their ``windows`` (unchanged where a window is the whole span)."""
+    part = (windows[:, 0] > 0.0) | (windows[:, 1] < 1.0)
+    if not part.any():
+        return Q
+    Q = Q.copy()
+    W = window_matrices(Q.shape[1] - 1, windows[part, 0], windows[part, 1])
+    Q[part] = np.matmul(W, Q[part])
+    return Q
+
+
+# -- the plans --------------------------------------------------------------------------
+
+
+def curve_plan(curve: Curve, view_rect, pixel_size, tolerance: float = TOLERANCE, px_per_segment: float = 3.0) -> Plan:
+    """The plan of the curve plot: ``view_rect = (x0, x1, y0, y1)`` in data units, ``pixel_size = (px, py)`` data units per pixel.
+
+    The drawn polyline (the sampler's ``xy`` joined where ``connect`` says)
+    stays within ``tolerance`` pixels of the curve on screen (plus the rounding
+    of the coordinates themselves).
+    """
+    curve = check_curve(curve)
+    S = curve.span_count
+    try:
+        x0, x1, y0, y1 = view_rect
+        px, py = pixel_size
+    except (TypeError, ValueError):
+        return _nothing(S)
+    ax, ay = _axis(x0, x1, px), _axis(y0, y1, py)
+    if ax is None or ay is None:
+        return _nothing(S)
+    (cx, px, hx), (cy, py, hy) = ax, ay
+    reach = LARGE * max(hx, hy) * 2.0  # pixels
+
+    def pixels(Q):
+        P, w = _projected(Q)
+        return np.stack([_to_pixels(P[..., 0], cx, px), _to_pixels(P[..., 1], cy, py)], axis=-1), w
+
+    def classify(Q, X=None):
+        """Which pieces' control boxes meet the view, and which are small enough to draw whole."""
+        if X is None:
+            X, _ = pixels(Q)
+        lo, hi = _over_points(np.minimum, X), _over_points(np.maximum, X)
+        meets = (hi[:, 0] >= -hx) & (lo[:, 0] <= hx) & (hi[:, 1] >= -hy) & (lo[:, 1] <= hy)
+        size = hi - lo
+        return meets, (size[:, 0] <= reach) & (size[:, 1] <= reach)
+
+    Q = curve.pieces.bezier(0)
+    X, w = pixels(Q)
+    empty = curve.basis_pieces.empty
+    meets, small = classify(Q, X)
+    visible = meets & ~empty
+    large = visible & ~small
+    inner = np.tile([0.0, 1.0], (S, 1))
+    counts = np.full(S, 2, dtype=np.int64)
+    whole = np.flatnonzero(visible & ~large)
+    if whole.size:
+        counts[whole] = _counts(X[whole], None if w is None else w[whole], tolerance, px_per_segment)
+    if large.any():
+        blocks = np.flatnonzero(large)
+        found, a, b = _visible_parts(Q[blocks], blocks, classify)
+        visible[blocks] = False
+        visible[found] = True
+        inner[found, 0], inner[found, 1] = a, b
+        if found.size:
+            part = np.column_stack(_widen(a, b))
+            Xf, wf = pixels(_sub_pieces(Q[found], part))
+            counts[found] = _counts(Xf, wf, tolerance, px_per_segment)
+    windows = inner.copy()
+    windows[:, 0], windows[:, 1] = _widen(inner[:, 0], inner[:, 1])
+    return Plan(counts, windows, inner, visible, visible | empty)
+
+
+def basis_plan(
+    curve: Curve,
+    t_range,
+    pixel_size_t,
+    pixel_size_y: float = 1.0 / 400.0,
+    rational: bool | None = None,
+    tolerance: float = TOLERANCE,
+    px_per_segment: float = 2.5,
+) -> Plan:
+    """The plan of the basis plot: the t axis shows ``t_range = (t0, t1)`` at ``pixel_size_t`` per pixel.
+
+    The y axis (basis values) does not zoom; ``pixel_size_y`` is its value per
+    pixel (by default a plot a little over 400 pixels high for the values 0..1).
+    ``rational`` (default: the curve's kind) bounds the sag of the rational basis
+    ``R_{d,j}`` rather than of ``b_{d,j}``. Every block is drawn: a span off screen
+    lies off screen in t as a whole.
+    """
+    curve = check_curve(curve)
+    S = curve.span_count
+    try:
+        t0, t1 = t_range
+    except (TypeError, ValueError):
+        return _nothing(S)
+    at_ = _axis(t0, t1, pixel_size_t)
+    ay = _axis(0.0, 1.0, pixel_size_y)
+    if at_ is None or ay is None:
+        return _nothing(S)
+    (ct, pt, ht), (_, py, _) = at_, ay
+    basis = curve.basis_pieces
+    left, width, empty = basis.left, basis.width, basis.empty
+    lo_t, hi_t = ct - ht * pt, ct + ht * pt
+    visible = ~empty & (left + width >= lo_t) & (left <= hi_t)
+    inner = np.tile([0.0, 1.0], (S, 1))
+    width_px = np.minimum(0.5 * width, FAR * (0.5 * pt)) / (0.5 * pt)  # clipped before the division
+    large = visible & (width_px > LARGE * 2.0 * ht)
+    if large.any():
+        half = 0.5 * width[large]
+        for k, edge in enumerate((lo_t, hi_t)):  # (edge - t_s) / (t_{s+1} - t_s), clipped before dividing
+            offset = np.clip(0.5 * edge - 0.5 * left[large], -half, 2.0 * half)
+            inner[large, k] = np.clip(offset / half, 0.0, 1.0)
+    windows = inner.copy()
+    windows[:, 0], windows[:, 1] = _widen(inner[:, 0], inner[:, 1])
+    counts = np.full(S, 2, dtype=np.int64)
+    at = np.flatnonzero(visible)
+    if at.size:
+        Z = _sub_pieces(basis.bezier(0)[at], windows[at])  # (K, d+1, d+1): column k is b_{d,w+k}
+        K, m1, cols = Z.shape
+        span_px = width_px[at] * (windows[at, 1] - windows[at, 0])
+        ys = np.moveaxis(Z, 2, 1).reshape(K * cols, m1, 1) / py  # every function's piece, in pixels
+        weights = None
+        if getattr(curve, "rational", False) if rational is None else rational:
+            w = _coefficient_weights(curve)[basis.window_start[at, None] + np.arange(cols)]  # (K, cols)
+            denominator = Z @ w[..., None]  # (K, m+1, 1): the weight function's Bezier coefficients
+            ys = np.moveaxis(Z * w[:, None, :] / denominator, 2, 1).reshape(K * cols, m1, 1) / py
+            weights = np.repeat(denominator[..., 0], cols, axis=0)
+        bound = _second_derivative_bound(ys, weights).reshape(K, cols).max(axis=1)
+        segments = np.maximum(span_px / px_per_segment, np.sqrt(bound / (8.0 * tolerance)))
+        counts[at] = np.ceil(np.minimum(segments, MOST - 1)).astype(np.int64) + 1
+    drawn = np.ones(S, dtype=bool)
+    return Plan(counts, windows, inner, visible, drawn)
+
+
+def _coefficient_weights(curve) -> np.ndarray:
+    """The weight each basis function's coefficient carries (wrapped on a closed curve)."""
+    w = curve.weights
+    if curve.closed:
+        return w[np.arange(len(curve.coefficients)) % curve.n]
+    return w

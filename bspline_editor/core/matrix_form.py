@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .basis import basis_factors
+from .checks import check_number
 from .curve import Curve
 
 __all__ = ["MatrixForm", "matrix_form_at"]
@@ -58,12 +59,7 @@ class MatrixForm:
 
 
 def _clamp_parameter(curve: Curve, t) -> float:
-    try:
-        t = float(t)
-    except (TypeError, ValueError):
-        raise ValueError(f"t must be a number, got {t!r}") from None
-    if not np.isfinite(t):
-        raise ValueError(f"t must be finite, got {t}")
+    t = check_number("t", t)
     if curve.closed:
         return float(curve.reduce_parameters([t])[0])
     lo, hi = curve.domain

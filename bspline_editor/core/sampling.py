@@ -132,31 +132,57 @@ class LodSampler:
         self.counts, self.windows, self.drawn = counts, w, drawn
         self.offsets = np.concatenate([[0], np.cumsum(counts)])
         M = int(self.offsets[-1])
-        self.block = np.repeat(np.arange(S), counts)
-        v = (np.arange(M) - self.offsets[:-1][self.block]) / (counts[self.block] - 1)
         self._last = self.offsets[1:] - 1
-        u = w[self.block, 0] + (w[self.block, 1] - w[self.block, 0]) * v
-        u[self._last] = w[:, 1]  # exactly the window's end
-        self._u = u
-        self._ends = np.flatnonzero(w[:, 1] == 1.0)  # blocks whose last sample is exactly t_{s+1}
-        self._windowed = np.flatnonzero((w[:, 0] != 0.0) | (w[:, 1] != 1.0))
-        self._window_matrices = {}
         # blocks grouped by count: each group's samples are one product with E_P
         sizes, inverse = np.unique(counts, return_inverse=True)
         self._groups = [(int(P), np.flatnonzero(inverse == g)) for g, P in enumerate(sizes)]
+        self._uniform = int(sizes[0]) if len(sizes) == 1 else None
+        if self._uniform:
+            v = np.tile(np.linspace(0.0, 1.0, self._uniform), S)
+        else:
+            v = (np.arange(M) - np.repeat(self.offsets[:-1], counts)) / np.repeat(counts - 1, counts)
+        self._windowed = np.flatnonzero((w[:, 0] != 0.0) | (w[:, 1] != 1.0))
+        if self._windowed.size:
+            wb = self._windowed
+            at = _expand(self.offsets[wb], counts[wb])
+            v[at] = np.repeat(w[wb, 0], counts[wb]) + np.repeat(w[wb, 1] - w[wb, 0], counts[wb]) * v[at]
+            v[self._last[wb]] = w[wb, 1]  # exactly the window's end
+        self._u = v  # the sample's parameter in its span, u in [0, 1]
+        self._ends = np.flatnonzero(w[:, 1] == 1.0)  # blocks whose last sample is exactly t_{s+1}
+        self._window_matrices = {}
         self._bernstein = {}
-        joined = np.repeat(drawn, counts)
-        joined[self._last] = False
-        follow = drawn[:-1] & drawn[1:] & (w[:-1, 1] == 1.0) & (w[1:, 0] == 0.0)
-        joined[self._last[:-1]] = follow
-        self.connect = joined
+        self._block = self._connect = None
         self.t = np.empty(M)
-        self.planes = np.zeros((self.derivatives + 1, 2, M if self.with_points else 0))
+        R, d = self.derivatives, self._curve.degree
+        self.planes = (np.empty if R <= d else np.zeros)((R + 1, 2, M if self.with_points else 0))
         self._values = None
         self._values_dirty = []
         self._parameters(0, S)
         if self.with_points:
             self._points(0, S)
+
+    @property
+    def block(self) -> np.ndarray:
+        """``(M,)``: the block of each sample."""
+        if self._block is None:
+            self._block = np.repeat(np.arange(self.span_count), self.counts)
+        return self._block
+
+    @property
+    def connect(self) -> np.ndarray:
+        """``(M,)``: whether sample ``m`` joins sample ``m + 1`` in the drawn polyline.
+
+        Not across the end of a block whose window stops short of the span's end
+        (or the start of one that begins late), nor within or next to a block laid
+        out as not drawn; never after the last sample.
+        """
+        if self._connect is None:
+            w, drawn = self.windows, self.drawn
+            joined = np.repeat(drawn, self.counts)
+            joined[self._last] = False
+            joined[self._last[:-1]] = drawn[:-1] & drawn[1:] & (w[:-1, 1] == 1.0) & (w[1:, 0] == 0.0)
+            self._connect = joined
+        return self._connect
 
     def update(self, curve: Curve, change: CurveChange | None = None, counts=None) -> tuple[int, int]:
         """Follow ``curve``; return the changed block range ``(lo, hi)`` (``(0, 0)``: nothing changed).
@@ -229,10 +255,16 @@ class LodSampler:
         """``t`` of blocks ``lo .. hi-1``: ``t_s + (t_{s+1} - t_s) u``, the span's end exactly."""
         basis = self._curve.basis_pieces
         a, b = int(self.offsets[lo]), int(self.offsets[hi])
-        counts = self.counts[lo:hi]
         t = self.t[a:b]
-        np.multiply(np.repeat(basis.width[lo:hi], counts), self._u[a:b], out=t)
-        t += np.repeat(basis.left[lo:hi], counts)
+        if self._uniform:  # every block alike: broadcast, no repeat
+            P = self._uniform
+            t = t.reshape(hi - lo, P)
+            np.multiply(basis.width[lo:hi, None], self._u[a:b].reshape(hi - lo, P), out=t)
+            t += basis.left[lo:hi, None]
+        else:
+            counts = self.counts[lo:hi]
+            np.multiply(np.repeat(basis.width[lo:hi], counts), self._u[a:b], out=t)
+            t += np.repeat(basis.left[lo:hi], counts)
         i, j = self._ends.searchsorted(lo), self._ends.searchsorted(hi)
         if i < j:
             ends = self._ends[i:j]

@@ -13,6 +13,7 @@ import math
 import numpy as np
 
 from .basis import basis_on_spans
+from .checks import check_index
 from .curve import Curve
 from .knots import find_spans
 
@@ -22,9 +23,7 @@ __all__ = ["basis_function_under", "basis_functions_of_point", "basis_pieces", "
 def basis_functions_of_point(curve: Curve, index: int) -> list[int]:
     """The basis functions ``b_{d,j}`` that multiply control point ``p_index``: ``[index]``, and ``index + n`` for a closed curve when ``index < d``."""
     n = curve.n
-    if not -n <= index < n:
-        raise ValueError(f"point index {index} is out of range for {n} points")
-    index %= n
+    index = check_index("point", index, n)
     out = [index]
     if curve.closed and index + n < len(curve.coefficients):
         out.append(index + n)

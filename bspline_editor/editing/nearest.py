@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core import Curve
+from ..core import Curve, sample_parameters
 
 __all__ = ["nearest_parameter", "dense_parameters", "candidate_parameters"]
 
@@ -26,10 +26,7 @@ STARTS = 6
 
 def dense_parameters(curve: Curve, samples_per_span: int = 64) -> np.ndarray:
     """``samples_per_span`` even parameters in each non-empty span of the domain, plus its right end."""
-    edges = np.unique(curve.knot_values_in_domain())
-    s = np.arange(samples_per_span) / samples_per_span
-    t = (edges[:-1, None] + s[None, :] * np.diff(edges)[:, None]).reshape(-1)
-    return np.concatenate([t, edges[-1:]])
+    return sample_parameters(curve, samples_per_span)
 
 
 def _speed_bounds(curve: Curve, scale: np.ndarray) -> np.ndarray:
