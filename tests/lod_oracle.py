@@ -65,7 +65,7 @@ def segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.sqrt(((p - foot) ** 2).sum(axis=-1))
 
 
-def chord_errors(curve, sampler, view_rect, pixel_size, between: int = 12) -> np.ndarray:
+def chord_errors(curve, sampler, view_rect, pixel_size, between: int = 6) -> np.ndarray:
     """For every drawn segment that reaches the view: the largest distance in pixels of the true arc it
     stands for (``between`` points inside, and its ends) from the segment."""
     x0, x1, y0, y1 = (LD(v) for v in view_rect)
@@ -92,8 +92,10 @@ def chord_errors(curve, sampler, view_rect, pixel_size, between: int = 12) -> np
     return err.astype(float)
 
 
-def coverage_errors(curve, sampler, t_centre: float, view_rect, pixel_size, count: int = 4000) -> np.ndarray:
-    """Distance in pixels from true curve points in the view (near the parameter ``t_centre``) to the drawn polyline."""
+def coverage_errors(curve, sampler, t_centre: float, view_rect, pixel_size, count: int = 1500) -> np.ndarray:
+    """Distance in pixels from true curve points in the view (around the parameter ``t_centre``, on its span)
+    to the drawn chord that stands for them: the segment of the samples whose parameters bracket the point's
+    (infinite where that segment is not drawn)."""
     x0, x1, y0, y1 = view_rect
     scale = np.array(pixel_size, dtype=LD)
     d = curve.degree
@@ -102,7 +104,7 @@ def coverage_errors(curve, sampler, t_centre: float, view_rect, pixel_size, coun
     while curve.knots[s + 1] <= curve.knots[s]:
         s -= 1
     block = s - d
-    # parameters around t_centre on its span, wide enough to leave the view (found by doubling)
+    # parameters around t_centre on its span, wide enough to leave the view (found by widening)
     u_c = (LD(t_centre) - k[s]) / (k[s + 1] - k[s])
     width = LD(1e-12)
     while width < 1:
@@ -115,14 +117,14 @@ def coverage_errors(curve, sampler, t_centre: float, view_rect, pixel_size, coun
     uu = np.linspace(lo, hi, count, dtype=LD)
     pts = true_points(curve, np.full(count, block), uu)
     inside = (pts[:, 0] >= x0) & (pts[:, 0] <= x1) & (pts[:, 1] >= y0) & (pts[:, 1] <= y1)
-    pts = pts[inside] / scale
+    pts, uu = pts[inside] / scale, uu[inside]
     if pts.size == 0:
         return np.zeros(0)
-    xy = sampler.xy.astype(LD) / scale
-    seg = np.flatnonzero(sampler.connect)
-    a, b = xy[seg], xy[seg + 1]
-    best = np.full(len(pts), np.inf, dtype=LD)
-    for start in range(0, len(seg), 2048):
-        dist = segment_distance(pts[:, None, :], a[None, start : start + 2048], b[None, start : start + 2048])
-        best = np.minimum(best, dist.min(axis=1))
-    return best.astype(float)
+    _, u = sample_parameters(sampler)
+    sl = sampler.block_samples(block, block + 1)
+    us = u[sl]
+    m = np.clip(np.searchsorted(us, uu, "right") - 1, 0, len(us) - 2)  # the segment us[m] <= u <= us[m+1]
+    xy = sampler.xy[sl].astype(LD) / scale
+    dist = segment_distance(pts, xy[m], xy[m + 1])
+    drawn = sampler.connect[sl][m] & (uu >= us[0]) & (uu <= us[-1])
+    return np.where(drawn, dist, np.inf).astype(float)

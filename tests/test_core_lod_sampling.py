@@ -20,17 +20,32 @@ def scipy_basis(curve, t):
     )
 
 
+def scipy_basis_derivative(curve, t):
+    N = len(curve.coefficients)
+    return np.column_stack(
+        [BSpline(curve.knots, np.eye(N)[i], curve.degree, extrapolate=False)(t, nu=1) for i in range(N)]
+    )
+
+
 def check_against_scipy(sampler):
+    """The sampler against scipy at its ``t``. A sample is the curve at the exact local parameter, which
+    ``t`` holds rounded: the comparison allows that rounding (``4 eps |t|``) times the slope, as the
+    SpanSampler's tests do; it matters only on spans much shorter than their distance from 0."""
     curve = sampler.curve
     d = curve.degree
     t = sampler.t
+    rounding = 4 * np.finfo(float).eps * np.abs(t)
     # scipy evaluates the right end in the last span too, but gives nan exactly there for extrapolate=False
     inside = t < curve.domain[1]
     B = np.nan_to_num(scipy_basis(curve, t[inside]))
+    slope = np.abs(np.nan_to_num(scipy_basis_derivative(curve, t[inside])))
     blocks = sampler.block[inside]
     cols = blocks[:, None] + np.arange(d + 1)
-    assert np.allclose(sampler.values[inside], B[np.arange(len(cols))[:, None], cols], atol=1e-12)
-    assert np.allclose(sampler.xy, curve.evaluate(t), atol=1e-12)
+    rows = np.arange(len(cols))[:, None]
+    error = np.abs(sampler.values[inside] - B[rows, cols])
+    assert np.all(error <= 1e-12 + rounding[inside, None] * slope[rows, cols])
+    speed = np.hypot(*curve.evaluate(t, 1).T)
+    assert np.all(np.abs(sampler.xy - curve.evaluate(t)).max(axis=1) <= 1e-12 + rounding * speed)
     assert np.allclose(sampler.knot_points()[: len(curve.knot_values_in_domain())], curve.knot_points(), atol=1e-12)
 
 

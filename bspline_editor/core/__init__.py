@@ -14,7 +14,8 @@ from .basis import basis, basis_factors, basis_matrix
 from .curve import Curve
 from .knots import clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
 from .operations import add_point, can_elevate_degree, delete_point, elevate_degree, insert_knot, remove_knot
-from .sampling import LodSampler, SpanSampler, sample_parameters
+from .sampling import LodSampler, sample_parameters
+from .span_sampler import SpanSampler
 
 __all__ = [
     "Curve",

@@ -31,7 +31,8 @@ import numpy as np
 
 from .checks import check_number, one_parameter
 from .curve import Curve
-from .sampling import LodSampler, SpanSampler
+from .sampling import LodSampler
+from .span_sampler import SpanSampler
 
 __all__ = [
     "CurvatureComb",

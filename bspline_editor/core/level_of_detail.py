@@ -19,7 +19,7 @@ the number of points drawn is set by the screen, not by ``n`` or the zoom:
   sags at most ``h^2/8 max |C''|``. For a polynomial piece of degree ``m`` with
   control points ``X_j`` (in pixels) ``|C''| <= m(m-1) max |X_{j+2} - 2X_{j+1} + X_j|``;
   for a rational one, with weights ``w_j``, ``C'' = (A'' - w''C - 2w'C')/w`` bounds
-  it from the differences of ``w_j X_j`` and ``w_j`` (:func:`_second_derivative_bound`).
+  it from the differences of ``w_j X_j`` and ``w_j`` (:mod:`.chords`).
   The count keeps the sag under ``tolerance`` pixels and the chords under
   ``px_per_segment`` pixels of the control polygon's length.
 
@@ -41,6 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .bezier import split_half, window_matrices
+from .chords import counts_for, over_points, sample_counts, second_derivative_bound
 from .curve import Curve, check_curve
 
 __all__ = [
@@ -182,65 +183,6 @@ def _projected(Q: np.ndarray):
     return Q[..., :2] / w[..., None], w
 
 
-# -- sample counts from the shape of a piece -----------------------------------------
-
-
-def _second_derivative_bound(X: np.ndarray, w: np.ndarray | None) -> np.ndarray:
-    """An upper bound of ``|C''(v)|`` on ``[0, 1]`` for Bezier pieces with control points ``X`` ``(K, m+1, D)``.
-
-    Polynomial: ``m(m-1) max |D^2 X|``. Rational (weights ``w`` ``(K, m+1)``, all
-    positive): with ``C`` centred in the box of its control points (radius
-    ``R``), ``A = wC``, ``|w'| <= m max|Dw| = W1``, ``|w''| <= m(m-1) max|D^2 w| = W2``,
-    ``|A'| <= m max|D(wX)| = A1``, ``|A''| <= m(m-1) max|D^2(wX)| = A2``, ``w >= min w_j``:
-    ``|C'| <= (A1 + W1 R) / min w = V1`` and ``|C''| <= (A2 + W2 R + 2 W1 V1) / min w``.
-    """
-    m = X.shape[1] - 1
-    if m < 2 and w is None:
-        return np.zeros(len(X))
-    if w is None:
-        d2 = X[:, 2:] - 2.0 * X[:, 1:-1] + X[:, :-2]
-        return m * (m - 1) * _over_points(np.maximum, _norms(d2))
-    w = w / _over_points(np.maximum, w)[:, None]  # the shape depends on ratios only
-    centre = 0.5 * _over_points(np.minimum, X) + 0.5 * _over_points(np.maximum, X)
-    X = X - centre[:, None, :]
-    R = _over_points(np.maximum, _norms(X))
-    wmin = np.maximum(_over_points(np.minimum, w), 1e-12)
-    A = w[..., None] * X
-    A1 = m * _over_points(np.maximum, _norms(np.diff(A, axis=1)))
-    W1 = m * _over_points(np.maximum, np.abs(np.diff(w, axis=1)))
-    if m >= 2:
-        A2 = m * (m - 1) * _over_points(np.maximum, _norms(A[:, 2:] - 2.0 * A[:, 1:-1] + A[:, :-2]))
-        W2 = m * (m - 1) * _over_points(np.maximum, np.abs(w[:, 2:] - 2.0 * w[:, 1:-1] + w[:, :-2]))
-    else:
-        A2 = W2 = np.zeros(len(X))
-    V1 = (A1 + W1 * R) / wmin
-    return (A2 + W2 * R + 2.0 * W1 * V1) / wmin
-
-
-def _over_points(ufunc, a: np.ndarray) -> np.ndarray:
-    """``ufunc.reduce(a, axis=1)`` over the few control points of each piece, as a loop of whole-array
-    operations (numpy's reduction over a short middle axis is many times slower)."""
-    out = a[:, 0].copy()
-    for j in range(1, a.shape[1]):
-        ufunc(out, a[:, j], out=out)
-    return out
-
-
-def _norms(v: np.ndarray) -> np.ndarray:
-    """Euclidean norms over the last axis (``hypot`` for 2-D: no overflow in the squares)."""
-    if v.shape[-1] == 2:
-        return np.hypot(v[..., 0], v[..., 1])
-    return np.abs(v[..., 0])
-
-
-def _counts(X: np.ndarray, w: np.ndarray | None, tolerance: float, px_per_segment: float) -> np.ndarray:
-    """Samples for pieces with control points ``X`` in pixels: sag under ``tolerance``, chords under ``px_per_segment``."""
-    length = _over_points(np.add, _norms(np.diff(X, axis=1)))
-    bound = _second_derivative_bound(X, w)
-    segments = np.maximum(length / px_per_segment, np.sqrt(bound / (8.0 * tolerance)))
-    return np.ceil(np.minimum(segments, MOST - 1)).astype(np.int64) + 1
-
-
 # -- where the view cuts a span ------------------------------------------------------
 
 
@@ -328,7 +270,7 @@ def curve_plan(curve: Curve, view_rect, pixel_size, tolerance: float = TOLERANCE
         """Which pieces' control boxes meet the view, and which are small enough to draw whole."""
         if X is None:
             X, _ = pixels(Q)
-        lo, hi = _over_points(np.minimum, X), _over_points(np.maximum, X)
+        lo, hi = over_points(np.minimum, X), over_points(np.maximum, X)
         meets = (hi[:, 0] >= -hx) & (lo[:, 0] <= hx) & (hi[:, 1] >= -hy) & (lo[:, 1] <= hy)
         size = hi - lo
         return meets, (size[:, 0] <= reach) & (size[:, 1] <= reach)
@@ -343,7 +285,7 @@ def curve_plan(curve: Curve, view_rect, pixel_size, tolerance: float = TOLERANCE
     counts = np.full(S, 2, dtype=np.int64)
     whole = np.flatnonzero(visible & ~large)
     if whole.size:
-        counts[whole] = _counts(X[whole], None if w is None else w[whole], tolerance, px_per_segment)
+        counts[whole] = sample_counts(X[whole], None if w is None else w[whole], tolerance, px_per_segment, MOST)
     if large.any():
         blocks = np.flatnonzero(large)
         found, a, b = _visible_parts(Q[blocks], blocks, classify)
@@ -353,7 +295,7 @@ def curve_plan(curve: Curve, view_rect, pixel_size, tolerance: float = TOLERANCE
         if found.size:
             part = np.column_stack(_widen(a, b))
             Xf, wf = pixels(_sub_pieces(Q[found], part))
-            counts[found] = _counts(Xf, wf, tolerance, px_per_segment)
+            counts[found] = sample_counts(Xf, wf, tolerance, px_per_segment, MOST)
     windows = inner.copy()
     windows[:, 0], windows[:, 1] = _widen(inner[:, 0], inner[:, 1])
     return Plan(counts, windows, inner, visible, visible | empty)
@@ -414,9 +356,8 @@ def basis_plan(
             denominator = Z @ w[..., None]  # (K, m+1, 1): the weight function's Bezier coefficients
             ys = np.moveaxis(Z * w[:, None, :] / denominator, 2, 1).reshape(K * cols, m1, 1) / py
             weights = np.repeat(denominator[..., 0], cols, axis=0)
-        bound = _second_derivative_bound(ys, weights).reshape(K, cols).max(axis=1)
-        segments = np.maximum(span_px / px_per_segment, np.sqrt(bound / (8.0 * tolerance)))
-        counts[at] = np.ceil(np.minimum(segments, MOST - 1)).astype(np.int64) + 1
+        bound = second_derivative_bound(ys, weights).reshape(K, cols).max(axis=1)
+        counts[at] = counts_for(span_px, bound, tolerance, px_per_segment, MOST)
     drawn = np.ones(S, dtype=bool)
     return Plan(counts, windows, inner, visible, drawn)
 

@@ -98,6 +98,16 @@ def own_columns(values: np.ndarray, basis: "BasisPieces", blocks: np.ndarray) ->
     return np.where(inside[:, None, :], moved, 0.0).reshape(shape)
 
 
+def _refill(old: dict, new: dict, fill, ranges) -> None:
+    """Copy every order's array of ``old`` into ``new``, recomputing the block ``ranges`` by ``fill(out, r, lo, hi)``."""
+    for r, array in old.items():
+        array = array.copy()
+        for lo, hi in ranges:
+            fill(array, r, lo, hi)
+        array.setflags(write=False)
+        new[r] = array
+
+
 @lru_cache(maxsize=None)
 def _window_offsets(d: int) -> np.ndarray:
     return np.arange(d + 1)
@@ -146,12 +156,7 @@ class BasisPieces:
             if old.empty[lo:hi].any() or new.empty[lo:hi].any():
                 new.window_start[lo:hi] = domain_spans(knots, d, lo, hi)[4] - d
         ranges = knot_blocks(d, moved, old.empty, new.empty)
-        for r, Z in old._bezier.items():
-            Z = Z.copy()
-            for lo, hi in ranges:
-                new._fill(Z, r, lo, hi)
-            Z.setflags(write=False)
-            new._bezier[r] = Z
+        _refill(old._bezier, new._bezier, new._fill, ranges)
         new._origin = (weakref.ref(old), ranges)
         return new
 
@@ -238,12 +243,7 @@ class CurvePieces:
     def moved(self, basis: BasisPieces, rows: np.ndarray, ranges) -> "CurvePieces":
         """The pieces for new ``basis`` / ``rows`` that differ from these only on the block ``ranges``."""
         new = CurvePieces(basis, rows)
-        for r, Q in self._bezier.items():
-            Q = Q.copy()
-            for lo, hi in ranges:
-                new._fill(Q, r, lo, hi)
-            Q.setflags(write=False)
-            new._bezier[r] = Q
+        _refill(self._bezier, new._bezier, new._fill, ranges)
         return new
 
     def taylor(self, r: int) -> np.ndarray:
