@@ -147,15 +147,20 @@ class BasisPieces:
         arrays = [a.copy() for a in (old.left, old.width, old.empty, old.window_start)]
         new = cls(knots, d, arrays)
         # knot j bounds the spans j-1 and j (blocks j-d-1, j-d)
-        b = np.array(sorted({min(max(j - i, 0), S - 1) for j in moved.tolist() for i in (d, d + 1)}))
-        left, right = knots[b + d], knots[b + d + 1]
-        empty = ~(right > left)
-        new.left[b], new.empty[b], new.width[b] = left, empty, np.where(empty, 0.0, right - left)
+        for b in sorted({min(max(j - i, 0), S - 1) for j in moved.tolist() for i in (d, d + 1)}):
+            left, right = float(knots[b + d]), float(knots[b + d + 1])
+            new.left[b], new.empty[b], new.width[b] = left, not right > left, right - left if right > left else 0.0
         # an empty span borrows the piece of a span up to d away
-        for lo, hi in merged_ranges(moved - 3 * d - 1, moved + d + 1, S):
+        near_empty = False
+        for lo, hi in merged_ranges((moved - 3 * d - 1).tolist(), (moved + d + 1).tolist(), S):
             if old.empty[lo:hi].any() or new.empty[lo:hi].any():
                 new.window_start[lo:hi] = domain_spans(knots, d, lo, hi)[4] - d
-        ranges = knot_blocks(d, moved, old.empty, new.empty)
+                near_empty = True
+        if near_empty or len(moved) > 1:
+            ranges = knot_blocks(d, moved, old.empty, new.empty)
+        else:  # one knot j, no empty span near: the pieces of blocks j-2d .. j-1
+            j = int(moved[0])
+            ranges = [(max(0, j - 2 * d), min(S, j))] if j > 0 and j - 2 * d < S else []
         _refill(old._bezier, new._bezier, new._fill, ranges)
         new._origin = (weakref.ref(old), ranges)
         return new
@@ -197,8 +202,8 @@ class BasisPieces:
         piece = self.window_start[lo:hi, None] + d
         values = basis_on_spans(knots, d, node_t, piece, r)[r]  # (B, m+1, d+1)
         np.matmul(from_nodes(m), values, out=out[lo:hi])
-        at = np.flatnonzero(empty)
-        if at.size:
+        if empty.any():
+            at = np.flatnonzero(empty)
             out[lo + at] = values[at, :1]  # the piece at t_s, exactly constant (not a solve of equal values)
 
 

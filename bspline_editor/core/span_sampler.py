@@ -74,14 +74,6 @@ class SpanSampler:
         """All samples of ``C^(r)`` as one ``(S*P, 2)`` array (a copy)."""
         return self.lod.planes[self._check_derivative(derivative)].T.copy()
 
-    def flat_x(self, derivative: int = 0) -> np.ndarray:
-        """All x coordinates of ``C^(r)`` samples, ``(S*P,)`` (a contiguous view)."""
-        return self.lod.planes[self._check_derivative(derivative), 0]
-
-    def flat_y(self, derivative: int = 0) -> np.ndarray:
-        """All y coordinates of ``C^(r)`` samples, ``(S*P,)`` (a contiguous view)."""
-        return self.lod.planes[self._check_derivative(derivative), 1]
-
     def basis_values(self, lo: int = 0, hi: int | None = None, derivative: int = 0) -> np.ndarray:
         """The non-zero basis values (or a derivative) at the samples of blocks ``lo .. hi-1``.
 
