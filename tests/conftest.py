@@ -1,6 +1,7 @@
 """Test setup: Qt runs offscreen so that a plain ``pytest`` works without a screen, and
 every test gets settings and standard paths of its own (never the user's)."""
 
+import gc
 import os
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
@@ -9,6 +10,22 @@ import pytest  # noqa: E402
 from PySide6 import QtCore  # noqa: E402
 
 QtCore.QStandardPaths.setTestModeEnabled(True)
+
+
+@pytest.fixture(autouse=True)
+def garbage_collected_between_tests():
+    """Collect garbage between tests only, never in the middle of a Qt call.
+
+    The windows of earlier tests are garbage in reference cycles; if the
+    collector destroys their Qt objects while Qt holds a lock (inside
+    ``QObject::disconnect``, say), the destructor waits for that lock forever.
+    So the collector runs here, with nothing of Qt on the stack.
+    """
+    gc.collect()
+    gc.disable()
+    yield
+    gc.enable()
+    gc.collect()
 
 
 @pytest.fixture(autouse=True)

@@ -21,6 +21,7 @@ Later features add their rules with :meth:`RandomUser.rule`.
 
 from __future__ import annotations
 
+import gc
 import math
 import os
 from dataclasses import dataclass, field
@@ -142,6 +143,8 @@ class RandomUser:
         weights = np.array([r.weight for r in self.rules])
         weights = weights / weights.sum()
         for i in range(steps):
+            if i % 50 == 49:
+                gc.collect()  # between steps, with nothing of Qt on the stack (see conftest)
             rule = self.rules[int(self.rng.choice(len(self.rules), p=weights))]
             self.log.append(Step(i, rule.name))
             self._guarded(i, rule.name, rule.run)

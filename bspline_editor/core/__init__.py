@@ -1,16 +1,18 @@
 """The mathematics of bspline-editor: pure numpy, no Qt.
 
 Knot vectors (:mod:`.knots`), basis functions by the page's Algorithm 3 and the
-book's Algorithm 4 (:mod:`.basis`), the curve value (:mod:`.curve`) and the
-span-by-span samplers the editor draws from (:mod:`.sampling` with a fixed count per
-span, :mod:`.lod_sampling` with a count per span chosen by the views), shape-preserving
-editing (:mod:`.operations`) and curvature (:mod:`.differential`).
+book's Algorithm 4 (:mod:`.basis`), the Bezier form of every span's piece
+(:mod:`.bezier`, :mod:`.pieces`), the curve value (:mod:`.curve`,
+:mod:`.evaluation`), the one span-by-span sampler the editor draws from
+(:mod:`.sampling`) and the level of detail that lays it out for a view
+(:mod:`.level_of_detail`), shape-preserving editing (:mod:`.operations` over
+the kernels :mod:`.insertion`, :mod:`.elevation`, :mod:`.removal`,
+:mod:`.point_editing`, :mod:`.periodic`) and curvature (:mod:`.differential`).
 """
 
 from .basis import basis, basis_factors, basis_matrix
 from .curve import Curve
 from .knots import clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
-from .sampling import SpanSampler
 from .operations import add_point, can_elevate_degree, delete_point, elevate_degree, insert_knot, remove_knot
 from .construction import (
     BezierPieces,
@@ -28,6 +30,8 @@ from .construction import (
 )
 from .fitting import Fit, approximate, interpolate, interpolation
 from .parametrization import greville, parameters
+from .sampling import LodSampler, sample_parameters
+from .span_sampler import SpanSampler
 
 __all__ = [
     "BezierPieces",
@@ -43,6 +47,7 @@ __all__ = [
     "de_boor_construction",
     "format_blossom",
     "Curve",
+    "LodSampler",
     "SpanSampler",
     "add_point",
     "can_elevate_degree",
@@ -63,4 +68,5 @@ __all__ = [
     "interpolation",
     "greville",
     "parameters",
+    "sample_parameters",
 ]
