@@ -15,6 +15,8 @@ degree 3 and 5, and ``10^4, 10^5, 10^6`` samples:
   random order; evaluate_cold a new curve's first ``evaluate`` (its pieces built);
 * copy: ``numpy.copyto`` of an output-sized ``(samples, 2)`` array, a memory-bandwidth
   reference;
+* rational_vs_nonrational (headline case only): a rational curve's cold sampler,
+  warm update and ``evaluate`` against the same curve without weights (target 1.3);
 
 each against scipy, ``BSpline(knots, coefficients, d)(t)`` at the same ``t`` (after a
 knot move, the sampler's new ``t``). Core and scipy timings alternate within each
@@ -209,6 +211,46 @@ def bench_case(n: int, degree: int, samples: int, repeats: int) -> dict:
     return row
 
 
+def bench_rational(n: int, degree: int, samples: int, repeats: int) -> dict:
+    """A rational curve (the same points and knots, weights 0.5 .. 2) against the polynomial one, in the same run.
+
+    The ratio is rational time / non-rational time for a cold sampler, a warm
+    update (every point moved) and ``evaluate`` at the same sorted parameters.
+    """
+    from ..core import Curve, LodSampler
+    from ..examples import wave
+
+    plain = wave(n, degree)
+    rng = np.random.default_rng(n + degree + 1)
+    rational = Curve(plain.points, degree, plain.knots, weights=rng.uniform(0.5, 2.0, n))
+    spans = len(plain.coefficients) - degree
+    counts = np.full(spans, max(2, samples // spans))
+    point_sets = [plain.points + rng.normal(scale=0.01, size=plain.points.shape) for _ in range(2)]
+    samplers = {"rational": LodSampler(rational, counts), "plain": LodSampler(plain, counts)}
+    t = samplers["plain"].t.copy()
+    state = {"rational": 0, "plain": 0}
+
+    def fresh(curve):
+        weights = None if curve is plain else curve.weights.copy()
+        return Curve.construct_fast(curve.points.copy(), degree, curve.knots.copy(), weights=weights)
+
+    def warm(key):
+        def work():
+            state[key] ^= 1
+            sampler = samplers[key]
+            sampler.update(sampler.curve.with_points(point_sets[state[key]]))
+        return work
+
+    rows = {
+        "sampler_cold": compare(lambda: LodSampler(fresh(rational), counts), lambda: LodSampler(fresh(plain), counts), repeats),
+        "sampler_warm": compare(warm("rational"), warm("plain"), repeats),
+        "evaluate": compare(lambda: rational.evaluate(t), lambda: plain.evaluate(t), repeats),
+    }
+    for row in rows.values():  # compare() names its second work "scipy": here it is the polynomial curve
+        row["nonrational_ms"] = row.pop("scipy_ms")
+    return {"n": n, "degree": degree, "samples": int(t.size), "ratios": {k: round(v["ratio"], 4) for k, v in rows.items()}, "table": rows}
+
+
 def cases(quick: bool):
     if quick:
         return [(n, d, s, QUICK_REPEATS) for n, d, s in QUICK_CASES]
@@ -227,6 +269,7 @@ def run(quick: bool = False, progress=None) -> dict:
     headline = next(r for r in rows if (r["n"], r["degree"], r["samples_requested"]) == key)
     import scipy
 
+    rational = bench_rational(HEADLINE["n"], HEADLINE["degree"], HEADLINE["samples"], QUICK_REPEATS if quick else 9)
     result = {
         "cold_vs_scipy": round(headline["cold"]["ratio"], 4),
         "warm_vs_scipy": round(headline["warm"]["ratio"], 4),
@@ -235,6 +278,7 @@ def run(quick: bool = False, progress=None) -> dict:
         "evaluate_random_vs_scipy": round(headline["evaluate_random"]["ratio"], 4),
         "evaluate_cold_vs_scipy": round(headline["evaluate_cold"]["ratio"], 4),
         "copy_vs_scipy": round(headline["copy"]["ratio"], 4),
+        "rational_vs_nonrational": rational,
         "headline": dict(HEADLINE, samples_measured=headline["samples"]),
         "targets": TARGETS,
         "evaluate_targets": EVALUATE_TARGETS,
@@ -281,6 +325,8 @@ def format_summary(result: dict) -> str:
         lines.append(f"  {key:<26} {result[key]:>8.4f}   target <= {limit:<5} {verdict}")
     lines.append(f"  {'evaluate_cold_vs_scipy':<26} {result['evaluate_cold_vs_scipy']:>8.4f}   (a new curve's first evaluate)")
     lines.append(f"  {'copy_vs_scipy':<26} {result['copy_vs_scipy']:>8.4f}   (memory-bandwidth reference)")
+    for key, ratio in result["rational_vs_nonrational"]["ratios"].items():
+        lines.append(f"  {'rational/polynomial ' + key:<26} {ratio:>8.4f}   target <= 1.3")
     m = result["machine"]
     lines.append(
         f"python {m['python']}, numpy {m['numpy']}, scipy {m['scipy']}, {m['cpus']} cpus; {result['seconds']} s"

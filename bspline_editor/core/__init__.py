@@ -5,7 +5,7 @@ book's Algorithm 4 (:mod:`.basis`), the Bezier form of every span's piece
 (:mod:`.bezier`, :mod:`.pieces`), the curve value (:mod:`.curve`,
 :mod:`.evaluation`), the one span-by-span sampler the editor draws from
 (:mod:`.sampling`) and the level of detail that lays it out for a view
-(:mod:`.level_of_detail`), shape-preserving editing (:mod:`.operations` over
+(:mod:`.level_of_detail`), rational curves (:mod:`.rational`), shape-preserving editing (:mod:`.operations` over
 the kernels :mod:`.insertion`, :mod:`.elevation`, :mod:`.removal`,
 :mod:`.point_editing`, :mod:`.periodic`) and curvature (:mod:`.differential`).
 """
@@ -13,6 +13,7 @@ the kernels :mod:`.insertion`, :mod:`.elevation`, :mod:`.removal`,
 from .basis import basis, basis_factors, basis_matrix
 from .curve import Curve
 from .knots import clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
+from .rational import rational_basis
 from .operations import add_point, can_elevate_degree, delete_point, elevate_degree, insert_knot, remove_knot
 from .sampling import LodSampler, sample_parameters
 from .span_sampler import SpanSampler
@@ -34,5 +35,6 @@ __all__ = [
     "find_spans",
     "multiplicities",
     "periodic_uniform_knots",
+    "rational_basis",
     "sample_parameters",
 ]

@@ -29,14 +29,16 @@ class CurveChange:
 
     ``layout`` is True when the degree, the kind (open / closed), the number of
     points or the number of knots differ: nothing of the old layout can be kept,
-    and ``knots`` / ``points`` are then empty. Otherwise ``knots`` holds the
-    indices of the knots whose values changed and ``points`` those of the control
-    points ``p_i`` (``0 <= i < n``) that moved.
+    and ``knots`` / ``points`` / ``weights`` are then empty. Otherwise ``knots``
+    holds the indices of the knots whose values changed, ``points`` those of the
+    control points ``p_i`` (``0 <= i < n``) that moved and ``weights`` those whose
+    weight ``w_i`` changed.
     """
 
     layout: bool
     knots: np.ndarray = field(default_factory=lambda: _NONE)
     points: np.ndarray = field(default_factory=lambda: _NONE)
+    weights: np.ndarray = field(default_factory=lambda: _NONE)
 
     @classmethod
     def between(cls, old: "Curve", new: "Curve") -> "CurveChange":
@@ -60,12 +62,14 @@ class CurveChange:
             return LAYOUT_CHANGE
         knots = _NONE if old.knots is new.knots else frozen(np.flatnonzero(old.knots != new.knots))
         points = _NONE if old.points is new.points else frozen(moved_rows(old.points, new.points))
-        return cls(False, knots, points)
+        same_weights = old._weights is new._weights  # noqa: SLF001 - both None (all ones) or one shared array
+        weights = _NONE if same_weights else frozen(np.flatnonzero(old.weights != new.weights))
+        return cls(False, knots, points, weights)
 
     @property
     def empty(self) -> bool:
-        """Nothing changed: same layout, no knot and no point moved."""
-        return not self.layout and self.knots.size == 0 and self.points.size == 0
+        """Nothing changed: same layout, no knot, point or weight moved."""
+        return not self.layout and self.knots.size == 0 and self.points.size == 0 and self.weights.size == 0
 
     @property
     def knots_moved(self) -> bool:
@@ -75,15 +79,21 @@ class CurveChange:
     def points_moved(self) -> bool:
         return self.layout or self.points.size > 0
 
+    @property
+    def weights_moved(self) -> bool:
+        return self.layout or self.weights.size > 0
+
     def coefficients(self, curve: "Curve") -> np.ndarray:
-        """Indices into ``curve.coefficients`` that moved: the points, and on a closed curve their wrapped copies ``i + n``."""
+        """Indices into ``curve.coefficients`` that changed: moved points and changed weights, and on a closed
+        curve their wrapped copies ``i + n``."""
         if self.layout:
             return np.arange(len(curve.coefficients))
-        if not curve.closed or self.points.size == 0:
-            return self.points
+        moved = self.points if self.weights.size == 0 else np.union1d(self.points, self.weights)
+        if not curve.closed or moved.size == 0:
+            return moved
         n, count = curve.n, len(curve.coefficients)
-        copies = self.points + n
-        return np.concatenate([self.points, copies[copies < count]])  # ascending: points < n <= copies
+        copies = moved + n
+        return np.concatenate([moved, copies[copies < count]])  # ascending: points < n <= copies
 
 
 def moved_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -177,7 +177,8 @@ def check_xy(xy, index: int | None = None) -> np.ndarray:
 
 
 def check_weights(weights, n: int) -> np.ndarray:
-    """``n`` weights as a read-only float array, each finite and positive."""
+    """``n`` weights as a read-only float array, each finite and positive, their ratio below ``1e300``
+    (so that scaled by a power of two they are still positive doubles)."""
     try:
         w = np.array(weights, dtype=float)
     except (TypeError, ValueError) as exc:
@@ -188,6 +189,8 @@ def check_weights(weights, n: int) -> np.ndarray:
     if not good.all():
         i = int(np.argmin(good))
         raise ValueError(f"weights must be finite and positive, weight {i} is {w[i]}")
+    if w.max() > 1e300 * w.min():
+        raise ValueError(f"weights {w.min()} and {w.max()} are too far apart (their ratio must stay below 1e300)")
     w.setflags(write=False)
     return w
 

@@ -1,4 +1,4 @@
-"""The B-spline curve ``C(t) = sum_i p_i b_{d,i}(t)`` as an immutable value."""
+"""The B-spline curve ``C(t) = sum_i p_i b_{d,i}(t)``, or with weights the rational one, as an immutable value."""
 
 from __future__ import annotations
 
@@ -6,14 +6,15 @@ import weakref
 
 import numpy as np
 
-from . import elevation, insertion, point_editing, removal
 from .changes import CurveChange, frozen, moved_rows
 from .checks import (
     check_closed,
     check_degree,
     check_derivative,
     check_index,
+    check_number,
     check_points,
+    check_weights,
     check_xy,
     domain_parameters,
     reduced_parameters,
@@ -29,6 +30,9 @@ from .knots import (
     periodic_uniform_knots,
 )
 from .pieces import LOCAL_LIMIT, BasisPieces, CurvePieces, point_blocks
+from .rational import homogeneous as homogeneous_rows
+from .rational import project_derivatives, weight_scale
+from .shape_editing import ShapeEditing
 
 __all__ = ["Curve", "check_curve"]
 
@@ -42,8 +46,8 @@ def check_curve(curve) -> "Curve":
     return curve
 
 
-class Curve:
-    """A planar B-spline curve of degree ``d`` with ``n`` control points, open or closed.
+class Curve(ShapeEditing):
+    """A planar B-spline curve of degree ``d`` with ``n`` control points, open or closed, rational or not.
 
     *Open*: ``n + d + 1`` knots, domain ``[t_d, t_n]``,
     ``C(t) = sum_{i<n} p_i b_{d,i}(t)``.
@@ -52,6 +56,12 @@ class Curve:
     (``t_{j+n} - t_j`` is the period for every ``j``); the points wrap,
     ``C(t) = sum_{i<n+d} p_{i mod n} b_{d,i}(t)`` on ``[t_d, t_{n+d}]``, so the
     curve closes with continuity ``C^(d-1)`` at the seam.
+
+    *Rational*: with ``weights`` ``w_i`` (finite, positive; they wrap with the
+    points on a closed curve) the curve is
+    ``C(t) = sum w_i p_i b_{d,i}(t) / sum w_i b_{d,i}(t)``, the projection of the
+    B-spline with homogeneous coefficients ``(w_i x_i, w_i y_i, w_i)``
+    (:mod:`.rational`). ``rational`` is True when the weights are not all equal.
 
     ``knots=None`` picks the uniform vector of the curve's kind
     (:func:`clamped_uniform_knots` or :func:`periodic_uniform_knots`).
@@ -63,15 +73,16 @@ class Curve:
     """
 
     __slots__ = (
-        "_points", "_degree", "_knots", "_closed", "_coefficients", "_period", "_basis", "_pieces", "_origin",
-        "__weakref__",
+        "_points", "_degree", "_knots", "_closed", "_coefficients", "_period", "_weights", "_rational",
+        "_basis", "_pieces", "_origin", "__weakref__",
     )
 
-    def __init__(self, points, degree: int, knots=None, closed: bool = False):
+    def __init__(self, points, degree: int, knots=None, closed: bool = False, weights=None):
         d = check_degree(degree)
         closed = check_closed(closed)
         p = check_points(points, d)
         n = len(p)
+        w = None if weights is None else check_weights(weights, n)
         if knots is None:
             k = periodic_uniform_knots(n, d) if closed else clamped_uniform_knots(n, d)
         else:
@@ -82,22 +93,25 @@ class Curve:
                 )
             k = check_knots(knots, d, n + d if closed else n)
         period = check_periodic(k, d, n) if closed else None
-        self._init(p, d, k, closed, period)
+        self._init(p, d, k, closed, period, w)
 
     @classmethod
-    def construct_fast(cls, points: np.ndarray, degree: int, knots: np.ndarray, closed: bool = False, period=None):
+    def construct_fast(
+        cls, points: np.ndarray, degree: int, knots: np.ndarray, closed: bool = False, period=None, weights=None
+    ):
         """A curve from arrays known to be valid, checking nothing (as scipy's ``BSpline.construct_fast``).
 
-        For internal use: ``points`` ``(n, 2)`` and ``knots`` must be float arrays
-        the caller no longer writes to (they are made read-only), the knots valid
-        for the degree and kind, ``period`` the closed curve's ``t_{n+d} - t_d``
+        For internal use: ``points`` ``(n, 2)``, ``knots`` and ``weights`` ``(n,)``
+        (or ``None``: all ones) must be float arrays the caller no longer writes to
+        (they are made read-only), the knots valid for the degree and kind, the
+        weights positive, ``period`` the closed curve's ``t_{n+d} - t_d``
         (computed when ``None``).
         """
         self = object.__new__(cls)
-        self._init(points, int(degree), knots, bool(closed), period)
+        self._init(points, int(degree), knots, bool(closed), period, weights)
         return self
 
-    def _init(self, p: np.ndarray, d: int, k: np.ndarray, closed: bool, period) -> None:
+    def _init(self, p: np.ndarray, d: int, k: np.ndarray, closed: bool, period, weights) -> None:
         p.setflags(write=False)
         k.setflags(write=False)
         n = len(p)
@@ -109,6 +123,10 @@ class Curve:
             coefficients, period = p, None
         self._points, self._degree, self._knots, self._closed = p, d, k, closed
         self._coefficients, self._period = coefficients, period
+        if weights is not None:
+            weights.setflags(write=False)
+        self._weights = weights
+        self._rational = weights is not None and bool(np.any(weights != weights[0]))
         self._basis: BasisPieces | None = None
         self._pieces: CurvePieces | None = None
         self._origin = None  # (weak reference to the curve this one was derived from, the CurveChange)
@@ -142,6 +160,39 @@ class Curve:
         return self._coefficients
 
     @property
+    def weights(self) -> np.ndarray:
+        """The ``(n,)`` weights ``w_i`` (all ones when none were given)."""
+        if self._weights is None:
+            ones = np.ones(self.n)
+            ones.setflags(write=False)
+            return ones
+        return self._weights
+
+    @property
+    def rational(self) -> bool:
+        """True when the weights are not all equal (equal weights give the polynomial B-spline)."""
+        return self._rational
+
+    @property
+    def coefficient_weights(self) -> np.ndarray:
+        """The weight of each coefficient: ``w_i`` (open) or ``w_{i mod n}``, ``i < n+d`` (closed)."""
+        w = self.weights
+        return w[np.arange(len(self._coefficients)) % self.n] if self._closed else w
+
+    @property
+    def homogeneous(self) -> np.ndarray:
+        """``(N, 3)``: the coefficients in homogeneous coordinates ``(w x, w y, w)``."""
+        return homogeneous_rows(self._coefficients, self.coefficient_weights)
+
+    def _piece_rows(self) -> np.ndarray:
+        """The rows the pieces are made of: the coefficients, or for a rational curve their homogeneous
+        coordinates with the weights scaled by a power of two (:func:`.rational.weight_scale`)."""
+        if not self._rational:
+            return self._coefficients
+        w = self.coefficient_weights
+        return homogeneous_rows(self._coefficients, w, weight_scale(w))
+
+    @property
     def domain(self) -> tuple[float, float]:
         """``(t_d, t_n)`` for an open curve, ``(t_d, t_{n+d})`` for a closed one."""
         d = self._degree
@@ -168,7 +219,7 @@ class Curve:
     def pieces(self) -> CurvePieces:
         """The Bezier form of the curve on every span (computed on first use)."""
         if self._pieces is None:
-            self._pieces = CurvePieces(self.basis_pieces, self._coefficients)
+            self._pieces = CurvePieces(self.basis_pieces, self._piece_rows())
         return self._pieces
 
     def change_from(self, other: "Curve") -> CurveChange | None:
@@ -186,22 +237,34 @@ class Curve:
         return domain_parameters(t, lo, hi)
 
     def evaluate(self, t, derivative: int = 0) -> np.ndarray:
-        """``C^(r)(t)`` for each parameter, shape ``(len(t), 2)``; ``r = derivative`` (zero above the degree).
+        """``C^(r)(t)`` for each parameter, shape ``(len(t), 2)``; ``r = derivative``.
 
         Algorithm 3 / 4 for a few parameters, the cached per-span Taylor form for
-        many (see :mod:`.evaluation`); exact to rounding either way.
+        many (see :mod:`.evaluation`); exact to rounding either way. A polynomial
+        curve's derivatives above the degree are zero; a rational curve's come from
+        the homogeneous ones by the quotient rule (Piegl & Tiller eq. 4.8, A4.2).
         """
         r = check_derivative(derivative)
         t = self.reduce_parameters(t)
-        if r > self._degree:
-            return np.zeros((len(t), 2))
-        return spline_derivatives(self.pieces, t, [r])[0]
+        d = self._degree
+        if not self._rational:
+            if r > d:
+                return np.zeros((len(t), 2))
+            return spline_derivatives(self.pieces, t, [r])[0]
+        H = spline_derivatives(self.pieces, t, list(range(min(r, d) + 1)))
+        if r == 0:  # one division: (w x, w y) / w
+            h = H[0]
+            return h[:, :2] / h[:, 2:]
+        H += [np.zeros((len(t), 3))] * (r - d)
+        return project_derivatives(H)[r]
 
     def combine(self, spans: np.ndarray, values: np.ndarray) -> np.ndarray:
-        """``sum_k values[..., k] * c_{i-d+k}`` with ``i = spans``: basis values times the control points."""
+        """The curve from basis values at spans ``i = spans``: ``sum_k values[..., k] c_{i-d+k}``, for a rational
+        curve divided by ``sum_k values[..., k] w_{i-d+k}``."""
         d = self._degree
-        windows = self._coefficients[spans[..., None] - d + np.arange(d + 1)]  # (..., d+1, 2)
-        return np.einsum("...k,...kc->...c", values, windows)
+        index = spans[..., None] - d + np.arange(d + 1)
+        point = np.einsum("...k,...kc->...c", values, self._piece_rows()[index])
+        return point[..., :2] / point[..., 2:] if self._rational else point
 
     def knot_points(self) -> np.ndarray:
         """``C(t_j)`` for ``j = d .. n`` (open) or ``d .. n+d`` (closed): the page's red markers."""
@@ -229,17 +292,40 @@ class Curve:
         moved = _NO_INDEX if np.array_equal(xy, self._points[i]) else np.array([i])
         return self._moved_points(p, moved)
 
+    def with_weights(self, weights) -> "Curve":
+        """The same points, knots and degree with other weights (``n`` of them, finite and positive)."""
+        w = check_weights(weights, self.n)
+        moved = np.flatnonzero(w != self.weights)
+        return self._derived(self._points, w, CurveChange(False, weights=frozen(moved)), moved)
+
+    def with_weight(self, index: int, weight) -> "Curve":
+        """A copy with the weight of point ``index`` set to ``weight`` (only the new weight is checked)."""
+        i = check_index("point", index, self.n)
+        value = check_number("weight", weight)
+        if not value > 0:
+            raise ValueError(f"weights must be finite and positive, weight {i} is {value}")
+        w = np.array(self.weights)
+        w[i] = value
+        moved = _NO_INDEX if value == self.weights[i] else np.array([i])
+        return self._derived(self._points, check_weights(w, self.n), CurveChange(False, weights=frozen(moved)), moved)
+
     def _moved_points(self, p: np.ndarray, moved: np.ndarray) -> "Curve":
-        new = Curve.construct_fast(p, self._degree, self._knots, self._closed, self._period)
-        new._origin = (weakref.ref(self), CurveChange(False, points=frozen(moved)))
+        return self._derived(p, self._weights, CurveChange(False, points=frozen(moved)), moved)
+
+    def _derived(self, p: np.ndarray, w, change: CurveChange, moved: np.ndarray) -> "Curve":
+        """The curve with points ``p`` and weights ``w``, the rows ``moved`` changed: the pieces follow locally."""
+        new = Curve.construct_fast(p, self._degree, self._knots, self._closed, self._period, w)
+        new._origin = (weakref.ref(self), change)
         new._basis = self._basis
-        if self._pieces is not None and moved.size <= LOCAL_LIMIT:
+        if self._pieces is not None and moved.size <= LOCAL_LIMIT and new._rational == self._rational:
+            if self._rational and weight_scale(new.weights) != weight_scale(self.weights):
+                return new  # every homogeneous row scales anew
             coefficients = moved
             if self._closed:
                 coefficients = np.concatenate([moved, moved + self.n])
                 coefficients = coefficients[coefficients < len(self._coefficients)]
             basis = self._pieces.basis
-            new._pieces = self._pieces.moved(basis, new._coefficients, point_blocks(basis, coefficients))
+            new._pieces = self._pieces.moved(basis, new._piece_rows(), point_blocks(basis, coefficients))
         return new
 
     def with_knots(self, knots) -> "Curve":
@@ -251,7 +337,7 @@ class Curve:
         """
         k = as_knot_array(knots)
         if k.shape != self._knots.shape:
-            return Curve(self._points, self._degree, k, self._closed)
+            return Curve(self._points, self._degree, k, self._closed, self._weights)
         moved = np.flatnonzero(k != self._knots)
         if moved.size == 0:
             k = self._knots
@@ -260,14 +346,14 @@ class Curve:
         period = self._period
         if self._closed and moved.size:
             period = check_moved_periodic(k, self._degree, self.n, moved, period)
-        new = Curve.construct_fast(self._points, self._degree, k, self._closed, period)
+        new = Curve.construct_fast(self._points, self._degree, k, self._closed, period, self._weights)
         new._origin = (weakref.ref(self), CurveChange(False, knots=frozen(moved)))
         if moved.size == 0:
             new._basis, new._pieces = self._basis, self._pieces
         elif self._basis is not None and moved.size <= LOCAL_LIMIT:
             new._basis = BasisPieces.moved(self._basis, k, moved)
             if self._pieces is not None:
-                new._pieces = self._pieces.moved(new._basis, self._coefficients, new._basis.changed_from(self._basis))
+                new._pieces = self._pieces.moved(new._basis, self._pieces.rows, new._basis.changed_from(self._basis))
         return new
 
     # -- value semantics ----------------------------------------------------
@@ -281,43 +367,13 @@ class Curve:
             and self._knots.shape == other._knots.shape
             and np.array_equal(self._points, other._points)
             and np.array_equal(self._knots, other._knots)
+            and (self._weights is other._weights or np.array_equal(self.weights, other.weights))
         )
 
     def __hash__(self):
-        return hash((self._degree, self._closed, self._points.tobytes(), self._knots.tobytes()))
+        return hash((self._degree, self._closed, self._points.tobytes(), self._knots.tobytes(), self.weights.tobytes()))
 
     def __repr__(self):
         kind = "closed" if self._closed else "open"
-        return f"Curve(n={self.n}, degree={self._degree}, {kind}, domain={self.domain})"
-
-    # -- editing operations (kernels in insertion, elevation, removal, point_editing) --
-    def _edited(self, knots: np.ndarray, rows: np.ndarray, degree: int | None = None) -> "Curve":
-        """The curve of a shape operation's result (valid by construction: nothing re-checked)."""
-        return Curve.construct_fast(rows, self._degree if degree is None else degree, knots, self._closed)
-
-    def insert_knot(self, t, times: int = 1) -> "Curve":
-        """The same curve with knot ``t`` inserted ``times`` times (Boehm); see :func:`.insertion.insert_knot`."""
-        return self._edited(*insertion.insert_knot(self._knots, self._points, self._degree, self._closed, t, times))
-
-    def elevate_degree(self) -> "Curve":
-        """The same curve one degree higher (Prautzsch); see :func:`.elevation.elevate_degree`."""
-        knots, rows = elevation.elevate_degree(self._knots, self._points, self._degree, self._closed)
-        return self._edited(knots, rows, self._degree + 1)
-
-    def can_elevate_degree(self) -> tuple[bool, str]:
-        """``(True, "")``: every curve can be raised one degree, exactly (kept for the UI's action state)."""
-        return True, ""
-
-    def remove_knot(self, index: int) -> "Curve":
-        """The curve with knot ``index`` removed (Tiller); see :func:`.removal.remove_knot`."""
-        return self._edited(*removal.remove_knot(self._knots, self._points, self._degree, self._closed, index))
-
-    def delete_point(self, index: int) -> "Curve":
-        """The curve without control point ``index``; see :func:`.point_editing.delete_point`."""
-        return self._edited(*point_editing.delete_point(self._knots, self._points, self._degree, self._closed, index))
-
-    def add_point(self, xy) -> "Curve":
-        """The curve with a new control point at ``xy``; see :func:`.point_editing.add_point`."""
-        p = check_xy(xy)
-        q = point_editing.added_point_index(self._points, self._closed, p)
-        return self._edited(*point_editing.add_point(self._knots, self._points, self._degree, self._closed, q, p))
+        rational = ", rational" if self._rational else ""
+        return f"Curve(n={self.n}, degree={self._degree}, {kind}{rational}, domain={self.domain})"

@@ -11,6 +11,11 @@ weights with the knots they divide by, each matrix, the running products
 ``T_1 ... T_k`` (the row Algorithm 3 holds after step ``k``: the degree-``k``
 basis values), the control points they multiply and the point ``C(t)``. The
 window's matrix panel renders them.
+
+A rational curve adds one step: the weighted values ``w_j b_{d,j}(t)``, their
+sum ``W(t)``, the rational basis ``R_{d,j}(t) = w_j b_{d,j}(t) / W(t)`` and
+``C(t) = sum_j R_{d,j}(t) p_j``. A polynomial curve has the same numbers, with
+``R_{d,j} = b_{d,j}``.
 """
 
 from __future__ import annotations
@@ -35,6 +40,9 @@ class MatrixForm:
     ``products[k-1]`` is ``T_1 ... T_k`` (the ``k+1`` degree-``k`` basis values
     ``b_{k,i-k} .. b_{k,i}``); ``basis_indices`` are ``j = i-d .. i`` and
     ``point_indices`` the control points ``c_j`` stands for (``j mod n`` when closed).
+    The rational step: ``control_weights`` ``w_j``, ``weighted`` ``w_j b_{d,j}(t)``,
+    ``weight_sum`` ``W(t)``, ``rational_values`` ``R_{d,j}(t)``; ``point`` is
+    ``sum_j R_{d,j}(t) p_j``, the true point of the (rational) curve.
     """
 
     t: float
@@ -51,6 +59,11 @@ class MatrixForm:
     point_indices: np.ndarray
     control_points: np.ndarray
     point: np.ndarray
+    control_weights: np.ndarray
+    weighted: np.ndarray
+    weight_sum: float
+    rational_values: np.ndarray
+    rational: bool = False
 
     @property
     def basis_values(self) -> np.ndarray:
@@ -89,7 +102,11 @@ def matrix_form_at(curve: Curve, t: float) -> MatrixForm:
     basis_indices = np.arange(i - d, i + 1)
     point_indices = basis_indices % curve.n if curve.closed else basis_indices
     control_points = np.array(curve.coefficients[basis_indices])
-    point = products[-1] @ control_points
+    control_weights = np.array(curve.coefficient_weights[basis_indices])
+    weighted = products[-1] * control_weights
+    weight_sum = float(weighted.sum())
+    rational_values = weighted / weight_sum if curve.rational else products[-1].copy()
+    point = rational_values @ control_points
     return MatrixForm(
         t=t,
         degree=d,
@@ -105,4 +122,9 @@ def matrix_form_at(curve: Curve, t: float) -> MatrixForm:
         point_indices=point_indices,
         control_points=control_points,
         point=point,
+        control_weights=control_weights,
+        weighted=weighted,
+        weight_sum=weight_sum,
+        rational_values=rational_values,
+        rational=curve.rational,
     )

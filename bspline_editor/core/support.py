@@ -3,7 +3,10 @@ function under the mouse, and the functions that multiply a control point.
 
 The linked highlight of the window (a control point ``p_k``, its basis
 function(s) ``b_{d,j}`` and the part of the curve they move) and the basis plot's
-derivative curves draw from these; each is vectorised over its samples.
+derivative curves draw from these; each is vectorised over its samples. For a
+rational curve they follow the functions the basis plot shows by default, the
+rational ``R_{d,j} = w_j b_{d,j} / sum_k w_k b_{d,k}`` (``rational=False`` gives
+the B-splines ``b_{d,j}``), and the curve part is the rational curve's.
 """
 
 from __future__ import annotations
@@ -16,6 +19,17 @@ from .basis import basis_on_spans
 from .checks import check_index
 from .curve import Curve
 from .knots import find_spans
+from .rational import rational_values
+
+
+def _values(curve: Curve, t: np.ndarray, spans: np.ndarray, derivatives: int, rational: bool | None) -> np.ndarray:
+    """Basis values (orders ``0 .. derivatives``) on ``spans``: rational ones when ``rational`` (default: the curve's kind)."""
+    d = curve.degree
+    b = basis_on_spans(curve.knots, d, t, spans, derivatives)
+    if not (curve.rational if rational is None else rational):
+        return b
+    w = curve.coefficient_weights[np.asarray(spans)[..., None] - d + np.arange(d + 1)]
+    return rational_values(b, np.broadcast_to(w, b.shape[1:]))
 
 __all__ = ["basis_function_under", "basis_functions_of_point", "basis_pieces", "support_samples"]
 
@@ -30,8 +44,8 @@ def basis_functions_of_point(curve: Curve, index: int) -> list[int]:
     return out
 
 
-def support_samples(curve: Curve, j: int, samples_per_span: int = 24):
-    """Samples of ``b_{d,j}`` and of the curve over its support ``[t_j, t_{j+d+1}]`` clipped to the domain.
+def support_samples(curve: Curve, j: int, samples_per_span: int = 24, rational: bool | None = None):
+    """Samples of ``b_{d,j}`` (``R_{d,j}``) and of the curve over its support ``[t_j, t_{j+d+1}]`` clipped to the domain.
 
     Returns ``(t, values, xy)`` (shapes ``(M,)``, ``(M,)``, ``(M, 2)``), span by span
     with each span's own polynomial piece (exact kinks at the knots); empty if
@@ -48,13 +62,14 @@ def support_samples(curve: Curve, j: int, samples_per_span: int = 24):
     t = left[:, None] + (right - left)[:, None] * u
     t[:, -1] = right
     values = basis_on_spans(knots, d, t, spans[:, None])[0]  # (S, P, d+1)
+    shown = _values(curve, t, spans[:, None], 0, rational)[0]
     column = j - (spans - d)  # where b_{d,j} sits among the d+1 non-zero functions of span s
-    own = np.take_along_axis(values, column[:, None, None].repeat(t.shape[1], axis=1), axis=2)[..., 0]
+    own = np.take_along_axis(shown, column[:, None, None].repeat(t.shape[1], axis=1), axis=2)[..., 0]
     xy = curve.combine(np.broadcast_to(spans[:, None], t.shape), values)
     return t.reshape(-1), own.reshape(-1), xy.reshape(-1, 2)
 
 
-def basis_function_under(curve: Curve, t: float, y: float, tolerance: float) -> int | None:
+def basis_function_under(curve: Curve, t: float, y: float, tolerance: float, rational: bool | None = None) -> int | None:
     """The basis function whose graph passes closest to ``(t, y)`` within ``tolerance`` (data units of y), or ``None``.
 
     Only the ``d + 1`` functions that are non-zero on ``t``'s span are candidates;
@@ -66,7 +81,7 @@ def basis_function_under(curve: Curve, t: float, y: float, tolerance: float) -> 
         return None
     d = curve.degree
     span = int(find_spans(curve.knots, d, np.array([t]))[0])
-    values = basis_on_spans(curve.knots, d, np.array([t]), np.array([span]))[0, 0]
+    values = _values(curve, np.array([t]), np.array([span]), 0, rational)[0, 0]
     gap = np.abs(values - y)
     k = int(np.argmin(gap))
     if gap[k] > tolerance or values[k] <= tolerance:
@@ -74,7 +89,7 @@ def basis_function_under(curve: Curve, t: float, y: float, tolerance: float) -> 
     return span - d + k
 
 
-def basis_pieces(curve: Curve, samples_per_span: int = 24, derivative: int = 0):
+def basis_pieces(curve: Curve, samples_per_span: int = 24, derivative: int = 0, rational: bool | None = None):
     """Every basis function's polynomial pieces over the domain, ordered function by function.
 
     Returns ``(t, values, functions)``: ``t`` and ``values`` of shape ``(M, P)``, one
@@ -89,7 +104,7 @@ def basis_pieces(curve: Curve, samples_per_span: int = 24, derivative: int = 0):
     left, right = knots[spans], knots[spans + 1]
     t = left[:, None] + (right - left)[:, None] * u
     t[:, -1] = right
-    values = basis_on_spans(knots, d, t, spans[:, None], derivative)[derivative]  # (S, P, d+1)
+    values = _values(curve, t, spans[:, None], derivative, rational)[derivative]  # (S, P, d+1)
     S, P = t.shape
     functions = (spans[:, None] - d + np.arange(d + 1)).reshape(-1)  # piece (s, k) belongs to b_{d, s-d+k}
     span_of = np.repeat(np.arange(S), d + 1)
