@@ -28,6 +28,7 @@ from bspline_editor.core.support import support_samples
 from lod_oracle import chord_errors
 from test_core_curve import scipy_curve
 from test_core_errors import POINTS, raises
+from test_core_evaluation import many_parameters as parameters
 from test_core_helpers import random_curve
 
 DEGREES = range(1, 8)
@@ -66,12 +67,6 @@ def scale(curve: Curve, t: np.ndarray, r: int) -> np.ndarray:
     h = widths[widths > 0].min()
     spread = curve.weights.max() / curve.weights.min()
     return size * (2 * curve.degree * spread / h) ** r * np.ones(len(t))
-
-
-def parameters(rng, curve: Curve, count: int) -> np.ndarray:
-    lo, hi = curve.domain
-    inner = curve.knot_values_in_domain()
-    return np.concatenate([rng.uniform(lo, hi, count - len(inner)), inner])
 
 
 @pytest.mark.parametrize("closed", [False, True], ids=["open", "closed"])
@@ -324,3 +319,32 @@ def test_span_sampler_of_a_rational_curve():
     circle = examples.circle(2.0)
     sampler = SpanSampler(circle, 6, derivatives=2)
     np.testing.assert_allclose(np.hypot(*sampler.flat_xy().T), 2.0, rtol=1e-15 * 2)
+
+
+@pytest.mark.parametrize("zoom", [1.0, 1e3])
+def test_the_rational_basis_plot_stays_within_half_a_pixel(zoom):
+    """The basis plot draws R_{d,j} of a rational curve: its plan bounds their chords' sag too."""
+    rng = np.random.default_rng(int(zoom))
+    curve = with_random_weights(rng, examples.wave(9, 3))
+    lo, hi = curve.domain
+    width = (hi - lo) * 1.1 / zoom
+    centre = lo + 0.37 * (hi - lo)
+    pt, py = width / 1000, 1.2 / 400
+    from bspline_editor.core.level_of_detail import basis_plan
+
+    plan = basis_plan(curve, (centre - width / 2, centre + width / 2), pt, py)
+    sampler = LodSampler(curve, with_points=False)
+    apply_plan(sampler, plan, force=True)
+    R = sampler.rational_values
+    d = curve.degree
+    worst = 0.0
+    for b in np.flatnonzero(plan.visible):
+        sl = sampler.block_samples(b, b + 1)
+        t = sampler.t[sl]
+        mid = (t[:-1, None] + np.diff(t)[:, None] * np.linspace(0, 1, 7)).ravel()
+        spans, true = rational_basis(curve.knots, d, curve.weights, np.clip(mid, t[0], t[-1]))
+        same = spans == b + d
+        for k in range(d + 1):
+            chord = np.repeat(R[sl][:-1, k], 7) + (np.repeat(R[sl][1:, k] - R[sl][:-1, k], 7) * np.tile(np.linspace(0, 1, 7), len(t) - 1))
+            worst = max(worst, float(np.abs(chord - true[0][:, k])[same].max() / py))
+    assert worst <= 0.5, worst

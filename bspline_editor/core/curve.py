@@ -74,7 +74,7 @@ class Curve(ShapeEditing):
 
     __slots__ = (
         "_points", "_degree", "_knots", "_closed", "_coefficients", "_period", "_weights", "_rational",
-        "_basis", "_pieces", "_origin", "__weakref__",
+        "_scaled_weights", "_basis", "_pieces", "_origin", "__weakref__",
     )
 
     def __init__(self, points, degree: int, knots=None, closed: bool = False, weights=None):
@@ -127,6 +127,7 @@ class Curve(ShapeEditing):
             weights.setflags(write=False)
         self._weights = weights
         self._rational = weights is not None and bool(np.any(weights != weights[0]))
+        self._scaled_weights = None  # the coefficient weights scaled by a power of two, for the pieces
         self._basis: BasisPieces | None = None
         self._pieces: CurvePieces | None = None
         self._origin = None  # (weak reference to the curve this one was derived from, the CurveChange)
@@ -189,8 +190,10 @@ class Curve(ShapeEditing):
         coordinates with the weights scaled by a power of two (:func:`.rational.weight_scale`)."""
         if not self._rational:
             return self._coefficients
-        w = self.coefficient_weights
-        return homogeneous_rows(self._coefficients, w, weight_scale(w))
+        if self._scaled_weights is None:
+            w = self.coefficient_weights
+            self._scaled_weights = w * weight_scale(w)
+        return homogeneous_rows(self._coefficients, self._scaled_weights)
 
     @property
     def domain(self) -> tuple[float, float]:
@@ -252,9 +255,9 @@ class Curve(ShapeEditing):
                 return np.zeros((len(t), 2))
             return spline_derivatives(self.pieces, t, [r])[0]
         H = spline_derivatives(self.pieces, t, list(range(min(r, d) + 1)))
-        if r == 0:  # one division: (w x, w y) / w
-            h = H[0]
-            return h[:, :2] / h[:, 2:]
+        if r == 0:  # one division: (w x, w y) / w, on the rows of the (3, m) array the parameters' values form
+            h = H[0].T
+            return (h[:2] / h[2]).T
         H += [np.zeros((len(t), 3))] * (r - d)
         return project_derivatives(H)[r]
 
@@ -317,6 +320,8 @@ class Curve(ShapeEditing):
         new = Curve.construct_fast(p, self._degree, self._knots, self._closed, self._period, w)
         new._origin = (weakref.ref(self), change)
         new._basis = self._basis
+        if w is self._weights:
+            new._scaled_weights = self._scaled_weights
         if self._pieces is not None and moved.size <= LOCAL_LIMIT and new._rational == self._rational:
             if self._rational and weight_scale(new.weights) != weight_scale(self.weights):
                 return new  # every homogeneous row scales anew

@@ -41,8 +41,10 @@ def weight_scale(weights: np.ndarray) -> float:
 
 def homogeneous(points: np.ndarray, weights: np.ndarray, scale: float = 1.0) -> np.ndarray:
     """``(n, 3)`` rows ``(s w x, s w y, s w)`` of ``points`` ``(n, 2)`` with ``weights`` ``(n,)``, ``s = scale``."""
-    w = weights * scale
-    return np.column_stack([points * w[:, None], w])
+    out = np.empty((len(points), 3))
+    np.multiply(weights, scale, out=out[:, 2])
+    np.multiply(points, out[:, 2:], out=out[:, :2])
+    return out
 
 
 def project(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
