@@ -28,9 +28,10 @@ def scipy_basis_derivative(curve, t):
 
 
 def check_against_scipy(sampler):
-    """The sampler against scipy at its ``t``. A sample is the curve at the exact local parameter, which
-    ``t`` holds rounded: the comparison allows that rounding (``4 eps |t|``) times the slope, as the
-    SpanSampler's tests do; it matters only on spans much shorter than their distance from 0."""
+    """The sampler against scipy at its ``t`` (``numpy.allclose(.., atol=1e-12)``). A sample is the curve at
+    the exact local parameter, which ``t`` holds rounded: the absolute tolerance also allows that rounding
+    (``4 eps |t|``) times the slope, as the SpanSampler's tests do; it matters only on spans much shorter
+    than their distance from 0."""
     curve = sampler.curve
     d = curve.degree
     t = sampler.t
@@ -42,10 +43,10 @@ def check_against_scipy(sampler):
     blocks = sampler.block[inside]
     cols = blocks[:, None] + np.arange(d + 1)
     rows = np.arange(len(cols))[:, None]
-    error = np.abs(sampler.values[inside] - B[rows, cols])
-    assert np.all(error <= 1e-12 + rounding[inside, None] * slope[rows, cols])
+    expected = B[rows, cols]
+    assert np.allclose(sampler.values[inside], expected, atol=1e-12 + rounding[inside, None] * slope[rows, cols])
     speed = np.hypot(*curve.evaluate(t, 1).T)
-    assert np.all(np.abs(sampler.xy - curve.evaluate(t)).max(axis=1) <= 1e-12 + rounding * speed)
+    assert np.allclose(sampler.xy, curve.evaluate(t), atol=1e-12 + (rounding * speed)[:, None])
     assert np.allclose(sampler.knot_points()[: len(curve.knot_values_in_domain())], curve.knot_points(), atol=1e-12)
 
 
