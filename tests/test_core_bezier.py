@@ -1,0 +1,98 @@
+"""The Bézier pieces of all spans (:mod:`bspline_editor.core.bezier`) against scipy's ``BSpline`` on every
+span and an independent rational Bernstein evaluation.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from bspline_editor.core import Curve, bezier_pieces, bezier_segments, de_boor
+from bspline_editor.examples import wave
+from oracles_construction import CURVE_TAKES_WEIGHTS, DEGREES, close, make_case, nonempty_spans, rational_point, scale
+from test_core_helpers import local_scipy_piece
+
+
+@pytest.mark.parametrize("closed", [False, True])
+@pytest.mark.parametrize("degree", DEGREES)
+def test_bezier_segments_match_scipy_on_every_span(degree, closed):
+    for seed in range(5):
+        rng, curve, _ = make_case(6000 + 100 * degree + seed, degree, closed, False)
+        segments = bezier_segments(curve)
+        spans = nonempty_spans(curve)
+        assert len(segments) == len(spans)
+        for s, seg in zip(spans, segments):
+            a, b = curve.knots[s], curve.knots[s + 1]
+            assert seg.degree == degree and not seg.closed and seg.n == degree + 1
+            np.testing.assert_array_equal(seg.knots, [a] * (degree + 1) + [b] * (degree + 1))
+            t = np.linspace(a, b, 60)
+            want = local_scipy_piece(curve.knots, degree, s, curve.coefficients)(t)
+            assert close(seg.evaluate(t), want, scale(curve)), s
+
+
+@pytest.mark.parametrize("closed", [False, True])
+@pytest.mark.parametrize("degree", DEGREES)
+def test_rational_bezier_pieces_are_the_rational_pieces(degree, closed):
+    """Each piece, evaluated as a rational Bézier curve by Bernstein polynomials, is the NURBS piece."""
+    for seed in range(4):
+        rng, curve, w = make_case(6800 + 100 * degree + seed, degree, closed, True)
+        pieces = bezier_pieces(curve, weights=w)
+        assert pieces.rational
+        np.testing.assert_array_equal(pieces.spans, nonempty_spans(curve))
+        for s, a, b, P, W in zip(*pieces):
+            assert P.shape == (degree + 1, 2) and W.shape == (degree + 1,)
+            assert np.all(W > 0)
+            t = np.linspace(a, b, 40)
+            x = (t - a) / (b - a)
+            B = np.array([[math.comb(degree, r) * (1 - v) ** (degree - r) * v**r for r in range(degree + 1)] for v in x])
+            got = (B * W) @ P / (B @ W)[:, None]
+            assert close(got, rational_point(curve, w, s, t), scale(curve), 1e-11), s
+
+
+@pytest.mark.parametrize("closed", [False, True])
+@pytest.mark.parametrize("degree", DEGREES)
+def test_bezier_pieces_end_at_the_curve_points(degree, closed):
+    rng, curve, _ = make_case(7600 + degree, degree, closed, False)
+    pieces = bezier_pieces(curve)
+    assert pieces.points.shape == (len(pieces.spans), degree + 1, 2)
+    assert not pieces.rational and np.all(pieces.weights == 1.0)
+    assert close(pieces.points[:, 0], curve.evaluate(pieces.left), scale(curve))
+    inner = pieces.right < curve.domain[1]  # a knot of multiplicity d + 1 would jump; compare from the left
+    ends = np.array([de_boor(curve, b)[1][degree][0] for b in pieces.right])
+    left_limits = np.array([local_scipy_piece(curve.knots, degree, s, curve.coefficients)(b) for s, b in zip(pieces.spans, pieces.right)])
+    assert close(pieces.points[:, -1], left_limits, scale(curve))
+    assert close(pieces.points[~inner, -1], ends[~inner], scale(curve))
+
+
+def test_bezier_pieces_of_a_bezier_curve_are_its_points():
+    curve = Curve(np.random.default_rng(1).normal(size=(5, 2)), 4)  # clamped, one span: it is its own Bézier form
+    pieces = bezier_pieces(curve)
+    assert len(pieces.spans) == 1
+    assert close(pieces.points[0], curve.points, scale(curve))
+    seg = bezier_segments(curve)[0]
+    np.testing.assert_array_equal(seg.knots, curve.knots)
+
+
+def test_bezier_pieces_scale_to_a_thousand_points():
+    curve = wave(1000, 3)
+    pieces = bezier_pieces(curve)
+    assert pieces.points.shape == (997, 4, 2)
+    t = np.linspace(*curve.domain, 5001)
+    s = np.minimum(np.searchsorted(pieces.left, t, "right") - 1, len(pieces.spans) - 1)
+    x = (t - pieces.left[s]) / (pieces.right[s] - pieces.left[s])
+    B = np.stack([(1 - x) ** 3, 3 * (1 - x) ** 2 * x, 3 * (1 - x) * x**2, x**3], axis=1)
+    got = np.einsum("mk,mkc->mc", B, pieces.points[s])
+    assert close(got, curve.evaluate(t), scale(curve))
+
+
+def test_rational_bezier_segments_carry_their_weights():
+    rng, curve, w = make_case(7900, 3, False, True)
+    if not CURVE_TAKES_WEIGHTS:
+        with pytest.raises(ValueError, match="Curve does not take weights yet: use bezier_pieces"):
+            bezier_segments(curve, weights=w)
+        return
+    pieces = bezier_pieces(curve, weights=w)  # pragma: no cover - once Curve takes weights
+    for seg, W in zip(bezier_segments(curve, weights=w), pieces.weights):
+        np.testing.assert_array_equal(seg.weights, W)
