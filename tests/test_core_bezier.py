@@ -96,3 +96,18 @@ def test_rational_bezier_segments_carry_their_weights():
     pieces = bezier_pieces(curve, weights=w)  # pragma: no cover - once Curve takes weights
     for seg, W in zip(bezier_segments(curve, weights=w), pieces.weights):
         np.testing.assert_array_equal(seg.weights, W)
+
+
+@pytest.mark.parametrize("closed", [False, True])
+def test_bezier_pieces_of_some_spans_are_those_rows_of_all(closed):
+    rng, curve, w = make_case(8100 + closed, 4, closed, True, extra=9)
+    every = bezier_pieces(curve, weights=w)
+    chosen = [int(s) for s in every.spans[[2, 0, 3]]] + [-5, 0, 10**6, int(every.spans[2])]
+    some = bezier_pieces(curve, weights=w, spans=chosen)
+    rows = np.searchsorted(every.spans, sorted({int(s) for s in every.spans[[0, 2, 3]]}))
+    np.testing.assert_array_equal(some.spans, every.spans[rows])
+    for a, b in zip(some, every):
+        np.testing.assert_array_equal(a, b[rows])
+    assert len(bezier_pieces(curve, spans=[]).spans) == 0
+    with pytest.raises(ValueError, match="spans must be integer knot indices"):
+        bezier_pieces(curve, spans=["a"])

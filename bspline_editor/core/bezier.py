@@ -41,7 +41,7 @@ class BezierPieces(NamedTuple):
         return bool(np.any(self.weights != 1.0))
 
 
-def bezier_pieces(curve: Curve, *, weights=None) -> BezierPieces:
+def bezier_pieces(curve: Curve, *, weights=None, spans=None) -> BezierPieces:
     """The Bézier control points of every non-empty span of the domain, all spans at once.
 
     On the span ``[a, b] = [t_i, t_{i+1}]`` the piece is the degree-``d`` Bézier
@@ -55,12 +55,24 @@ def bezier_pieces(curve: Curve, *, weights=None) -> BezierPieces:
     Rational curves: the homogeneous blossom, projected; ``weights[s, r]`` is the
     homogeneous weight of ``b_r`` on span ``s``, so the rational Bézier curve with
     these points and weights is the original piece.
+
+    ``spans`` (knot indices ``i``) restricts the result to those spans, e.g. the
+    ``d + 1`` spans a moved control point reaches; indices that are not
+    non-empty spans of the domain are left out, and the rows come in increasing
+    order of ``i``, one per span.
     """
     curve = check_curve(curve)
     w = curve_weights(curve, weights)
     d, knots = curve.degree, curve.knots
     N = len(curve.coefficients)
-    s = np.arange(d, N)
+    if spans is None:
+        s = np.arange(d, N)
+    else:
+        try:
+            s = np.unique(np.asarray(spans, dtype=np.int64).reshape(-1))
+        except (TypeError, ValueError, OverflowError) as exc:
+            raise ValueError(f"spans must be integer knot indices: {exc}") from None
+        s = s[(s >= d) & (s < N)]
     s = s[knots[s] < knots[s + 1]]
     a, b = knots[s], knots[s + 1]
     window = s[:, None] - d + np.arange(d + 1)  # (S, d+1)

@@ -9,8 +9,13 @@ For ``t`` in the span ``t_i <= t < t_{i+1}`` the page writes the curve as
 :func:`matrix_form_at` gathers every number of that formula: the span, the
 weights with the knots they divide by, each matrix, the running products
 ``T_1 ... T_k`` (the row Algorithm 3 holds after step ``k``: the degree-``k``
-basis values), the control points they multiply and the point ``C(t)``. The
-window's matrix panel renders them.
+basis values), the control points they multiply and the point ``C(t)``.
+
+Read from the right the same product is de Boor's algorithm
+(:mod:`.de_boor`): ``L_1 = T_d [c]`` are ``d`` points on the legs of the control
+polygon, ``L_2 = T_{d-1} L_1`` the ``d - 1`` points between those, down to
+``L_d = C(t)``; :attr:`MatrixForm.right_levels` holds them, multiplied from the
+page's own matrices. The window's matrix panel renders both readings.
 """
 
 from __future__ import annotations
@@ -34,6 +39,9 @@ class MatrixForm:
     ``products[k-1]`` is ``T_1 ... T_k`` (the ``k+1`` degree-``k`` basis values
     ``b_{k,i-k} .. b_{k,i}``); ``basis_indices`` are ``j = i-d .. i`` and
     ``point_indices`` the control points ``c_j`` stands for (``j mod n`` when closed).
+    ``right_levels[k-1]`` is ``L_k = T_{d-k+1} ... T_d [c_{i-d} .. c_i]``, shape
+    ``(d+1-k, 2)``: the product read from the right, de Boor's level ``k``
+    (``right_levels[-1][0]`` is ``C(t)`` again).
     """
 
     t: float
@@ -50,6 +58,7 @@ class MatrixForm:
     point_indices: np.ndarray
     control_points: np.ndarray
     point: np.ndarray
+    right_levels: tuple[np.ndarray, ...] = ()
 
     @property
     def basis_values(self) -> np.ndarray:
@@ -94,6 +103,10 @@ def matrix_form_at(curve: Curve, t: float) -> MatrixForm:
     point_indices = basis_indices % curve.n if curve.closed else basis_indices
     control_points = np.array(curve.coefficients[basis_indices])
     point = products[-1] @ control_points
+    right_levels, level = [], control_points
+    for T in reversed(factors):  # T_d first: L_1 = T_d [c], L_2 = T_{d-1} L_1, ...
+        level = T @ level
+        right_levels.append(level)
     return MatrixForm(
         t=t,
         degree=d,
@@ -109,4 +122,5 @@ def matrix_form_at(curve: Curve, t: float) -> MatrixForm:
         point_indices=point_indices,
         control_points=control_points,
         point=point,
+        right_levels=tuple(right_levels),
     )

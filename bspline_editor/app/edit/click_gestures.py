@@ -55,10 +55,13 @@ class EditGestures(QtCore.QObject):
     """Mouse gestures on ``window``'s two plots and the selection they make.
 
     ``selection`` is ``None``, ``("point", i)`` or ``("knot", j)``;
-    ``selectionChanged`` is emitted whenever it changes.
+    ``selectionChanged`` is emitted whenever it changes. ``knotInserted(previous, t)``
+    is emitted after a knot ``t`` was inserted into the curve ``previous`` (the
+    math layer draws the old polygon, to show the insertion as corner cutting).
     """
 
     selectionChanged = QtCore.Signal()
+    knotInserted = QtCore.Signal(object, float)
 
     def __init__(self, window):
         super().__init__(window)
@@ -195,10 +198,14 @@ class EditGestures(QtCore.QObject):
         return new
 
     def insert_knot(self, t: float) -> Curve | None:
-        """Insert the knot ``t`` (Boehm): one more control point, the same curve."""
-        return self.apply(
+        """Insert the knot ``t`` (Boehm): one more control point, the same curve; then ``knotInserted``."""
+        previous = self.curve
+        new = self.apply(
             lambda c: c.insert_knot(t), f"Insert knot t = {t:.4g}", f"Inserted knot t = {t:.6g}; the curve is unchanged, n = {{curve.n}}"
         )
+        if new is not None and self.curve is new:
+            self.knotInserted.emit(previous, float(t))
+        return new
 
     def insert_knot_near(self, xy) -> Curve | None:
         """Insert a knot at the parameter of the curve nearest ``xy`` (data coordinates) if it is within reach."""

@@ -1,10 +1,16 @@
-"""The side menu's "Mathematics" group: a toggle for every part of the :class:`.layer.MathLayer`."""
+"""The side menu's "Mathematics" group: a toggle for every part of the :class:`.layer.MathLayer`.
+
+Object names (for scripts and tests) of the constructions' controls:
+``deBoorToggle``, ``deBoorLevel`` (levels shown, ``0 .. d``), ``animateButton``,
+``bezierToggle``, ``blossomToggle``.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 from PySide6 import QtCore, QtWidgets
 
+from ..window.widgets import spin_box
 from .layer import MathLayer
 
 __all__ = ["MathControls"]
@@ -18,8 +24,10 @@ class MathControls(QtWidgets.QGroupBox):
         self.layer = layer
         form = QtWidgets.QVBoxLayout(self)
 
-        def box(text, checked, slot, tip):
+        def box(text, checked, slot, tip, name=None):
             widget = QtWidgets.QCheckBox(text)
+            if name:
+                widget.setObjectName(name)
             widget.setChecked(checked)
             widget.setToolTip(tip)
             widget.toggled.connect(slot)
@@ -65,7 +73,56 @@ class MathControls(QtWidgets.QGroupBox):
             "Highlight on hover", layer.hover.enabled, layer.set_hover_enabled,
             "Hover a control point or a basis function: both, and the part of the curve they reach, light up",
         )  # fmt: skip
+        self._add_construction_controls(form, box)
         layer.togglesChanged.connect(self.follow_layer)
+        layer.animation.runningChanged.connect(self._animation_changed)
+
+    def _add_construction_controls(self, form, box) -> None:
+        """de Boor's construction, its levels, the animation of t, Bézier polygons, blossom labels."""
+        layer = self.layer
+        self.de_boor_box = box(
+            "de Boor construction", layer.de_boor_shown, layer.set_de_boor_shown,
+            "The matrix form read from the right at the cursor: T_d [c] on the legs of the control polygon, "
+            "then T_(d-1) T_d [c] between those, down to C(t); one colour a level",
+            name="deBoorToggle",
+        )  # fmt: skip
+        row = QtWidgets.QHBoxLayout()
+        row.addWidget(QtWidgets.QLabel("levels shown"))
+        d = layer.curve.degree
+        self.level_spin = spin_box("deBoorLevel", 0, d, "Draw the construction's levels 0 .. this one (d: all, down to C(t))")
+        self.level_spin.setValue(d if layer.de_boor_level is None else min(layer.de_boor_level, d))
+        self.level_spin.valueChanged.connect(layer.set_de_boor_level)
+        self.level_spin.setEnabled(layer.de_boor_shown)
+        row.addWidget(self.level_spin)
+        row.addStretch(1)
+        form.addLayout(row)
+        self.animate_button = QtWidgets.QPushButton("Animate t")
+        self.animate_button.setObjectName("animateButton")
+        self.animate_button.setCheckable(True)
+        self.animate_button.setToolTip(
+            "Move the cursor steadily through the domain (round and round on a closed curve, back and forth on an "
+            "open one); any click or key stops it"
+        )
+        self.animate_button.toggled.connect(layer.set_animating)
+        layer.animation.keep.append(self.animate_button)
+        form.addWidget(self.animate_button)
+        self.bezier_box = box(
+            "B\u00e9zier polygons of the spans", layer.bezier_shown, layer.set_bezier_shown,
+            "Each span's piece as a B\u00e9zier curve: its d + 1 control points (squares) and polygon",
+            name="bezierToggle",
+        )  # fmt: skip
+        self.blossom_box = box(
+            "Blossom labels", layer.blossom_shown, layer.set_blossom_shown,
+            "p_j = f(t_(j+1), .., t_(j+d)): each control point is the blossom at its knots; with the construction, "
+            "its points too (t repeated k times on level k)",
+            name="blossomToggle",
+        )  # fmt: skip
+
+    def _animation_changed(self, running: bool) -> None:
+        if self.animate_button.isChecked() != running:
+            self.animate_button.blockSignals(True)
+            self.animate_button.setChecked(running)
+            self.animate_button.blockSignals(False)
 
     def follow_layer(self) -> None:
         """Show the layer's state (after a change made from code, e.g. a script calling ``layer.set_comb_shown``)."""
@@ -77,6 +134,9 @@ class MathControls(QtWidgets.QGroupBox):
             (self.second_box, layer.second_shown),
             (self.comb_box, layer.comb_shown),
             (self.hover_box, layer.hover.enabled),
+            (self.de_boor_box, layer.de_boor_shown),
+            (self.bezier_box, layer.bezier_shown),
+            (self.blossom_box, layer.blossom_shown),
         )
         for widget, value in states:
             if widget.isChecked() != value:
@@ -84,6 +144,14 @@ class MathControls(QtWidgets.QGroupBox):
                 widget.setChecked(value)
                 widget.blockSignals(False)
         self.comb_slider.setEnabled(layer.comb_shown)
+        d = layer.curve.degree
+        level = d if layer.de_boor_level is None else min(layer.de_boor_level, d)
+        if self.level_spin.maximum() != d or self.level_spin.value() != level:
+            self.level_spin.blockSignals(True)
+            self.level_spin.setRange(0, d)
+            self.level_spin.setValue(level)
+            self.level_spin.blockSignals(False)
+        self.level_spin.setEnabled(layer.de_boor_shown)
         if self.derivative_combo.currentIndex() != layer.basis_derivative:
             self.derivative_combo.blockSignals(True)
             self.derivative_combo.setCurrentIndex(layer.basis_derivative)

@@ -1,6 +1,8 @@
 """The mathematics layer: the parameter cursor, ``C(t)``, the derivative arrows, the
-curvature comb, the linked highlight and the basis derivatives of one document,
-kept in step with it, and the matrix panel beside them.
+curvature comb, the linked highlight, the basis derivatives and the constructions
+of the matrix form (de Boor's levels, Bézier polygons, blossom labels, corner
+cutting: :mod:`.construction`) of one document, kept in step with it, and the
+matrix panel beside them.
 
 Attaching it to a window is a few lines::
 
@@ -9,7 +11,8 @@ Attaching it to a window is a few lines::
 
 Per change of the document (or move of the cursor) the layer evaluates ``C``,
 ``C'`` and ``C''`` at ``t`` once (:func:`.at_cursor.cursor_point`) and hands the
-numbers to the marker and the arrows; the panel gets the curve and ``t``. Hidden
+numbers to the marker and the arrows, and computes de Boor's construction once
+for the items that draw and label it; the panel gets the curve and ``t``. Hidden
 items are brought up to date when they are shown again.
 """
 
@@ -23,7 +26,9 @@ from ...document import Change, Document
 from ..plots.palette import BASIS_COLOURS, function_colours
 from .at_cursor import DerivativeArrows, PointMarker, cursor_point
 from .basis_derivatives import BasisDerivativeCurves
+from .animation import ParameterAnimation
 from .comb import CurvatureComb
+from .construction import ConstructionOverlay
 from .cursor import ParameterCursor
 from .highlight import HoverLink, LinkedHighlight
 from .panel import MathPanel
@@ -41,8 +46,13 @@ class MathLayer(QtCore.QObject):
     point ``p_{j mod n}``); by default the basis plot's colours
     (:func:`function_colours` over :data:`BASIS_COLOURS`).
 
+    ``constructions`` (:class:`~.construction.ConstructionOverlay`) draws de Boor's
+    construction at the cursor, the Bézier polygons, the blossom labels and, after
+    a knot insertion, the old polygon; ``animation`` moves the cursor (``Animate t``).
+
     Shown at first: the cursor with ``C(t)`` and the panel, hover highlighting.
-    Off at first: the derivative arrows, the comb, the basis derivatives.
+    Off at first: the derivative arrows, the comb, the basis derivatives, de Boor's
+    construction, the Bézier polygons, the blossom labels.
     ``togglesChanged`` is emitted when a toggle changes (so the side menu's boxes follow code).
     """
 
@@ -77,8 +87,11 @@ class MathLayer(QtCore.QObject):
             basis_plot.addItem(item, ignoreBounds=True)
         for item in (self.comb, self.highlight.curve_item, self.highlight.point_item, self.arrows, self.marker):
             curve_plot.addItem(item, ignoreBounds=True)
+        self.constructions = ConstructionOverlay(curve_plot, document.curve)
+        self.animation = ParameterAnimation(self)
         if panel is not None:
             panel.set_colour_function(self.colour_of)
+            panel.levelHovered.connect(self.constructions.highlight_level)
 
         self.cursor_shown = True
         self.tangent_shown = False
@@ -88,6 +101,10 @@ class MathLayer(QtCore.QObject):
         self._comb_base_scale: float | None = None
         self.basis_derivative = 0
         self.follow_mouse = False
+        self.de_boor_shown = False
+        self.de_boor_level: int | None = None  #: highest level of the construction drawn (``None``: all)
+        self.bezier_shown = False
+        self.blossom_shown = False
         self._basis_y_range = None
         self._stale = {"comb": True, "derivatives": True}
         self.arrows.setVisible(False)
@@ -125,16 +142,18 @@ class MathLayer(QtCore.QObject):
             return
         self._settle_ms = self.DRAG_SETTLE_MS if change.kind == "preview" else 0
         try:
-            self.set_curve(change.curve, change.diff)
+            self.set_curve(change.curve, change.diff, preview=change.kind == "preview")
         finally:
             self._settle_ms = 0
 
-    def set_curve(self, curve: Curve, diff=None) -> None:
+    def set_curve(self, curve: Curve, diff=None, preview: bool = False) -> None:
         """Bring every shown item to ``curve`` (the document does this by itself)."""
         old = self._curve
         self._curve = curve
         if (curve.n, curve.degree, curve.closed) != (old.n, old.degree, old.closed):
             self._colour_indices = None
+        degree_changed = curve.degree != old.degree
+        self.constructions.set_curve(curve, diff, preview)
         self.arrows.set_curve(curve)
         self.highlight.set_curve(curve)
         self._diff = diff
@@ -144,6 +163,8 @@ class MathLayer(QtCore.QObject):
         self.cursor.set_curve(curve)  # emits sigMoved only if t had to move into a new domain
         if self.cursor.t == before:
             self._t_changed(before)
+        if degree_changed:
+            self.togglesChanged.emit()  # the level control's range follows the degree
 
     def _refresh_hidden(self) -> None:
         if self.comb_shown and self._stale["comb"]:
@@ -159,6 +180,7 @@ class MathLayer(QtCore.QObject):
             return
         self.state = cursor_point(self._curve, t)
         self.marker.set_point(self.state.point)
+        self.constructions.set_t(t)
         if self.tangent_shown or self.second_shown:
             self.arrows.set_state(self.state)
         if self.panel is not None:
@@ -175,6 +197,7 @@ class MathLayer(QtCore.QObject):
         self.cursor.setVisible(self.cursor_shown)
         self.marker.setVisible(self.cursor_shown)
         self._show_arrows()
+        self.constructions.set_at_cursor(self.cursor_shown)
         if self.cursor_shown:
             self._t_changed(self.cursor.t)
         elif self.panel is not None:
@@ -249,3 +272,39 @@ class MathLayer(QtCore.QObject):
     def set_hover_enabled(self, enabled: bool) -> None:
         self.hover.set_enabled(enabled)
         self.togglesChanged.emit()
+
+    # -- the constructions of the matrix form ---------------------------------------
+    def set_de_boor_shown(self, shown: bool) -> None:
+        """De Boor's construction at the cursor: the points and legs of every level, one colour a level."""
+        self.de_boor_shown = bool(shown)
+        self.constructions.set_de_boor_shown(self.de_boor_shown)
+        self.togglesChanged.emit()
+
+    def set_de_boor_level(self, level: int | None) -> None:
+        """Draw the construction's levels ``0 .. level`` (``None``, or the degree or more: all)."""
+        level = None if level is None else max(0, int(level))
+        if level is not None and level >= self._curve.degree:
+            level = None
+        self.de_boor_level = level
+        self.constructions.set_level(level)
+        self.togglesChanged.emit()
+
+    def set_bezier_shown(self, shown: bool) -> None:
+        """Each span's Bézier control polygon."""
+        self.bezier_shown = bool(shown)
+        self.constructions.set_bezier_shown(self.bezier_shown)
+        self.togglesChanged.emit()
+
+    def set_blossom_shown(self, shown: bool) -> None:
+        """Blossom labels ``p_j = f(t_{j+1}, .., t_{j+d})`` (and, with the construction, those of its points)."""
+        self.blossom_shown = bool(shown)
+        self.constructions.set_blossom_shown(self.blossom_shown)
+        self.togglesChanged.emit()
+
+    def set_animating(self, running: bool) -> None:
+        """Start or stop moving the cursor through the domain (see :mod:`.animation`)."""
+        self.animation.set_running(running)
+
+    def show_corner_cutting(self, previous: Curve, t: float) -> None:
+        """After a knot insertion at ``t`` into ``previous``: its polygon stays, dashed, until the next change."""
+        self.constructions.show_corner_cutting(previous, t)

@@ -6,8 +6,12 @@ shows every number of that formula in one pass: the span, the weights with the
 knots substituted, each matrix next to the running product ``T_1 ... T_k`` (the
 row Algorithm 3 holds after step ``k``: the degree-``k`` basis values), the
 final row ``b_{d,i-d}(t) .. b_{d,i}(t)`` with its sum 1, the control points it
-multiplies and the point ``C(t)``. Flat tables only: Qt lays out nested tables
-several times slower, and the panel follows the mouse.
+multiplies and the point ``C(t)``; then the same product **read from the right**,
+de Boor's levels ``L_1 = T_d [c]``, ``L_2 = T_{d-1} L_1`` .. ``L_d = C(t)``, each
+level's points in that level's colour of the curve plot (:mod:`.level_palette`).
+Every cell of a level's row is a link ``level:k``, so that hovering it can
+highlight the level in the plot (:data:`LEVEL_LINK`). Flat tables only: Qt lays
+out nested tables several times slower, and the panel follows the mouse.
 """
 
 from __future__ import annotations
@@ -19,8 +23,9 @@ from PySide6.QtGui import QColor
 
 from ...core.matrix_form import MatrixForm
 from ..plots.palette import BASIS_COLOURS
+from .level_palette import level_hex
 
-__all__ = ["DEFAULT_PALETTE", "POINT_SECTION", "default_colour", "matrix_form_html"]
+__all__ = ["DEFAULT_PALETTE", "LEVEL_LINK", "POINT_SECTION", "RIGHT_SECTION", "default_colour", "level_of_link", "matrix_form_html"]
 
 #: The colours of basis functions ``b_{d,0}, b_{d,1}, ...``, repeated cyclically: the editor's palette.
 DEFAULT_PALETTE = tuple(QColor(*rgb).name() for rgb in BASIS_COLOURS)
@@ -139,6 +144,51 @@ FULL_SUBSTITUTION_DEGREE = 3
 
 #: Where the panel's text may be cut into two columns: the matrices | the point.
 POINT_SECTION = "<!-- point -->"
+#: Where the product read from the right (de Boor's levels) begins.
+RIGHT_SECTION = "<!-- read from the right -->"
+#: The link of level ``k``'s cells in the section read from the right: ``LEVEL_LINK.format(k=2) == "level:2"``.
+LEVEL_LINK = "level:{k}"
+
+
+def level_of_link(url: str) -> int | None:
+    """The level ``k`` of a link ``"level:k"`` (:data:`LEVEL_LINK`), or ``None`` for any other text."""
+    prefix, _, number = str(url).partition(":")
+    if prefix != "level" or not number.isdigit():
+        return None
+    return int(number)
+
+
+def _right_reading(form: MatrixForm, decimals: int) -> str:
+    """``L_0 = [c]``, ``L_1 = T_d [c]``, .. ``L_d = C(t)``: one row a level, its points in its colour, each cell a link."""
+    d = form.degree
+    levels = (form.control_points, *form.right_levels)
+    out = [
+        RIGHT_SECTION,
+        f'<p style="margin:12px 0 2px 0"><b>Read from the right</b> &nbsp; '
+        f"{_sub('L', 1)} = {_sub('T', 'd')} [&thinsp;<i>c</i>&thinsp;], "
+        f"{_sub('L', 'k')} = {_sub('T', 'd&minus;k+1')} {_sub('L', 'k&minus;1')} &hellip; {_sub('L', 'd')} = <i>C</i>(<i>t</i>)"
+        f'<span style="color:{_MUTED}"> &nbsp; (de Boor: each point on a leg of the level above)</span></p>',
+        '<table cellspacing="0" cellpadding="2" style="margin-left:8px">',
+    ]
+    for k, level in enumerate(levels):
+        colour = level_hex(k, d)
+        link = LEVEL_LINK.format(k=k)
+
+        def cell(text, style=""):
+            return (
+                f'<td style="padding:1px 6px;{style}"><a href="{link}" style="color:{colour}; text-decoration:none">'
+                f"{text}</a></td>"
+            )
+
+        if k == 0:
+            name = f"{_sub('L', 0)} = [&thinsp;<i>c</i>&thinsp;]"
+        else:
+            name = f"{_sub('L', k)} = {_sub('T', d - k + 1)} {_sub('L', k - 1) if k > 1 else '[&thinsp;<i>c</i>&thinsp;]'}"
+        row = [cell(name, "text-align:right;")]
+        row += [cell(f"({_num(x, decimals)}, {_num(y, decimals)})", "font-weight:bold;" if k == d else "") for x, y in level]
+        out.append("<tr>" + "".join(row) + "</tr>")
+    out.append("</table>")
+    return "".join(out)
 
 
 def matrix_form_html(form: MatrixForm, colour_of: ColourOf = default_colour, decimals: int = 4) -> str:
@@ -239,4 +289,6 @@ def matrix_form_html(form: MatrixForm, colour_of: ColourOf = default_colour, dec
         f'<td align="right" style="{rule}"><b>{_num(form.point[1], decimals)})</b></td></tr>'
     )
     add("</table>")
+    if form.right_levels:
+        add(_right_reading(form, decimals))
     return "".join(out)

@@ -3,18 +3,20 @@
 The numbers come from :func:`bspline_editor.core.matrix_form.matrix_form_at`, the
 rich text from :func:`.matrix_html.matrix_form_html`; this widget shows the text
 in one or two ``QTextBrowser`` columns and keeps the numbers for tests and callers.
+Hovering a row of the product read from the right (de Boor's levels) emits
+:attr:`MathPanel.levelHovered` with the level, ``-1`` when the mouse leaves it.
 """
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, QTimer
+from PySide6.QtCore import QEvent, Qt, QTimer, Signal
 from PySide6.QtWidgets import QHBoxLayout, QTextBrowser, QWidget
 
 import numpy as np
 
 from ...core.curve import Curve
 from ...core.matrix_form import MatrixForm, matrix_form_at
-from .matrix_html import POINT_SECTION, ColourOf, default_colour, matrix_form_html
+from .matrix_html import POINT_SECTION, ColourOf, default_colour, level_of_link, matrix_form_html
 
 __all__ = ["MathPanel"]
 
@@ -33,7 +35,12 @@ class MathPanel(QWidget):
 
     ``colour_of(j)`` is the colour of basis function ``b_{d,j}`` (a ``QColor`` or
     anything ``QColor`` accepts), so the panel matches the basis plot.
+
+    ``levelHovered(k)``: the mouse is over level ``k`` of the product read from
+    the right (``-1``: over none); :attr:`hovered_level` holds it.
     """
+
+    levelHovered = Signal(int)
 
     PLACEHOLDER = (
         '<p style="color:#8a8a8a">Move the parameter cursor in the basis plot to see '
@@ -67,6 +74,7 @@ class MathPanel(QWidget):
         self._form: MatrixForm | None = None
         self._curve: Curve | None = None
         self._html = self.PLACEHOLDER
+        self.hovered_level: int | None = None
         self.browser = self._make_browser()
         # with two columns the point section (c(t) as a sum) stands right of the matrices
         self.point_browser = self._make_browser() if columns == 2 else None
@@ -83,10 +91,30 @@ class MathPanel(QWidget):
         browser.setOpenLinks(False)
         browser.setLineWrapMode(QTextBrowser.LineWrapMode.NoWrap)
         browser.setFrameShape(QTextBrowser.Shape.NoFrame)
-        browser.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        browser.setTextInteractionFlags(
+            Qt.TextInteractionFlag.TextSelectableByMouse | Qt.TextInteractionFlag.LinksAccessibleByMouse
+        )
         browser.document().setDocumentMargin(8)
         browser.setStyleSheet("QTextBrowser { background: #fcfcfa; color: #222222; }")
+        browser.highlighted.connect(self._link_hovered)
+        browser.viewport().installEventFilter(self)
         return browser
+
+    # -- hovering de Boor's levels ----------------------------------------------
+    def _link_hovered(self, url) -> None:
+        text = url.toString() if hasattr(url, "toString") else str(url)
+        self._set_hovered(level_of_link(text))
+
+    def _set_hovered(self, level: int | None) -> None:
+        if level == self.hovered_level:
+            return
+        self.hovered_level = level
+        self.levelHovered.emit(-1 if level is None else level)
+
+    def eventFilter(self, watched, event) -> bool:
+        if event.type() == QEvent.Type.Leave:
+            self._set_hovered(None)
+        return False
 
     # -- state ----------------------------------------------------------------
     def set_state(self, curve: Curve | None, t: float | None = None, settle_ms: int = 0) -> None:

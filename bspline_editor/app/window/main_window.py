@@ -86,6 +86,7 @@ class MainWindow(QtWidgets.QMainWindow):
         cancel.activated.connect(self.cancel_drag)
         # File and Edit menus, click gestures on the plots, the status bar for their messages
         self.edit_gestures = EditGestures(self)
+        self.edit_gestures.knotInserted.connect(self.math.show_corner_cutting)  # the old polygon, dashed
         self.file_actions = FileActions(self, self.settings)
         self.edit_actions = EditActions(self, self.edit_gestures)
         self.statusBar()

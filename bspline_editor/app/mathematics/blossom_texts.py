@@ -1,0 +1,202 @@
+"""Blossom labels on the curve plot: ``p_j = f(t_{j+1}, .., t_{j+d})`` at the control points, and at de Boor's points.
+
+The arguments come from :func:`bspline_editor.core.blossom_arguments`; the
+labels are ``pg.TextItem``s from a pool, only as many as are shown. A curve may
+have a thousand points, so the control points are labelled only in view and at
+most :data:`POINT_LABEL_LIMIT` of them (those nearest the middle of the view;
+zoom in to see the others). While de Boor's construction is shown, its
+intermediate points get their own labels, the cursor's ``t`` written as ``t``:
+``f(3, t)`` on level 1, ``f(t, t)`` on level 2 of a quadratic.
+
+Per change: during a point drag only the moved points' labels move; during a
+knot drag only the labels whose arguments hold a moved knot get new text; the
+level labels move with the construction and get new text only when the span,
+its knots or the shown levels change. Every label is made again after a finished
+edit or when the view changes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6 import QtCore
+
+from ...core import Curve
+from ...core.blossom import BlossomLabels, blossom_arguments, format_blossom
+from ...core.de_boor import DeBoorConstruction
+from .level_palette import level_colours
+
+__all__ = ["BlossomTexts", "POINT_LABEL_LIMIT"]
+
+#: At most this many control points are labelled at once.
+POINT_LABEL_LIMIT = 40
+POINT_COLOUR = (30, 30, 30)
+LABEL_Z = 45
+
+
+def _text_item(anchor) -> pg.TextItem:
+    item = pg.TextItem("", color=POINT_COLOUR, anchor=anchor)
+    item.setZValue(LABEL_Z)
+    item.setAcceptedMouseButtons(QtCore.Qt.MouseButton.NoButton)
+    item.setAcceptHoverEvents(False)
+    return item
+
+
+def point_label(j: int, arguments: np.ndarray) -> str:
+    """The label of control point ``p_j``: ``"p_3 = f(2, 3)"``."""
+    return f"p_{j} = {format_blossom(arguments)}"
+
+
+def _html(label: str, colour: str) -> str:
+    """``p_3 = f(2, 3)`` with a real subscript, in ``colour``."""
+    if label.startswith("p_"):
+        name, rest = label[2:].split(" ", 1)
+        label = f"p<sub>{name}</sub> {rest}"
+    return f'<span style="color:{colour}; background-color:rgba(255,255,255,190)">{label}</span>'
+
+
+class BlossomTexts:
+    """The blossom labels of the control points (``point_texts``) and of de Boor's points (``level_texts``).
+
+    ``view_box`` is the curve plot's view box (new labels go into it). After an
+    update, :attr:`point_labels` maps each labelled point ``j`` to its text and
+    :attr:`level_labels` maps ``(k, r)`` (level ``k``, point ``r``) to its text.
+    """
+
+    def __init__(self, view_box, limit: int = POINT_LABEL_LIMIT):
+        self.view_box = view_box
+        self.limit = int(limit)
+        self.shown = False
+        self._curve: Curve | None = None
+        self._arguments: np.ndarray | None = None  # point_arguments of the curve, (n, d)
+        self.point_texts: list[pg.TextItem] = []
+        self.level_texts: list[pg.TextItem] = []
+        self.point_labels: dict[int, str] = {}
+        self.level_labels: dict[tuple[int, int], str] = {}
+        self._labelled = np.zeros(0, dtype=np.intp)  # the points labelled, in the order of point_texts
+        self._level_key = None
+        self._level_rows: list[tuple[int, int]] = []
+        view_box.sigRangeChanged.connect(self._view_changed)
+
+    # -- showing -------------------------------------------------------------
+    def set_shown(self, shown: bool, curve: Curve | None = None) -> None:
+        self.shown = bool(shown)
+        if curve is not None:
+            self._curve = curve
+        if self.shown and self._curve is not None:
+            self._relabel_points()
+        else:
+            self._use(self.point_texts, 0)
+            self.point_labels = {}
+            self._labelled = np.zeros(0, dtype=np.intp)
+            self.set_construction(None)
+
+    def _use(self, pool: list, count: int, anchor=(0.5, 1.15)) -> list:
+        """The first ``count`` labels of ``pool`` (made as needed) shown, the others hidden."""
+        while len(pool) < count:
+            item = _text_item(anchor)
+            self.view_box.addItem(item, ignoreBounds=True)
+            pool.append(item)
+        for item in pool[count:]:
+            if item.isVisible():
+                item.setVisible(False)
+        for item in pool[:count]:
+            if not item.isVisible():
+                item.setVisible(True)
+        return pool[:count]
+
+    # -- the control points ----------------------------------------------------
+    def set_curve(self, curve: Curve, diff=None, preview: bool = False) -> None:
+        """Follow ``curve``; during a drag (``preview``) only what ``diff`` names is touched."""
+        self._curve = curve
+        self._arguments = None
+        if not self.shown:
+            return
+        if not preview or diff is None or diff.layout or self._labelled.size == 0:
+            self._relabel_points()
+            return
+        if diff.points.size:
+            p = curve.points
+            for slot in np.flatnonzero(np.isin(self._labelled, diff.points)):
+                j = int(self._labelled[slot])
+                self.point_texts[slot].setPos(float(p[j, 0]), float(p[j, 1]))
+        if diff.knots.size:
+            d, n = curve.degree, curve.n
+            # p_j's arguments are t_{j+1} .. t_{j+d}: a moved knot k reaches j = k-d .. k-1 (mod n when closed)
+            reach = (diff.knots[:, None] - np.arange(1, d + 1)).reshape(-1)
+            reach = reach % n if curve.closed else reach[(reach >= 0) & (reach < n)]
+            args = self._point_arguments()
+            for slot in np.flatnonzero(np.isin(self._labelled, reach)):
+                j = int(self._labelled[slot])
+                self._set_point_text(slot, j, point_label(j, args[j]))
+
+    def _point_arguments(self) -> np.ndarray:
+        if self._arguments is None:
+            self._arguments = blossom_arguments(self._curve).point_arguments
+        return self._arguments
+
+    def _view_changed(self, *args) -> None:
+        if self.shown and self._curve is not None:
+            self._relabel_points()
+
+    def _points_to_label(self) -> np.ndarray:
+        """The control points in view, at most ``limit`` of them (those nearest the middle of the view)."""
+        p = self._curve.points
+        (x0, x1), (y0, y1) = self.view_box.viewRange()
+        inside = np.flatnonzero((p[:, 0] >= x0) & (p[:, 0] <= x1) & (p[:, 1] >= y0) & (p[:, 1] <= y1))
+        if inside.size > self.limit:
+            cx, cy, sx, sy = 0.5 * (x0 + x1), 0.5 * (y0 + y1), max(x1 - x0, 1e-300), max(y1 - y0, 1e-300)
+            distance = np.hypot((p[inside, 0] - cx) / sx, (p[inside, 1] - cy) / sy)
+            inside = np.sort(inside[np.argpartition(distance, self.limit - 1)[: self.limit]])
+        return inside
+
+    def _relabel_points(self) -> None:
+        chosen = self._points_to_label()
+        texts = self._use(self.point_texts, len(chosen))
+        args = self._point_arguments()
+        p = self._curve.points
+        labels = {}
+        for slot, (item, j) in enumerate(zip(texts, chosen.tolist())):
+            item.setPos(float(p[j, 0]), float(p[j, 1]))
+            text = point_label(j, args[j])
+            same = slot < len(self._labelled) and int(self._labelled[slot]) == j and self.point_labels.get(j) == text
+            if not same:
+                self._set_item_text(item, text)
+            labels[j] = text
+        self._labelled = chosen
+        self.point_labels = labels
+
+    def _set_point_text(self, slot: int, j: int, text: str) -> None:
+        if self.point_labels.get(j) != text:
+            self._set_item_text(self.point_texts[slot], text)
+            self.point_labels[j] = text
+
+    @staticmethod
+    def _set_item_text(item: pg.TextItem, text: str, colour: str = "#1e1e1e") -> None:
+        item.setHtml(_html(text, colour))
+
+    # -- de Boor's points --------------------------------------------------------
+    def set_construction(self, construction: DeBoorConstruction | None, levels: int = 0) -> None:
+        """Label the points of levels ``1 .. levels - 1`` of ``construction`` (``None`` or not shown: none)."""
+        if not self.shown or construction is None or levels <= 1 or self._curve is None:
+            self._use(self.level_texts, 0)
+            self.level_labels = {}
+            self._level_key = None
+            return
+        d, i = construction.degree, construction.span
+        knots = self._curve.knots
+        key = (i, d, levels, knots[max(i - d + 1, 0) : i + d + 1].tobytes())
+        rows = [(k, r) for k in range(1, levels) for r in range(d + 1 - k)]
+        texts = self._use(self.level_texts, len(rows), anchor=(-0.08, -0.1))
+        if key != self._level_key:
+            labels: BlossomLabels = blossom_arguments(self._curve, construction.t)
+            colours = level_colours(d)
+            self.level_labels = {}
+            for item, (k, r) in zip(texts, rows):
+                text = labels.level_label(k, r, symbolic=True)
+                self._set_item_text(item, text, pg.mkColor(colours[k]).darker(115).name())
+                self.level_labels[(k, r)] = text
+            self._level_key = key
+        for item, (k, r) in zip(texts, rows):
+            x, y = construction.levels[k][r]
+            item.setPos(float(x), float(y))
