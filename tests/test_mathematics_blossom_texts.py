@@ -9,7 +9,7 @@ from PySide6 import QtCore, QtWidgets
 
 from bspline_editor import examples
 from bspline_editor.app import drive
-from bspline_editor.app.mathematics.blossom_texts import POINT_LABEL_LIMIT
+from bspline_editor.app.mathematics.blossom_texts import POINT_LABEL_LIMIT, shown_text
 from bspline_editor.core import blossom_arguments, format_blossom
 from construction_window import click_box, knot_point, open_window, point_point, t_to_viewport_x, xy_to_viewport
 
@@ -34,12 +34,13 @@ def assert_point_labels(window):
         assert texts.point_labels[j] == f"p_{j} = {format_blossom(args[j])}"
         item = texts.point_texts[slot]
         assert item.isVisible()
-        assert item.textItem.toPlainText() == f"p{j} = {format_blossom(args[j])}"  # p<sub>j</sub> as plain text
+        assert item.textItem.toPlainText() == shown_text(f"p_{j} = {format_blossom(args[j])}")
         assert (item.pos().x(), item.pos().y()) == pytest.approx(tuple(curve.points[j]), abs=1e-12)
 
 
 def test_the_pages_curve_is_labelled_with_its_blossoms(window):
     texts = window.math.constructions.blossoms
+    assert shown_text("p_13 = f(2, 3)") == "p\u2081\u2083 = f(2, 3)" and shown_text("f(t, 3)") == "f(t, 3)"
     assert window.math.blossom_shown
     labels = texts.point_labels
     assert labels[3] == "p_3 = f(2, 3)"
@@ -57,6 +58,7 @@ def test_with_the_construction_its_points_get_their_own_labels(window, qtbot):
     c = window.math.constructions.construction
     for item, (k, r) in zip(shown_texts(texts.level_texts), texts.level_labels):
         assert (item.pos().x(), item.pos().y()) == pytest.approx(tuple(c.levels[k][r]), abs=1e-12)
+        assert item.textItem.toPlainText() == texts.level_labels[(k, r)]
     window.math.set_t(1.5)  # span 3: new labels
     assert texts.level_labels == {(1, 0): "f(1, t)", (1, 1): "f(t, 2)", (2, 0): "f(t, t)"}
     window.math.set_de_boor_level(1)

@@ -15,6 +15,15 @@ same under ``event_loop``: steps timed as the move plus one turn of the event
 loop, in which Qt paints only what changed and deferred work of other parts of
 the window (e.g. the matrix-form panel) runs.
 
+``--construction [PARTS]`` runs the drags with the constructions of the matrix
+form shown (PARTS, comma-separated, of ``de_boor`` (the default: de Boor's
+construction, all levels), ``bezier`` (the Bézier polygons), ``blossom`` (the
+blossom labels), or ``all``), the cursor in a span the drag reaches, so that
+the construction changes at every move; ``--degree D`` (default 3) and
+``--sizes 10,1000`` choose the curves. The JSON names them (``construction``,
+``degree``). Compare a run with and without ``--construction`` for the cost
+the constructions add per move.
+
 Between steps the benchmark waits (untimed) 12 ms, because pyqtgraph drops
 mouse moves closer than 10 ms.
 For the knot drag the basis plot shows about 20 spans around the knot, as a
@@ -36,20 +45,34 @@ __all__ = ["main", "run"]
 SIZES = (10, 100, 1000)
 DEGREE = 3
 STEPS = 200
+#: The constructions ``--construction`` can show.
+CONSTRUCTION_PARTS = ("de_boor", "bezier", "blossom")
 
 
-def _window(n: int):
+def _window(n: int, degree: int = DEGREE, construction=()):
     from PySide6 import QtCore
 
     from .. import examples
     from ..app import MainWindow
 
-    window = MainWindow(examples.wave(n, DEGREE))
+    window = MainWindow(examples.wave(n, degree))
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.resize(1400, 900)
     window.show()
+    layer = window.math
+    for part, show in (("de_boor", layer.set_de_boor_shown), ("bezier", layer.set_bezier_shown), ("blossom", layer.set_blossom_shown)):
+        if part in construction:
+            show(True)
     _settle()
     return window
+
+
+def _cursor_in_span(window, span: int) -> None:
+    """Put the parameter cursor in the middle of span ``span`` (with or without a construction shown, for a fair comparison)."""
+    k = window.curve.knots
+    span = min(max(span, window.curve.degree), len(window.curve.coefficients) - 1)
+    window.math.set_t(0.5 * (float(k[span]) + float(k[span + 1])))
+    _settle(15)
 
 
 def _settle(ms: float = 30.0) -> None:
@@ -104,26 +127,28 @@ def _timed_steps(window, widget, start, offsets, event_loop=False):
     return times, changed
 
 
-def _point_drag(window, event_loop=False):
+def _point_drag(window, event_loop=False, steps=STEPS):
     from ..app.drive import viewport_point
 
     n = window.curve.n
     index = n // 2
+    _cursor_in_span(window, index + 1)  # p_index is one of c_{i-d} .. c_i: every move changes the construction
     start = viewport_point(window.curve_plot, window.curve_view.point_scene_position(index))
     offsets = [
         (round(6 + 30 * math.cos(2 * math.pi * i / 40)), round(30 * math.sin(2 * math.pi * i / 40)))
-        for i in range(STEPS)
+        for i in range(steps)
     ]
     return _timed_steps(window, window.curve_plot, start, offsets, event_loop)
 
 
-def _knot_drag(window, event_loop=False):
+def _knot_drag(window, event_loop=False, steps=STEPS):
     from ..app.drive import viewport_point
 
     curve = window.curve
     d = curve.degree
     index = (len(curve.knots)) // 2
     k = curve.knots
+    _cursor_in_span(window, index - 1)  # the span left of t_index: its construction uses t_index
     view = window.basis_view
     lo, hi = float(k[max(d, index - 10)]), float(k[min(len(k) - d - 1, index + 10)])
     view.view_box.setRange(xRange=(lo, hi), padding=0.0)
@@ -131,7 +156,7 @@ def _knot_drag(window, event_loop=False):
     start = viewport_point(window.basis_plot, view.knot_scene_position(index))
     spacing_px = (k[index + 1] - k[index]) / view.view_box.viewPixelSize()[0]
     amplitude = max(4, int(0.35 * spacing_px) // 2 * 2)  # even: the 2-px zigzag never repeats a position
-    offsets = [(6 + _triangle(i, amplitude, 2), 0) for i in range(STEPS)]
+    offsets = [(6 + _triangle(i, amplitude, 2), 0) for i in range(steps)]
     return _timed_steps(window, window.basis_plot, start, offsets, event_loop)
 
 
@@ -148,8 +173,9 @@ def _stats(times):
     return float(np.median(ms)), float(np.percentile(ms, 95))
 
 
-def run(sizes=SIZES) -> dict:
-    """Run both drags for each ``n``, forced and through the event loop.
+def run(sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS) -> dict:
+    """Run both drags for each ``n``, forced and through the event loop (``construction``: parts shown, see
+    :data:`CONSTRUCTION_PARTS`).
 
     Returns ``{n: {"point": (median, p95, changed), "knot": ..., "point_event_loop": ..., "knot_event_loop": ...}}``.
     """
@@ -159,11 +185,11 @@ def run(sizes=SIZES) -> dict:
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     results = {}
     for n in sizes:
-        window = _window(n)
+        window = _window(n, degree, construction)
         results[n] = {}
         for key, drag in (("point", _point_drag), ("knot", _knot_drag)):
             for suffix, event_loop in (("", False), ("_event_loop", True)):
-                times, changed = drag(window, event_loop)
+                times, changed = drag(window, event_loop, steps)
                 results[n][key + suffix] = (*_stats(times), changed)
         window.close()
         window.deleteLater()
@@ -175,8 +201,25 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m bspline_editor.bench --drag", description=__doc__.split("\n\n")[0])
     parser.add_argument("--drag", action="store_true", help="(accepted for the bench dispatcher)")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    parser.add_argument(
+        "--construction", nargs="?", const="de_boor", default="", metavar="PARTS",
+        help="show the constructions during the drags: de_boor (default), bezier, blossom, comma-separated, or all",
+    )  # fmt: skip
+    parser.add_argument("--degree", type=int, default=DEGREE, help=f"degree of the curves (default {DEGREE})")
+    parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="numbers of control points, comma-separated")
+    parser.add_argument("--steps", type=int, default=STEPS, help=f"mouse-move steps per drag (default {STEPS})")
     args = parser.parse_args(argv)
-    results = run()
+    parts = _construction_parts(parser, args.construction)
+    try:
+        sizes = tuple(int(v) for v in args.sizes.split(","))
+    except ValueError:
+        parser.error(f"--sizes must be integers separated by commas, got {args.sizes!r}")
+    if args.degree < 1 or any(n <= args.degree for n in sizes):
+        parser.error(f"need degree >= 1 and more than degree control points, got degree {args.degree}, sizes {sizes}")
+    if args.steps < 1:
+        parser.error(f"--steps must be at least 1, got {args.steps}")
+    degree, steps = args.degree, args.steps
+    results = run(sizes, degree, parts, steps)
     big, small = max(results), min(results)
 
     def section(suffix):
@@ -197,11 +240,12 @@ def main(argv=None) -> int:
             },
         }
 
-    summary = {**section(""), "steps": STEPS, "degree": DEGREE, "event_loop": section("_event_loop")}
+    summary = {**section(""), "steps": steps, "degree": degree, "construction": list(parts), "event_loop": section("_event_loop")}
     if args.json:
         print(json.dumps(summary))
         return 0
-    print(f"drag benchmark: {STEPS} mouse-move steps per drag, degree {DEGREE}, ms per step")
+    shown = ", ".join(parts) if parts else "none"
+    print(f"drag benchmark: {steps} mouse-move steps per drag, degree {degree}, constructions shown: {shown}; ms per step")
     for suffix, title in (("", "move + forced repaint of both plots and the knot vector text"),
                           ("_event_loop", "move + one event-loop turn (Qt paints what changed, deferred work runs)")):
         print(f"\n{title}")
@@ -214,6 +258,19 @@ def main(argv=None) -> int:
         changed = [(n, r["point" + suffix][2], r["knot" + suffix][2]) for n, r in results.items()]
         print("steps that changed the curve (point, knot): " + ", ".join(f"n={n}: {p}, {k}" for n, p, k in changed))
     return 0
+
+
+def _construction_parts(parser, text: str) -> tuple[str, ...]:
+    """``"de_boor,blossom"`` -> ``("de_boor", "blossom")``; ``"all"`` -> every part; ``""`` -> none."""
+    if not text:
+        return ()
+    if text == "all":
+        return CONSTRUCTION_PARTS
+    parts = tuple(p.strip() for p in text.split(",") if p.strip())
+    unknown = [p for p in parts if p not in CONSTRUCTION_PARTS]
+    if unknown:
+        parser.error(f"unknown construction part {unknown[0]!r}: use {', '.join(CONSTRUCTION_PARTS)} or all")
+    return parts
 
 
 if __name__ == "__main__":

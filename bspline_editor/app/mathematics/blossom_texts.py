@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6 import QtCore
+from PySide6 import QtCore, QtWidgets
 
 from ...core import Curve
 from ...core.blossom import BlossomLabels, blossom_arguments, format_blossom
@@ -35,10 +35,13 @@ LABEL_Z = 45
 
 
 def _text_item(anchor) -> pg.TextItem:
-    item = pg.TextItem("", color=POINT_COLOUR, anchor=anchor)
+    item = pg.TextItem("", color=POINT_COLOUR, anchor=anchor, fill=pg.mkBrush(255, 255, 255, 190))
     item.setZValue(LABEL_Z)
     item.setAcceptedMouseButtons(QtCore.Qt.MouseButton.NoButton)
     item.setAcceptHoverEvents(False)
+    # a repaint of an unchanged label is a blit (40 labels: 0.1 ms instead of 0.7 ms a repaint)
+    item.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
+    item.textItem.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
     return item
 
 
@@ -47,12 +50,15 @@ def point_label(j: int, arguments: np.ndarray) -> str:
     return f"p_{j} = {format_blossom(arguments)}"
 
 
-def _html(label: str, colour: str) -> str:
-    """``p_3 = f(2, 3)`` with a real subscript, in ``colour``."""
+_SUBSCRIPTS = str.maketrans("0123456789", "\u2080\u2081\u2082\u2083\u2084\u2085\u2086\u2087\u2088\u2089")
+
+
+def shown_text(label: str) -> str:
+    """What a label shows: ``p_3 = f(2, 3)`` as ``p\u2083 = f(2, 3)`` (plain text: 0.06 ms to set, rich text 0.1 ms)."""
     if label.startswith("p_"):
         name, rest = label[2:].split(" ", 1)
-        label = f"p<sub>{name}</sub> {rest}"
-    return f'<span style="color:{colour}; background-color:rgba(255,255,255,190)">{label}</span>'
+        return f"p{name.translate(_SUBSCRIPTS)} {rest}"
+    return label
 
 
 class BlossomTexts:
@@ -75,7 +81,7 @@ class BlossomTexts:
         self.level_labels: dict[tuple[int, int], str] = {}
         self._labelled = np.zeros(0, dtype=np.intp)  # the points labelled, in the order of point_texts
         self._level_key = None
-        self._level_rows: list[tuple[int, int]] = []
+        self._level_points: np.ndarray | None = None  # the points the level labels stand at
         view_box.sigRangeChanged.connect(self._view_changed)
 
     # -- showing -------------------------------------------------------------
@@ -172,8 +178,8 @@ class BlossomTexts:
             self.point_labels[j] = text
 
     @staticmethod
-    def _set_item_text(item: pg.TextItem, text: str, colour: str = "#1e1e1e") -> None:
-        item.setHtml(_html(text, colour))
+    def _set_item_text(item: pg.TextItem, text: str, colour=POINT_COLOUR) -> None:
+        item.setText(shown_text(text), colour)
 
     # -- de Boor's points --------------------------------------------------------
     def set_construction(self, construction: DeBoorConstruction | None, levels: int = 0) -> None:
@@ -182,6 +188,7 @@ class BlossomTexts:
             self._use(self.level_texts, 0)
             self.level_labels = {}
             self._level_key = None
+            self._level_points = None
             return
         d, i = construction.degree, construction.span
         knots = self._curve.knots
@@ -197,6 +204,10 @@ class BlossomTexts:
                 self._set_item_text(item, text, pg.mkColor(colours[k]).darker(115).name())
                 self.level_labels[(k, r)] = text
             self._level_key = key
-        for item, (k, r) in zip(texts, rows):
-            x, y = construction.levels[k][r]
-            item.setPos(float(x), float(y))
+            self._level_points = None
+        points = np.concatenate(construction.levels[1:levels])
+        if self._level_points is not None and np.array_equal(points, self._level_points):
+            return  # the same points (a drag far from the cursor's span): nothing moves
+        self._level_points = points
+        for item, (x, y) in zip(texts, points.tolist()):
+            item.setPos(x, y)

@@ -43,7 +43,7 @@ class ConstructionOverlay:
         self.at_cursor = True  #: whether the cursor (and so a t) is shown
         self.construction: DeBoorConstruction | None = None
         self.de_boor = DeBoorItems()
-        self.bezier = BezierPolygons()
+        self.bezier = BezierPolygons(view_box)
         self.old_polygon = OldPolygon()
         for item in (*self.de_boor.items, *self.bezier.items, *self.old_polygon.items):
             curve_plot.addItem(item, ignoreBounds=True)

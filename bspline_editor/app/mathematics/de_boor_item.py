@@ -32,6 +32,13 @@ POINTS_Z = 3.5
 RING_Z = 3.6
 
 
+def _same_points(a: DeBoorConstruction, b: DeBoorConstruction) -> bool:
+    """Whether two constructions have the same points at every level (two small array comparisons)."""
+    if a.degree != b.degree:
+        return False
+    return np.array_equal(np.concatenate(a.levels), np.concatenate(b.levels))
+
+
 def _darker(rgb, factor: int = 160) -> QtGui.QColor:
     return QtGui.QColor(*rgb).darker(factor)
 
@@ -107,8 +114,14 @@ class DeBoorItems:
         return d + 1 if self.level is None else min(self.level, d) + 1
 
     def set_construction(self, construction: DeBoorConstruction | None) -> None:
-        """Draw ``construction`` (``None``: nothing) up to the level set by :meth:`set_level`."""
-        self.construction = construction
+        """Draw ``construction`` (``None``: nothing) up to the level set by :meth:`set_level`.
+
+        A construction with the same points as the one drawn (a drag far from the
+        cursor's span) changes nothing on screen: it is kept and nothing is redrawn.
+        """
+        old, self.construction = self.construction, construction
+        if construction is not None and old is not None and _same_points(old, construction):
+            return
         if construction is not None:
             self._set_degree(construction.degree)
         self._redraw()
