@@ -82,6 +82,7 @@ class BlossomTexts:
         self._labelled = np.zeros(0, dtype=np.intp)  # the points labelled, in the order of point_texts
         self._level_key = None
         self._level_points: np.ndarray | None = None  # the points the level labels stand at
+        self._level_sides: np.ndarray | None = None  # (left of C(t), above C(t)) of each level label
         view_box.sigRangeChanged.connect(self._view_changed)
 
     # -- showing -------------------------------------------------------------
@@ -194,7 +195,7 @@ class BlossomTexts:
         knots = self._curve.knots
         key = (i, d, levels, knots[max(i - d + 1, 0) : i + d + 1].tobytes())
         rows = [(k, r) for k in range(1, levels) for r in range(d + 1 - k)]
-        texts = self._use(self.level_texts, len(rows), anchor=(-0.08, -0.1))
+        texts = self._use(self.level_texts, len(rows))
         if key != self._level_key:
             labels: BlossomLabels = blossom_arguments(self._curve, construction.t)
             colours = level_colours(d)
@@ -205,9 +206,24 @@ class BlossomTexts:
                 self.level_labels[(k, r)] = text
             self._level_key = key
             self._level_points = None
+            self._level_sides = None
         points = np.concatenate(construction.levels[1:levels])
         if self._level_points is not None and np.array_equal(points, self._level_points):
             return  # the same points (a drag far from the cursor's span): nothing moves
         self._level_points = points
+        self._place_away_from_the_point(texts, points, construction.point, levels == d + 1)
         for item, (x, y) in zip(texts, points.tolist()):
             item.setPos(x, y)
+
+    def _place_away_from_the_point(self, texts, points: np.ndarray, c: np.ndarray, last_is_c: bool) -> None:
+        """Each level label on the side of its point away from ``C(t)`` (where the cursor's "C(t)" label is), the
+        label of ``C(t)`` itself left of and below it; anchors change only when a side does."""
+        sides = np.column_stack([points[:, 0] < c[0], points[:, 1] > c[1]])
+        if last_is_c:
+            sides[-1] = (True, False)
+        old = self._level_sides
+        changed = range(len(sides)) if old is None or old.shape != sides.shape else np.flatnonzero(np.any(old != sides, axis=1))
+        for m in changed:
+            left, above = sides[m]
+            texts[m].setAnchor((1.08 if left else -0.08, 1.1 if above else -0.1))
+        self._level_sides = sides

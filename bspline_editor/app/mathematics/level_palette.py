@@ -1,10 +1,10 @@
 """The colours of de Boor's levels: one colour a level, shared by the curve plot and the matrix panel.
 
-A sequential ramp (the dark end of matplotlib's *plasma*, from indigo through
-purple and crimson to orange), spread over the levels ``0 .. d`` of the curve's
-degree: level 0 (the control points ``c_{i-d} .. c_i``) is always indigo and
-level ``d`` (the point ``C(t)``) always orange, so the pyramid reads from dark to
-bright. It is not the basis palette (:data:`..plots.palette.BASIS_COLOURS`):
+A ramp from teal through violet, magenta and crimson to orange, spread over the
+levels ``0 .. d`` of the curve's degree: level 0 (the control points
+``c_{i-d} .. c_i``, teal so that its legs show over the black polygon) and level
+``d`` (the point ``C(t)``, orange) keep their colours at every degree, and the
+pyramid reads from cool to warm. It is not the basis palette (:data:`..plots.palette.BASIS_COLOURS`):
 the basis colours name functions and points, these name steps of the algorithm.
 """
 
@@ -18,11 +18,11 @@ __all__ = ["LEVEL_RAMP", "level_colour", "level_colours", "level_hex"]
 #: Anchors of the ramp (RGB), level 0 at the first, level ``d`` at the last.
 LEVEL_RAMP = np.array(
     [
-        (40, 30, 150),  # indigo
-        (115, 10, 168),  # purple
-        (180, 40, 140),  # magenta
-        (220, 80, 80),  # crimson
-        (240, 130, 30),  # orange
+        (0, 150, 136),  # teal
+        (100, 80, 200),  # violet
+        (190, 40, 150),  # magenta
+        (225, 60, 70),  # crimson
+        (240, 130, 20),  # orange
     ],
     dtype=float,
 )

@@ -167,7 +167,7 @@ def _right_reading(form: MatrixForm, decimals: int) -> str:
         f'<p style="margin:12px 0 2px 0"><b>Read from the right</b> &nbsp; '
         f"{_sub('L', 1)} = {_sub('T', 'd')} [&thinsp;<i>c</i>&thinsp;], "
         f"{_sub('L', 'k')} = {_sub('T', 'd&minus;k+1')} {_sub('L', 'k&minus;1')} &hellip; {_sub('L', 'd')} = <i>C</i>(<i>t</i>)"
-        f'<span style="color:{_MUTED}"> &nbsp; (de Boor: each point on a leg of the level above)</span></p>',
+        f'<span style="color:{_MUTED}"> &nbsp; (de Boor: on the legs of the level above)</span></p>',
         '<table cellspacing="0" cellpadding="2" style="margin-left:8px">',
     ]
     for k, level in enumerate(levels):

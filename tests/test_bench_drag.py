@@ -1,0 +1,37 @@
+"""Smoke test of the drag benchmark's options (``--construction``, ``--degree``, ``--sizes``, ``--steps``): it runs
+and reports what it ran in its JSON. No timing is asserted."""
+
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import bspline_editor
+
+ROOT = pathlib.Path(bspline_editor.__file__).parent.parent
+
+
+def bench(*args):
+    env = {**os.environ, "QT_QPA_PLATFORM": "offscreen"}
+    return subprocess.run(
+        [sys.executable, "-m", "bspline_editor.bench", "--drag", *args], capture_output=True, text=True, cwd=ROOT, env=env
+    )
+
+
+def test_the_drags_run_with_the_constructions_shown():
+    result = bench("--json", "--sizes", "10", "--steps", "3", "--degree", "4", "--construction", "all")
+    assert result.returncode == 0, result.stderr
+    out = json.loads(result.stdout)
+    assert out["construction"] == ["de_boor", "bezier", "blossom"] and out["degree"] == 4 and out["steps"] == 3
+    row = out["per_n"]["10"]
+    assert row["point_steps_changed"] == 3 and row["knot_steps_changed"] >= 1
+    assert out["point_drag_p95_ms"] > 0 and out["event_loop"]["knot_drag_p95_ms"] > 0
+
+
+def test_bad_options_are_refused():
+    for args in (["--construction", "nonsense"], ["--sizes", "ten"], ["--degree", "5", "--sizes", "4"], ["--steps", "0"]):
+        result = bench(*args)
+        assert result.returncode == 2 and "error" in result.stderr, args
