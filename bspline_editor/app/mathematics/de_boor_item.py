@@ -172,7 +172,8 @@ class DeBoorItems:
     def _draw_ring(self) -> None:
         k, c = self.highlighted, self.construction
         if k is None or c is None or k >= self.shown_levels:
-            self.ring.set_positions([], [])
+            if len(self.ring):
+                self.ring.set_positions([], [])
             return
         level = c.levels[k]
         self.ring.set_positions(level[:, 0], level[:, 1])
