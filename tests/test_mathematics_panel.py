@@ -115,7 +115,7 @@ def test_high_degree_lists_values_in_a_triangle():
     html = matrix_form_html(form)
     assert "<i>w</i><sub>2,8</sub> = (1.37 \u2212 1) / (3 \u2212 1) = <b>0.1850</b>" in html
     assert "<i>w</i><sub>7,2</sub> = <b>0.6850</b>" in html  # k > 2: value only
-    assert html.count("<table") == 1 + 7 + 1 + 1  # the weights, one per matrix, the point table, read from the right
+    assert html.count("<table") == 1 + 7 + 1  # the weights, one per matrix, the point table
 
 
 def test_palette_reaches_the_text():

@@ -29,6 +29,8 @@ def test_the_numbers_read_from_the_right_are_de_boors_levels_in_their_colours(de
     panel = MathPanel(deferred=False)
     qtbot.addWidget(panel)
     panel.set_state(curve, t)
+    assert "Read from the right" not in panel.html()  # only while the construction is shown
+    panel.set_read_from_the_right(True)
     _, levels = de_boor(curve, t)
     for k in range(1, degree + 1):
         np.testing.assert_allclose(panel.form.right_levels[k - 1], levels[k], rtol=0, atol=1e-12)
@@ -42,7 +44,9 @@ def test_the_numbers_read_from_the_right_are_de_boors_levels_in_their_colours(de
     text = panel.plain_text()
     assert "Read from the right" in text
     assert (f"L{degree} = T1 L{degree - 1}" if degree > 1 else "L1 = T1 [ c ]") in text
-    assert html == matrix_form_html(matrix_form_at(curve, t))
+    assert html == matrix_form_html(matrix_form_at(curve, t), read_from_the_right=True)
+    panel.set_read_from_the_right(False)
+    assert panel.html() == matrix_form_html(matrix_form_at(curve, t))
 
 
 def test_level_links():
@@ -87,3 +91,20 @@ def test_hovering_elsewhere_in_the_panel_clears_the_highlight(qtbot):
     QTest.mouseMove(browser.viewport(), QtCore.QPoint(3, 3))  # the margin: no link
     qtbot.wait(15)
     assert panel.hovered_level is None and len(layer.constructions.de_boor.ring) == 0
+
+
+def test_the_section_comes_and_goes_with_the_construction_toggle(qtbot):
+    from PySide6 import QtWidgets
+
+    from construction_window import click_box
+
+    window = open_window(qtbot)
+    panel = window.math_panel
+    assert "Read from the right" not in panel.plain_text()
+    toggle = window.findChild(QtWidgets.QCheckBox, "deBoorToggle")
+    click_box(qtbot, toggle)
+    assert panel.read_from_the_right and "Read from the right" in panel.plain_text()
+    hover(qtbot, panel.point_browser.viewport(), anchor_point(panel.point_browser, LEVEL_LINK.format(k=1)))
+    assert panel.hovered_level == 1
+    click_box(qtbot, toggle)
+    assert "Read from the right" not in panel.plain_text() and panel.hovered_level is None

@@ -278,6 +278,8 @@ class MathLayer(QtCore.QObject):
         """De Boor's construction at the cursor: the points and legs of every level, one colour a level."""
         self.de_boor_shown = bool(shown)
         self.constructions.set_de_boor_shown(self.de_boor_shown)
+        if self.panel is not None:
+            self.panel.set_read_from_the_right(self.de_boor_shown)  # the same numbers, in the level colours
         self.togglesChanged.emit()
 
     def set_de_boor_level(self, level: int | None) -> None:

@@ -6,7 +6,8 @@ shows every number of that formula in one pass: the span, the weights with the
 knots substituted, each matrix next to the running product ``T_1 ... T_k`` (the
 row Algorithm 3 holds after step ``k``: the degree-``k`` basis values), the
 final row ``b_{d,i-d}(t) .. b_{d,i}(t)`` with its sum 1, the control points it
-multiplies and the point ``C(t)``; then the same product **read from the right**,
+multiplies and the point ``C(t)``; then (with ``read_from_the_right``, while the
+plot shows de Boor's construction) the same product **read from the right**,
 de Boor's levels ``L_1 = T_d [c]``, ``L_2 = T_{d-1} L_1`` .. ``L_d = C(t)``, each
 level's points in that level's colour of the curve plot (:mod:`.level_palette`).
 Every cell of a level's row is a link ``level:k``, so that hovering it can
@@ -191,8 +192,10 @@ def _right_reading(form: MatrixForm, decimals: int) -> str:
     return "".join(out)
 
 
-def matrix_form_html(form: MatrixForm, colour_of: ColourOf = default_colour, decimals: int = 4) -> str:
-    """The panel's rich text for ``form``, built in one pass (no widgets)."""
+def matrix_form_html(
+    form: MatrixForm, colour_of: ColourOf = default_colour, decimals: int = 4, read_from_the_right: bool = False
+) -> str:
+    """The panel's rich text for ``form``, built in one pass (no widgets); ``read_from_the_right`` adds de Boor's levels."""
     d, i = form.degree, form.span_index
     colours = [_colour_hex(colour_of(int(j))) for j in form.basis_indices]
     out: list[str] = []
@@ -289,6 +292,6 @@ def matrix_form_html(form: MatrixForm, colour_of: ColourOf = default_colour, dec
         f'<td align="right" style="{rule}"><b>{_num(form.point[1], decimals)})</b></td></tr>'
     )
     add("</table>")
-    if form.right_levels:
+    if read_from_the_right and form.right_levels:
         add(_right_reading(form, decimals))
     return "".join(out)

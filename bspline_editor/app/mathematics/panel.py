@@ -3,7 +3,8 @@
 The numbers come from :func:`bspline_editor.core.matrix_form.matrix_form_at`, the
 rich text from :func:`.matrix_html.matrix_form_html`; this widget shows the text
 in one or two ``QTextBrowser`` columns and keeps the numbers for tests and callers.
-Hovering a row of the product read from the right (de Boor's levels) emits
+With :meth:`MathPanel.set_read_from_the_right` the text ends with the product read
+from the right (de Boor's levels); hovering a row of it emits
 :attr:`MathPanel.levelHovered` with the level, ``-1`` when the mouse leaves it.
 """
 
@@ -75,6 +76,7 @@ class MathPanel(QWidget):
         self._curve: Curve | None = None
         self._html = self.PLACEHOLDER
         self.hovered_level: int | None = None
+        self.read_from_the_right = False  #: whether the text ends with de Boor's levels (see set_read_from_the_right)
         self.browser = self._make_browser()
         # with two columns the point section (c(t) as a sum) stands right of the matrices
         self.point_browser = self._make_browser() if columns == 2 else None
@@ -134,7 +136,7 @@ class MathPanel(QWidget):
         self._pending_state = None
         form = matrix_form_at(curve, t)
         self._curve, self._form = curve, form
-        self._show(matrix_form_html(form, self._colour_of, self._decimals))
+        self._show(self._text(form))
 
     def _resolve(self) -> None:
         """Compute the numbers and text of a state that is waiting for the mouse to rest."""
@@ -143,7 +145,22 @@ class MathPanel(QWidget):
         curve, t = self._pending_state
         self._pending_state = None
         self._form = matrix_form_at(curve, t)
-        self._html = matrix_form_html(self._form, self._colour_of, self._decimals)
+        self._html = self._text(self._form)
+
+    def _text(self, form: MatrixForm) -> str:
+        return matrix_form_html(form, self._colour_of, self._decimals, self.read_from_the_right)
+
+    def set_read_from_the_right(self, shown: bool) -> None:
+        """End the text with the product read from the right, de Boor's levels in their colours (or not)."""
+        shown = bool(shown)
+        if shown == self.read_from_the_right:
+            return
+        self.read_from_the_right = shown
+        self._resolve()
+        if self._form is not None:
+            self._show(self._text(self._form))
+        if not shown:
+            self._set_hovered(None)
 
     def clear(self) -> None:
         """Show the placeholder text and forget the numbers."""
@@ -155,7 +172,7 @@ class MathPanel(QWidget):
         self._colour_of = colour_of or default_colour
         self._resolve()
         if self._form is not None:
-            self._show(matrix_form_html(self._form, self._colour_of, self._decimals))
+            self._show(self._text(self._form))
 
     def _show(self, html: str) -> None:
         self._html = html
