@@ -76,6 +76,8 @@ class DeBoorItems:
         self.degree = d
         colours = level_colours(d)
         self.lines.set_pens([cosmetic_pen(rgb) for rgb in colours])
+        for k in range(d + 1):  # a new layout: nothing of the old degree's drawing stays
+            self.lines.set_line(k, [], [])
         view = self.lines.getViewBox()
         while len(self.points) < d + 1:
             marker = Markers("o", 8)
@@ -86,8 +88,8 @@ class DeBoorItems:
             self.points.append(marker)
             self.items.append(marker)
         for k, marker in enumerate(self.points):
+            marker.set_positions([], [])
             if k > d:
-                marker.set_positions([], [])
                 continue
             rgb = colours[k]
             if k == 0:  # rings round the control points' pentagons
@@ -96,7 +98,7 @@ class DeBoorItems:
                 marker.set_style("o", 8, brush=rgb, pen=cosmetic_pen("w"))
             else:
                 marker.set_style("o", 8, brush=rgb, pen=cosmetic_pen(_darker(rgb)))
-        self._drawn = min(self._drawn, d + 1)
+        self._drawn = 0
         self._style_ring()
 
     def _style_ring(self) -> None:
