@@ -89,3 +89,13 @@ def test_it_filters_events_only_while_running(window, qtbot):
     # a press reaching a widget while stopped does nothing
     QTest.mouseClick(window.curve_plot.viewport(), QtCore.Qt.MouseButton.LeftButton)
     assert not animation.running and app is not None
+
+
+def test_closing_the_window_stops_it(qtbot):
+    window = open_window(qtbot)
+    animation = window.math.animation
+    animation.start()
+    qtbot.waitUntil(lambda: animation.steps >= 1)
+    window.curve_plot.deleteLater()
+    qtbot.waitUntil(lambda: not animation.running)
+    qtbot.wait(50)  # no step reaches the deleted plot

@@ -88,7 +88,8 @@ class MathLayer(QtCore.QObject):
         for item in (self.comb, self.highlight.curve_item, self.highlight.point_item, self.arrows, self.marker):
             curve_plot.addItem(item, ignoreBounds=True)
         self.constructions = ConstructionOverlay(curve_plot, document.curve)
-        self.animation = ParameterAnimation(self)
+        self.animation = ParameterAnimation(self, parent=self)
+        curve_plot.destroyed.connect(self.animation.stop)  # a closed window's cursor is not moved on
         if panel is not None:
             panel.set_colour_function(self.colour_of)
             panel.levelHovered.connect(self.constructions.highlight_level)
