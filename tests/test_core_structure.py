@@ -9,7 +9,7 @@ import pathlib
 import bspline_editor
 
 CORE = pathlib.Path(bspline_editor.__file__).parent / "core"
-KERNELS = ("insertion", "elevation", "removal", "point_editing", "periodic", "bezier", "basis", "knots", "checks",
+KERNELS = ("insertion", "elevation", "removal", "point_editing", "periodic", "bernstein", "basis", "knots", "checks",
            "chords", "pieces", "evaluation", "changes")
 
 

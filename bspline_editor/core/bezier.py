@@ -1,134 +1,122 @@
-"""Bezier (Bernstein) forms of polynomial pieces: the fixed matrices, sub-pieces, evaluation.
+"""The Bézier form of every span of a B-spline curve, all spans at once.
 
-A polynomial of degree ``m`` on ``u in [0, 1]`` is ``sum_j Q_j B_{m,j}(u)``,
-``B_{m,j}(u) = C(m, j) u^j (1-u)^(m-j)``. The core keeps every span's piece in
-this form (:mod:`.pieces`) because it is well conditioned and geometric: the
-piece lies in the convex hull of its control points ``Q_j`` (the level of detail
-relies on that), its end values are ``Q_0`` and ``Q_m``, and sub-pieces are
-convex combinations of them (de Casteljau's algorithm, Piegl & Tiller A1.5;
-Ramshaw's blossoms).
+From blossoms (:mod:`.blossom`): on the span ``[a, b] = [t_i, t_{i+1}]`` the piece is
+the degree-``d`` Bézier curve with control points ``b_r = f_i(a^{d-r}, b^r)``, the
+result of Piegl & Tiller's A5.6 (DecomposeCurve, §5.3). :func:`bezier_pieces`
+gives them as arrays (what the editor draws); :func:`bezier_segments` as one
+:class:`Curve` per span.
 
-* :func:`from_nodes` -- the inverse of ``E[p, j] = B_{m,j}(x_p)`` at the
-  ``m + 1`` Chebyshev-Lobatto nodes ``x_p``: values at the nodes to Bezier
-  coefficients (condition number below 65 for ``m <= 7``).
-* :func:`to_taylor` -- Bezier coefficients to the coefficients of the same
-  polynomial in ``s = 2u - 1 in [-1, 1]`` (Horner there loses at most a few
-  ulps: the matrix's entries sum to at most ``2^m`` in absolute value, measured
-  error below ``1.1e-15`` of ``max |Q_j|`` for ``m <= 7``).
-* :func:`window_matrices` -- the Bezier coefficients of the sub-piece on
-  ``[a, b]``: the blossoms ``Q'_j = Q(a^(m-j), b^j)`` (Ramshaw), each a
-  de Casteljau triangle with ``a`` in the first ``m - j`` levels and ``b`` in the
-  rest: convex combinations only, exact for any ``0 <= a < b <= 1``.
-* :func:`split_half` -- de Casteljau at ``u = 1/2`` (the level of detail's subdivision).
+Rational curves and the conventions: :mod:`.homogeneous`. Pure numpy.
 """
 
 from __future__ import annotations
 
-from functools import lru_cache
-from math import comb
+from typing import NamedTuple
 
 import numpy as np
 
-__all__ = [
-    "bernstein_matrix",
-    "chebyshev_lobatto",
-    "from_nodes",
-    "split_half",
-    "to_taylor",
-    "window_matrices",
-]
+from .curve import Curve
+from .homogeneous import check_curve, coefficient_weights, curve_takes_weights, curve_weights, project, to_homogeneous
+
+__all__ = ["BezierPieces", "bezier_pieces", "bezier_segments"]
 
 
-def bernstein_matrix(degree: int, u: np.ndarray, derivative: int = 0) -> np.ndarray:
-    """``E[p, k] = d^r/du^r B_{d,k}(u_p)``, the Bernstein polynomials of degree ``d`` (or a derivative)."""
-    d, r = degree, derivative
-    u = np.asarray(u, dtype=float)[:, None]
-    if r > d:
-        return np.zeros((u.shape[0], d + 1))
-    # d^r/du^r B_{d,k} = d!/(d-r)! sum_j (-1)^(r-j) C(r,j) B_{d-r,k-j}
-    m = d - r
-    k = np.arange(m + 1)
-    low = np.array([comb(m, i) for i in k], dtype=float) * u**k * (1.0 - u) ** (m - k)
-    out = np.zeros((u.shape[0], d + 1))
-    scale = 1.0
-    for i in range(r):
-        scale *= d - i
-    for j in range(r + 1):
-        out[:, j : j + m + 1] += (-1) ** (r - j) * comb(r, j) * low
-    return scale * out
+class BezierPieces(NamedTuple):
+    """The Bézier form of every non-empty span of the domain (see :func:`bezier_pieces`).
+
+    ``spans`` ``(S,)`` knot indices ``i``; ``left``, ``right`` ``(S,)`` the span ends
+    ``t_i``, ``t_{i+1}``; ``points`` ``(S, d+1, 2)`` the Bézier control points;
+    ``weights`` ``(S, d+1)`` their weights (all ones for a non-rational curve).
+    """
+
+    spans: np.ndarray
+    left: np.ndarray
+    right: np.ndarray
+    points: np.ndarray
+    weights: np.ndarray
+
+    @property
+    def rational(self) -> bool:
+        """Whether any weight differs from 1."""
+        return bool(np.any(self.weights != 1.0))
 
 
-@lru_cache(maxsize=None)
-def chebyshev_lobatto(m: int) -> np.ndarray:
-    """``m + 1`` Chebyshev-Lobatto nodes in ``[0, 1]``, ends exact (the midpoint when ``m = 0``)."""
-    if m == 0:
-        nodes = np.array([0.5])
-        nodes.setflags(write=False)
-        return nodes
-    nodes = 0.5 - 0.5 * np.cos(np.pi * np.arange(m + 1) / m)
-    nodes[0], nodes[-1] = 0.0, 1.0
-    nodes.setflags(write=False)
-    return nodes
+def bezier_pieces(curve: Curve, *, weights=None, spans=None) -> BezierPieces:
+    """The Bézier control points of every non-empty span of the domain, all spans at once.
+
+    On the span ``[a, b] = [t_i, t_{i+1}]`` the piece is the degree-``d`` Bézier
+    curve with control points ``b_r = f_i(a, .., a, b, .., b)`` (``d - r`` times
+    ``a``, ``r`` times ``b``), ``f_i`` the span's blossom: the points Piegl & Tiller's
+    A5.6 (DecomposeCurve, §5.3) obtains by raising every interior knot to
+    multiplicity ``d``. Here they come from the blossom directly, one vectorised
+    de Boor recursion over all spans and all ``d + 1`` points together; the
+    arguments lie in the span, so every step is a convex combination.
+
+    Rational curves: the homogeneous blossom, projected; ``weights[s, r]`` is the
+    homogeneous weight of ``b_r`` on span ``s``, so the rational Bézier curve with
+    these points and weights is the original piece.
+
+    ``spans`` (knot indices ``i``) restricts the result to those spans, e.g. the
+    ``d + 1`` spans a moved control point reaches; indices that are not
+    non-empty spans of the domain are left out, and the rows come in increasing
+    order of ``i``, one per span.
+    """
+    curve = check_curve(curve)
+    w = curve_weights(curve, weights)
+    d, knots = curve.degree, curve.knots
+    N = len(curve.coefficients)
+    if spans is None:
+        s = np.arange(d, N)
+    else:
+        try:
+            s = np.unique(np.asarray(spans, dtype=np.int64).reshape(-1))
+        except (TypeError, ValueError, OverflowError) as exc:
+            raise ValueError(f"spans must be integer knot indices: {exc}") from None
+        s = s[(s >= d) & (s < N)]
+    s = s[knots[s] < knots[s + 1]]
+    a, b = knots[s], knots[s + 1]
+    window = s[:, None] - d + np.arange(d + 1)  # (S, d+1)
+    P = curve.coefficients[window]
+    if w is not None:
+        P = to_homogeneous(P, coefficient_weights(curve, w, window))
+    # Point r takes b at levels 1..r and a at levels r+1..d. After level k the points
+    # r >= k have all taken b so far and share one state: level k keeps k + 1 states,
+    # the k that take a and the last one (all b) that also takes b.
+    P = P[:, None]  # (S, states, window, c)
+    for k in range(1, d + 1):
+        r = np.arange(d + 1 - k)
+        left = knots[s[:, None] - d + k + r]  # (S, d+1-k): t_j, j = s-d+k+r
+        width = knots[s[:, None] + 1 + r] - left  # t_{j+d+1-k} - t_j > 0
+        alpha_a = ((a[:, None] - left) / width)[:, None, :, None]
+        alpha_b = ((b[:, None] - left) / width)[:, None, :, None]
+        take_a = (1.0 - alpha_a) * P[:, :, :-1] + alpha_a * P[:, :, 1:]
+        take_b = (1.0 - alpha_b) * P[:, -1:, :-1] + alpha_b * P[:, -1:, 1:]
+        P = np.concatenate([take_a, take_b], axis=1)
+    result = P[:, :, 0]  # (S, d+1, c)
+    if w is None:
+        points, pw = result, np.ones(result.shape[:2])
+    else:
+        points, pw = project(result), result[..., 2]
+    return BezierPieces(s, a, b, points, pw)
 
 
-@lru_cache(maxsize=None)
-def from_nodes(m: int) -> np.ndarray:
-    """``(m+1, m+1)``: values at :func:`chebyshev_lobatto` nodes to Bezier coefficients (read-only)."""
-    out = np.linalg.inv(bernstein_matrix(m, chebyshev_lobatto(m)))
-    out.setflags(write=False)
+
+def bezier_segments(curve: Curve, *, weights=None) -> list[Curve]:
+    """One :class:`Curve` per non-empty span of the domain: the span's piece as a Bézier curve.
+
+    Each has the curve's degree ``d``, the ``d + 1`` control points of
+    :func:`bezier_pieces` and the single-span clamped knots ``[a]*(d+1) + [b]*(d+1)``
+    on ``[a, b] = [t_i, t_{i+1}]``, so on its span it equals the original to
+    rounding. A rational curve's segments carry their weights (``weights=``); this
+    needs :class:`Curve` to take weights, and raises ``ValueError`` until it does.
+    """
+    pieces = bezier_pieces(curve, weights=weights)
+    d = curve.degree
+    rational = pieces.rational
+    if rational and not curve_takes_weights():
+        raise ValueError("this curve is rational, but Curve does not take weights yet: use bezier_pieces")
+    out = []
+    for a, b, p, w in zip(pieces.left, pieces.right, pieces.points, pieces.weights):
+        knots = np.concatenate([np.full(d + 1, a), np.full(d + 1, b)])
+        out.append(Curve(p, d, knots, weights=w) if rational else Curve(p, d, knots))
     return out
-
-
-@lru_cache(maxsize=None)
-def to_taylor(m: int) -> np.ndarray:
-    """``(m+1, m+1)``: Bezier coefficients on ``[0, 1]`` to coefficients of ``s^k``, ``s = 2u - 1`` (read-only).
-
-    ``B_{m,j}((1+s)/2) = C(m,j) (1+s)^j (1-s)^(m-j) / 2^m``; the entries are
-    computed in integers and rounded once.
-    """
-    out = np.zeros((m + 1, m + 1))
-    for j in range(m + 1):
-        poly = np.array([1], dtype=object)
-        for _ in range(j):
-            poly = np.convolve(poly, np.array([1, 1], dtype=object))
-        for _ in range(m - j):
-            poly = np.convolve(poly, np.array([1, -1], dtype=object))
-        for k in range(m + 1):
-            out[k, j] = float(comb(m, j) * int(poly[k])) / 2.0**m
-    out.setflags(write=False)
-    return out
-
-
-def window_matrices(m: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``(B, m+1, m+1)``: Bezier coefficients on ``[0, 1]`` to those of the sub-piece on ``[a_i, b_i]``.
-
-    Row ``j`` is the blossom ``Q(a^(m-j), b^j)`` as weights of ``Q_0 .. Q_m``.
-    """
-    a = np.asarray(a, dtype=float)
-    b = np.asarray(b, dtype=float)
-    B = a.shape[0]
-    # rows[i, j, p, k]: after some levels, point p of triangle j as weights of Q_k
-    rows = np.broadcast_to(np.eye(m + 1), (B, m + 1, m + 1, m + 1)).copy()
-    j = np.arange(m + 1)
-    for level in range(m):
-        x = np.where(level < m - j[None, :], a[:, None], b[:, None])[:, :, None, None]  # (B, j, 1, 1)
-        rows = (1.0 - x) * rows[:, :, :-1] + x * rows[:, :, 1:]
-    return rows[:, :, 0, :]
-
-
-def split_half(Q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """De Casteljau at ``u = 1/2``: the control points of the two halves of pieces ``Q`` ``(K, m+1, D)``.
-
-    Midpoints are taken as ``a/2 + b/2`` so that no finite coordinate overflows.
-    """
-    m = Q.shape[1] - 1
-    left = np.empty_like(Q)
-    right = np.empty_like(Q)
-    level = Q
-    left[:, 0] = Q[:, 0]
-    right[:, m] = Q[:, m]
-    for r in range(1, m + 1):
-        level = 0.5 * level[:, :-1] + 0.5 * level[:, 1:]
-        left[:, r] = level[:, 0]
-        right[:, m - r] = level[:, -1]
-    return left, right

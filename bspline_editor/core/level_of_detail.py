@@ -40,7 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .bezier import split_half, window_matrices
+from .bernstein import split_half, window_matrices
 from .chords import counts_for, over_points, sample_counts, second_derivative_bound
 from .curve import Curve, check_curve
 

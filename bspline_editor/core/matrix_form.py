@@ -9,13 +9,19 @@ For ``t`` in the span ``t_i <= t < t_{i+1}`` the page writes the curve as
 :func:`matrix_form_at` gathers every number of that formula: the span, the
 weights with the knots they divide by, each matrix, the running products
 ``T_1 ... T_k`` (the row Algorithm 3 holds after step ``k``: the degree-``k``
-basis values), the control points they multiply and the point ``C(t)``. The
-window's matrix panel renders them.
+basis values), the control points they multiply and the point ``C(t)``.
 
 A rational curve adds one step: the weighted values ``w_j b_{d,j}(t)``, their
 sum ``W(t)``, the rational basis ``R_{d,j}(t) = w_j b_{d,j}(t) / W(t)`` and
 ``C(t) = sum_j R_{d,j}(t) p_j``. A polynomial curve has the same numbers, with
 ``R_{d,j} = b_{d,j}``.
+
+Read from the right the same product is de Boor's algorithm
+(:mod:`.de_boor`): ``L_1 = T_d [c]`` are ``d`` points on the legs of the control
+polygon, ``L_2 = T_{d-1} L_1`` the ``d - 1`` points between those, down to
+``L_d = C(t)``; :attr:`MatrixForm.right_levels` holds them, multiplied from the
+page's own matrices (on homogeneous points ``(w x, w y, w)`` for a rational
+curve, each level projected). The window's matrix panel renders both readings.
 """
 
 from __future__ import annotations
@@ -43,6 +49,9 @@ class MatrixForm:
     The rational step: ``control_weights`` ``w_j``, ``weighted`` ``w_j b_{d,j}(t)``,
     ``weight_sum`` ``W(t)``, ``rational_values`` ``R_{d,j}(t)``; ``point`` is
     ``sum_j R_{d,j}(t) p_j``, the true point of the (rational) curve.
+    ``right_levels[k-1]`` is ``L_k = T_{d-k+1} ... T_d [c_{i-d} .. c_i]``, shape
+    ``(d+1-k, 2)``: the product read from the right, de Boor's level ``k``
+    (``right_levels[-1][0]`` is ``C(t)`` again).
     """
 
     t: float
@@ -64,6 +73,7 @@ class MatrixForm:
     weight_sum: float
     rational_values: np.ndarray
     rational: bool = False
+    right_levels: tuple[np.ndarray, ...] = ()
 
     @property
     def basis_values(self) -> np.ndarray:
@@ -107,6 +117,12 @@ def matrix_form_at(curve: Curve, t: float) -> MatrixForm:
     weight_sum = float(weighted.sum())
     rational_values = weighted / weight_sum if curve.rational else products[-1].copy()
     point = rational_values @ control_points
+    right_levels, level = [], control_points
+    if curve.rational:
+        level = np.column_stack([control_points * control_weights[:, None], control_weights])
+    for T in reversed(factors):  # T_d first: L_1 = T_d [c], L_2 = T_{d-1} L_1, ...
+        level = T @ level
+        right_levels.append(level[:, :2] / level[:, 2:] if curve.rational else level)
     return MatrixForm(
         t=t,
         degree=d,
@@ -127,4 +143,5 @@ def matrix_form_at(curve: Curve, t: float) -> MatrixForm:
         weight_sum=weight_sum,
         rational_values=rational_values,
         rational=curve.rational,
+        right_levels=tuple(right_levels),
     )

@@ -7,7 +7,7 @@ each basis function ``b_{d,b+k}``, ``k = 0..d``, is a polynomial of degree ``d``
 * :class:`BasisPieces` (the knots only) holds their Bezier coefficients
   ``Z_r[b]`` ``(m+1, d+1)``: Algorithm 3 / 4 (:mod:`.basis`) at the ``m + 1``
   Chebyshev-Lobatto nodes of the span, then the fixed well-conditioned
-  :func:`.bezier.from_nodes` solve. Each derivative order gets its own nodes:
+  :func:`.bernstein.from_nodes` solve. Each derivative order gets its own nodes:
   differencing the values' Bezier form would lose digits at high degree.
   Column ``k`` multiplies coefficient ``c_{w_b+k}``, ``w = window_start``: the
   block's own ``w_b = b``, except on an empty span (``t_s = t_{s+1}``), whose block
@@ -36,7 +36,7 @@ from functools import lru_cache
 import numpy as np
 
 from .basis import basis_on_spans
-from .bezier import chebyshev_lobatto, from_nodes, to_taylor
+from .bernstein import chebyshev_lobatto, from_nodes, to_taylor
 from .knots import domain_spans, merged_ranges
 
 __all__ = ["BasisPieces", "CurvePieces", "LOCAL_LIMIT", "knot_blocks", "own_columns", "point_blocks"]

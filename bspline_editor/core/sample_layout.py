@@ -4,7 +4,7 @@ Block ``b`` (span ``b + d``) gets ``counts[b] >= 2`` samples at ``v = 0, 1/(P-1)
 of its window ``[u0, u1]`` of the span, ``u = u0 + (u1 - u0) v``; the blocks lie one
 after another in flat arrays (``offsets[b] .. offsets[b+1]``). A piece's Bezier
 coefficients, restricted to the window by a blossom matrix
-(:func:`.bezier.window_matrices`), are evaluated for all blocks with the same
+(:func:`.bernstein.window_matrices`), are evaluated for all blocks with the same
 count by one product with the fixed Bernstein matrix ``E_P[j, p] = B_{m,j}(v_p)``:
 so a sample stands for the exact local parameter, not for ``t`` rounded to a
 double. An empty span's block is its constant, exactly.
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .bezier import bernstein_matrix, window_matrices
+from .bernstein import bernstein_matrix, window_matrices
 from .checks import check_sample_counts
 
 __all__ = ["SampleLayout", "expand"]
