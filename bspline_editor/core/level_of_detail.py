@@ -309,6 +309,7 @@ def basis_plan(
     rational: bool | None = None,
     tolerance: float = TOLERANCE,
     px_per_segment: float = 2.5,
+    per_pixel: float = 3.0,
 ) -> Plan:
     """The plan of the basis plot: the t axis shows ``t_range = (t0, t1)`` at ``pixel_size_t`` per pixel.
 
@@ -316,7 +317,10 @@ def basis_plan(
     pixel (by default a plot a little over 400 pixels high for the values 0..1).
     ``rational`` (default: the curve's kind) bounds the sag of the rational basis
     ``R_{d,j}`` rather than of ``b_{d,j}``. Every block is drawn: a span off screen
-    lies off screen in t as a whole.
+    lies off screen in t as a whole. A span narrower on screen than the sag bound
+    asks for gets at most ``per_pixel`` samples per pixel of its width (plus its
+    ends): a function rising through a few pixel columns shows as its extent in
+    each column, which that many samples already draw.
     """
     curve = check_curve(curve)
     S = curve.span_count
@@ -357,7 +361,9 @@ def basis_plan(
             ys = np.moveaxis(Z * w[:, None, :] / denominator, 2, 1).reshape(K * cols, m1, 1) / py
             weights = np.repeat(denominator[..., 0], cols, axis=0)
         bound = second_derivative_bound(ys, weights).reshape(K, cols).max(axis=1)
-        counts[at] = counts_for(span_px, bound, tolerance, px_per_segment, MOST)
+        wanted = counts_for(span_px, bound, tolerance, px_per_segment, MOST)
+        columns = np.ceil(np.minimum(per_pixel * span_px, MOST)).astype(np.int64) + 2
+        counts[at] = np.minimum(wanted, columns)
     drawn = np.ones(S, dtype=bool)
     return Plan(counts, windows, inner, visible, drawn)
 

@@ -3,7 +3,8 @@ domain, the knots as red dots (stacked where repeated) that the user drags.
 
 Drawing is bounded by the screen, not by ``n``: the functions of one colour are
 one path of one :class:`Polylines` item (a connect array breaks it between
-functions), each span gets samples by its on-screen width (:class:`LodSampler`),
+functions), each span gets samples by its width on screen (the core's
+:func:`~bspline_editor.core.level_of_detail.basis_plan` for a :class:`LodSampler`),
 and a knot move recomputes only the spans it reaches and redraws only the
 colours whose functions changed. A move of control points changes nothing here.
 """
@@ -15,8 +16,8 @@ import pyqtgraph as pg
 from PySide6 import QtCore
 
 from ...document import Change, Document
-from ...core import Curve
-from ...core.lod_sampling import LodSampler, counts_for_lengths
+from ...core import Curve, LodSampler
+from ...core.level_of_detail import Plan, basis_plan
 from ...editing import movable_knot_mask, stack_levels
 from ...editing.gestures import KnotDrag
 from .markers import Markers
@@ -99,7 +100,7 @@ class BasisView(PlotView):
             if change.kind != "preview":
                 self.show_domain()
         elif diff.knots.size:
-            self.sampler.update(curve)
+            self.sampler.update(curve, diff)
             if not self._relayout():
                 self._draw_colours(self._colours_of_knots(diff.knots))
             self._draw_knots(curve)
@@ -116,7 +117,7 @@ class BasisView(PlotView):
         if self.sampler is None:
             self.sampler = LodSampler(curve, with_points=False)
         else:
-            self.sampler.update(curve)
+            self.sampler.update(curve)  # a new layout, or catching up after a time without pixels
         self._relayout(force=True)
         self._draw_knots(curve)
         self._set_title(curve)
@@ -131,20 +132,12 @@ class BasisView(PlotView):
         )
 
     # -- level of detail ------------------------------------------------------
-    def _desired_counts(self) -> np.ndarray:
-        """Samples per span from its on-screen width (2 for spans out of view)."""
-        curve = self.sampler.curve
-        d = curve.degree
-        k = curve.knots
-        left, right = k[d : len(curve.coefficients)], k[d + 1 : len(curve.coefficients) + 1]
-        px, _ = self.pixel_size()
-        (x0, x1), _ = self.view_box.viewRange()
-        counts = counts_for_lengths((right - left) / px, px_per_segment=2.5, most=160)
-        counts[(right < x0) | (left > x1)] = 2
-        return counts
+    def _plan(self) -> Plan:
+        x0, x1, _, _ = self.view_rect()
+        px, py = self.pixel_size()
+        return basis_plan(self.sampler.curve, (x0, x1), px, pixel_size_y=py)
 
-    def _lay_out(self, counts: np.ndarray) -> None:
-        self.sampler.set_counts(counts)
+    def _laid_out(self) -> None:
         self._build_groups()
         self._draw_colours(range(len(BASIS_COLOURS)))
 
@@ -167,7 +160,7 @@ class BasisView(PlotView):
             lengths = s.counts[b]
             samples = _expand_ranges(s.offsets[b], lengths)
             values = samples * (d + 1) + np.repeat(col, lengths)
-            connect = np.ones(len(samples), dtype=bool)
+            connect = s.connect[samples].copy()  # not across a window's cut or a block out of view
             ends = np.flatnonzero(np.diff(f) != 0)  # last piece of each function
             piece_end = np.cumsum(lengths) - 1
             connect[piece_end[ends]] = False

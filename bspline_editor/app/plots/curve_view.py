@@ -2,10 +2,12 @@
 control points (black pentagons, dragged with the left button) and the red
 markers at the knot values ``C(t_d) .. C(t_N)``; equal scale on both axes.
 
-The curve is one line whose spans get samples by their on-screen length
-(:class:`LodSampler`), so it is smooth at any zoom while the number of drawn
-points stays bounded by the screen; a point or knot move recomputes only the
-spans it reaches.
+The curve is one line through the samples of a :class:`LodSampler`, laid out by
+the core's plan for the view (:func:`~bspline_editor.core.level_of_detail.curve_plan`):
+each span gets samples over the part of it on screen, as many as keep every
+chord within a fraction of a pixel of the curve, so it is smooth at any zoom
+while the number of drawn points stays set by the screen; a point or knot move
+recomputes only the spans it reaches.
 """
 
 from __future__ import annotations
@@ -13,8 +15,8 @@ from __future__ import annotations
 import numpy as np
 from PySide6 import QtCore
 
-from ...core import Curve
-from ...core.lod_sampling import LodSampler, counts_for_lengths
+from ...core import Curve, LodSampler
+from ...core.level_of_detail import Plan, curve_plan
 from ...document import Change, Document
 from ...editing.gestures import PointDrag
 from .markers import Markers
@@ -67,7 +69,7 @@ class CurveView(PlotView):
         diff, curve = change.diff, change.curve
         if diff.empty:
             return
-        self.sampler.update(curve)
+        self.sampler.update(curve, diff)
         if diff.layout:
             self._set_title(curve)
         if diff.points_moved:
@@ -78,7 +80,7 @@ class CurveView(PlotView):
             self._draw_curve()
 
     def _redraw_all(self) -> None:
-        self.sampler.update(self.curve)
+        self.sampler.update(self.curve)  # after a time without pixels: the change is worked out here
         self._set_title(self.curve)
         self._draw_points(self.curve)
         self._relayout(force=True)
@@ -101,33 +103,17 @@ class CurveView(PlotView):
     def _draw_curve(self) -> None:
         xy = self.sampler.xy
         self.curve_item.antialias = len(xy) <= ANTIALIAS_LIMIT
-        self.curve_item.set_data(xy[:, 0], xy[:, 1])
+        self.curve_item.set_data(xy[:, 0], xy[:, 1], self.sampler.connect)
         knot_xy = self.sampler.knot_points()
         if self.curve.closed:
             knot_xy = knot_xy[:-1]  # C(t_{n+d}) = C(t_d)
         self.knot_markers.set_positions(knot_xy[:, 0], knot_xy[:, 1])
 
     # -- level of detail ------------------------------------------------------
-    def _desired_counts(self) -> np.ndarray:
-        """Samples per span from the on-screen length of its control polygon ``c_{s-d} .. c_s`` (2 out of view)."""
-        curve = self.sampler.curve
-        d = curve.degree
-        c = curve.coefficients
-        px, py = self.pixel_size()
-        seg = np.hypot(np.diff(c[:, 0]) / px, np.diff(c[:, 1]) / py)
-        cum = np.concatenate([[0.0], np.cumsum(seg)])
-        S = self.sampler.span_count
-        length = cum[d : d + S] - cum[:S]
-        windows = np.lib.stride_tricks.sliding_window_view(c, d + 1, axis=0)  # (S, 2, d+1)
-        lo, hi = windows.min(axis=2), windows.max(axis=2)
-        (x0, x1), (y0, y1) = self.view_box.viewRange()
-        outside = (hi[:, 0] < x0) | (lo[:, 0] > x1) | (hi[:, 1] < y0) | (lo[:, 1] > y1)
-        counts = counts_for_lengths(length, px_per_segment=3.0, most=256)
-        counts[outside] = 2
-        return counts
+    def _plan(self) -> Plan:
+        return curve_plan(self.sampler.curve, self.view_rect(), self.pixel_size())
 
-    def _lay_out(self, counts: np.ndarray) -> None:
-        self.sampler.set_counts(counts)
+    def _laid_out(self) -> None:
         self._draw_curve()
 
     # -- mouse -> gesture -----------------------------------------------------

@@ -2,10 +2,12 @@
 the document, a level-of-detail layout set by the screen, and the drag of a marker.
 
 Per change of the document a view is handed the change's ``diff`` (computed once
-by the document) and redraws only what it names. The samples each span gets
-come from its size on screen; the layout is redone only when the screen asks
-for clearly more or fewer samples (:func:`needs_relayout`), with headroom so
-that a span growing under a drag does not re-lay out at every move.
+by the document) and redraws only what it names. The samples each span gets,
+and the part of the span they cover, come from the core's plan for the view
+(:mod:`bspline_editor.core.level_of_detail`); the layout is redone only when the
+plan asks for it (:func:`~bspline_editor.core.level_of_detail.needs_relayout`:
+clearly more or fewer samples, or a part of a span leaving its window), with
+headroom so that a span growing under a drag does not re-lay out at every move.
 
 A drag is one :class:`~bspline_editor.editing.gestures.Gesture`: the view
 creates it when its marker item reports a press, passes it the moves and
@@ -19,32 +21,20 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 from PySide6 import QtCore
 
+from ...core.level_of_detail import Plan, apply_plan
 from ...document import Change, Document
 from .style import book_plot
 
-__all__ = ["PlotView", "needs_relayout", "with_headroom"]
-
-
-def needs_relayout(counts: np.ndarray, desired: np.ndarray) -> bool:
-    """Whether samples ``counts`` per span should be laid out anew for ``desired``: too few, or far too many."""
-    if len(counts) != len(desired):
-        return True
-    return bool(np.any(desired > counts) or np.any(counts > 3 * desired + 4))
-
-
-def with_headroom(desired: np.ndarray) -> np.ndarray:
-    """Counts a little above ``desired``, so that a span growing under a drag does not re-lay out at once."""
-    return np.where(desired <= 2, 2, np.ceil(desired * 1.25).astype(np.int64) + 1)
+__all__ = ["PlotView"]
 
 
 class PlotView(QtCore.QObject):
     """A plot (``plot_widget``, ``view_box``) following ``document``.
 
     Subclasses implement :meth:`_follow` (a change of the document),
-    :meth:`_desired_counts` and :meth:`_lay_out` (level of detail),
+    :meth:`_plan` and :meth:`_laid_out` (level of detail),
     :meth:`_redraw_all` (everything, e.g. after the view got its size back) and,
     for a drag, :meth:`_begin_gesture` and :meth:`_move_gesture`.
     """
@@ -110,20 +100,26 @@ class PlotView(QtCore.QObject):
         raise NotImplementedError
 
     # -- level of detail ----------------------------------------------------
-    def _desired_counts(self) -> np.ndarray:
+    def view_rect(self) -> tuple[float, float, float, float]:
+        """``(x0, x1, y0, y1)``: what the plot shows, in data units."""
+        (x0, x1), (y0, y1) = self.view_box.viewRange()
+        return float(x0), float(x1), float(y0), float(y1)
+
+    def _plan(self) -> Plan:
+        """The core's plan of samples for what the plot shows now."""
         raise NotImplementedError
 
-    def _lay_out(self, counts: np.ndarray) -> None:
+    def _laid_out(self) -> None:
+        """The sampler was laid out anew: draw everything it holds."""
         raise NotImplementedError
 
     def _relayout(self, force: bool = False) -> bool:
-        """Lay the samples out anew when the screen asks for more (or far fewer) of them; True if it did."""
+        """Lay the samples out anew when the plan asks for it (or ``force``); True if it did."""
         if self.pixel_size() is None:
             return False
-        desired = self._desired_counts()
-        if not force and not needs_relayout(self.sampler.counts, desired):
+        if not apply_plan(self.sampler, self._plan(), force):
             return False
-        self._lay_out(with_headroom(desired))
+        self._laid_out()
         return True
 
     def _view_changed(self, *args) -> None:
