@@ -338,13 +338,19 @@ def test_the_rational_basis_plot_stays_within_half_a_pixel(zoom):
     R = sampler.rational_values
     d = curve.degree
     worst = 0.0
-    for b in np.flatnonzero(plan.visible):
+    for b in np.flatnonzero(plan.visible):  # on screen: the distance from the true graph to the drawn chords, in pixels
         sl = sampler.block_samples(b, b + 1)
         t = sampler.t[sl]
-        mid = (t[:-1, None] + np.diff(t)[:, None] * np.linspace(0, 1, 7)).ravel()
+        f = np.linspace(0, 1, 7)
+        mid = (t[:-1, None] + np.diff(t)[:, None] * f).ravel()
         spans, true = rational_basis(curve.knots, d, curve.weights, np.clip(mid, t[0], t[-1]))
         same = spans == b + d
         for k in range(d + 1):
-            chord = np.repeat(R[sl][:-1, k], 7) + (np.repeat(R[sl][1:, k] - R[sl][:-1, k], 7) * np.tile(np.linspace(0, 1, 7), len(t) - 1))
-            worst = max(worst, float(np.abs(chord - true[0][:, k])[same].max() / py))
+            a = np.column_stack([t[:-1] / pt, R[sl][:-1, k] / py])  # chord ends, pixels
+            e = np.column_stack([t[1:] / pt, R[sl][1:, k] / py])
+            q = np.column_stack([mid / pt, true[0][:, k] / py]).reshape(len(t) - 1, 7, 2)
+            ab = (e - a)[:, None, :]
+            s_ = np.clip(np.sum((q - a[:, None]) * ab, axis=2) / np.maximum(np.sum(ab * ab, axis=2), 1e-300), 0, 1)
+            gap = np.hypot(*np.moveaxis(q - (a[:, None] + s_[..., None] * ab), -1, 0)).ravel()
+            worst = max(worst, float(gap[same].max()))
     assert worst <= 0.5, worst

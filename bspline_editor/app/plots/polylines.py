@@ -94,6 +94,11 @@ class Polylines(PaddedBounds):
         x = self._data[k][0]
         return np.ones(len(x), dtype=bool) if self._connect[k] is None else self._connect[k]
 
+    @property
+    def point_count(self) -> int:
+        """How many points all lines have together."""
+        return int(sum(len(x) for x, _ in self._data))
+
     def getData(self):
         """``(x, y)`` of line 0, as pyqtgraph's line items have it."""
         return self._data[0]
