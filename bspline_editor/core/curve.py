@@ -261,6 +261,19 @@ class Curve(ShapeEditing):
         H += [np.zeros((len(t), 3))] * (r - d)
         return project_derivatives(H)[r]
 
+    def derivatives(self, t, up_to: int) -> list[np.ndarray]:
+        """``[C(t), C'(t), .., C^(up_to)(t)]``, each ``(len(t), 2)``: one evaluation for all orders (what
+        a cursor needs at one ``t``; :meth:`evaluate` takes one order at a time)."""
+        up_to = check_derivative(up_to)
+        t = self.reduce_parameters(t)
+        d = self._degree
+        orders = list(range(min(up_to, d) + 1))
+        H = spline_derivatives(self.pieces, t, orders)
+        if self._rational:
+            H += [np.zeros((len(t), 3))] * (up_to - d)
+            return list(project_derivatives(H)[: up_to + 1])
+        return H + [np.zeros((len(t), 2))] * (up_to - d)
+
     def combine(self, spans: np.ndarray, values: np.ndarray) -> np.ndarray:
         """The curve from basis values at spans ``i = spans``: ``sum_k values[..., k] c_{i-d+k}``, for a rational
         curve divided by ``sum_k values[..., k] w_{i-d+k}``."""

@@ -242,15 +242,31 @@ def _sub_pieces(Q: np.ndarray, windows: np.ndarray) -> np.ndarray:
 # -- the plans --------------------------------------------------------------------------
 
 
-def curve_plan(curve: Curve, view_rect, pixel_size, tolerance: float = TOLERANCE, px_per_segment: float = 3.0) -> Plan:
+def curve_plan(
+    curve: Curve,
+    view_rect,
+    pixel_size,
+    tolerance: float = TOLERANCE,
+    px_per_segment: float = 3.0,
+    previous: Plan | None = None,
+    blocks: tuple[int, int] | None = None,
+) -> Plan:
     """The plan of the curve plot: ``view_rect = (x0, x1, y0, y1)`` in data units, ``pixel_size = (px, py)`` data units per pixel.
 
     The drawn polyline (the sampler's ``xy`` joined where ``connect`` says)
     stays within ``tolerance`` pixels of the curve on screen (plus the rounding
     of the coordinates themselves).
+
+    During a drag only a few spans change: with ``previous`` (the plan of the
+    same view for the curve before) and ``blocks = (lo, hi)`` (the blocks whose
+    pieces changed, e.g. what :meth:`LodSampler.update` returned), only those
+    blocks are planned again and the others are copied from ``previous``.
     """
     curve = check_curve(curve)
     S = curve.span_count
+    lo_block, hi_block = 0, S
+    if previous is not None and blocks is not None and previous.drawable and len(previous.counts) == S:
+        lo_block, hi_block = max(0, int(blocks[0])), min(S, int(blocks[1]))
     try:
         x0, x1, y0, y1 = view_rect
         px, py = pixel_size
@@ -275,14 +291,14 @@ def curve_plan(curve: Curve, view_rect, pixel_size, tolerance: float = TOLERANCE
         size = hi - lo
         return meets, (size[:, 0] <= reach) & (size[:, 1] <= reach)
 
-    Q = curve.pieces.bezier(0)
+    Q = curve.pieces.bezier(0)[lo_block:hi_block]
     X, w = pixels(Q)
-    empty = curve.basis_pieces.empty
+    empty = curve.basis_pieces.empty[lo_block:hi_block]
     meets, small = classify(Q, X)
     visible = meets & ~empty
     large = visible & ~small
-    inner = np.tile([0.0, 1.0], (S, 1))
-    counts = np.full(S, 2, dtype=np.int64)
+    inner = np.tile([0.0, 1.0], (len(Q), 1))
+    counts = np.full(len(Q), 2, dtype=np.int64)
     whole = np.flatnonzero(visible & ~large)
     if whole.size:
         counts[whole] = sample_counts(X[whole], None if w is None else w[whole], tolerance, px_per_segment, MOST)
@@ -298,7 +314,16 @@ def curve_plan(curve: Curve, view_rect, pixel_size, tolerance: float = TOLERANCE
             counts[found] = sample_counts(Xf, wf, tolerance, px_per_segment, MOST)
     windows = inner.copy()
     windows[:, 0], windows[:, 1] = _widen(inner[:, 0], inner[:, 1])
-    return Plan(counts, windows, inner, visible, visible | empty)
+    if (lo_block, hi_block) == (0, S):
+        return Plan(counts, windows, inner, visible, visible | empty)
+    part = slice(lo_block, hi_block)
+    arrays = []
+    for old, new in ((previous.counts, counts), (previous.windows, windows), (previous.inner, inner),
+                     (previous.visible, visible), (previous.drawn, visible | empty)):  # fmt: skip
+        whole_array = old.copy()
+        whole_array[part] = new
+        arrays.append(whole_array)
+    return Plan(*arrays)
 
 
 def basis_plan(
@@ -316,8 +341,9 @@ def basis_plan(
     The y axis (basis values) does not zoom; ``pixel_size_y`` is its value per
     pixel (by default a plot a little over 400 pixels high for the values 0..1).
     ``rational`` (default: the curve's kind) bounds the sag of the rational basis
-    ``R_{d,j}`` rather than of ``b_{d,j}``. Every block is drawn: a span off screen
-    lies off screen in t as a whole. A span narrower on screen than the sag bound
+    ``R_{d,j}`` rather than of ``b_{d,j}``. The blocks drawn are the visible ones,
+    their neighbours (so that the lines reach the plot's edges) and the empty
+    spans; a span off screen lies off screen in t as a whole. A span narrower on screen than the sag bound
     asks for gets at most ``per_pixel`` samples per pixel of its width (plus its
     ends): a function rising through a few pixel columns shows as its extent in
     each column, which that many samples already draw.
@@ -364,7 +390,9 @@ def basis_plan(
         wanted = counts_for(span_px, bound, tolerance, px_per_segment, MOST)
         columns = np.ceil(np.minimum(per_pixel * span_px, MOST)).astype(np.int64) + 2
         counts[at] = np.minimum(wanted, columns)
-    drawn = np.ones(S, dtype=bool)
+    drawn = visible | empty
+    drawn[1:] |= visible[:-1]
+    drawn[:-1] |= visible[1:]
     return Plan(counts, windows, inner, visible, drawn)
 
 

@@ -35,8 +35,8 @@ def cursor_point(curve: Curve, t: float) -> CursorPoint:
     """Evaluate ``curve`` and its first two derivatives at ``t`` (clamped to an open curve's domain)."""
     lo, hi = curve.domain
     tt = float(t) if curve.closed else min(max(float(t), lo), hi)
-    at = np.array([tt])
-    return CursorPoint(tt, curve.evaluate(at, 0)[0], curve.evaluate(at, 1)[0], curve.evaluate(at, 2)[0])
+    point, first, second = curve.derivatives([tt], 2)
+    return CursorPoint(tt, point[0], first[0], second[0])
 
 
 class PointMarker(Markers):

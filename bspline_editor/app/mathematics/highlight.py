@@ -117,7 +117,8 @@ class LinkedHighlight(QtCore.QObject):
     def _redraw(self) -> None:
         curve = self._curve
         if curve is None or self.index is None:
-            self._hide()
+            if self.functions or self.point_item.isVisible():
+                self._hide()
             return
         colour = QtGui.QColor(self.colour_of(self.index))
         fill_colour = QtGui.QColor(colour)

@@ -151,6 +151,7 @@ class BasisView(PlotView):
         column = np.tile(np.arange(d, -1, -1), N)  # blocks i-d .. i ascending: column d .. 0
         blocks = functions - column
         valid = (blocks >= 0) & (blocks < S)
+        valid[valid] = s.drawn[blocks[valid]]  # only the pieces on screen (and next to it) are drawn
         functions, column, blocks = functions[valid], column[valid], blocks[valid]
         self.function_colour = np.asarray(self.colours)[np.arange(N) % n] % len(BASIS_COLOURS)
         self._groups = []

@@ -22,7 +22,7 @@ from ...editing.gestures import PointDrag
 from .markers import Markers
 from .palette import ANTIALIAS_LIMIT, KNOT_RED, cosmetic_pen
 from .plot_view import PlotView
-from .polylines import Polylines
+from .polylines import ChunkedLine, Polylines
 
 __all__ = ["CurveView", "CURVE_COLOUR"]
 
@@ -37,7 +37,7 @@ class CurveView(PlotView):
         self.view_box.setAspectLocked(True, ratio=1.0)
 
         self.polygon_item = Polylines([cosmetic_pen("k")])
-        self.curve_item = Polylines([cosmetic_pen(CURVE_COLOUR)])
+        self.curve_item = ChunkedLine(cosmetic_pen(CURVE_COLOUR))
         self.knot_markers = Markers("o", 8, brush=KNOT_RED)
         self.point_markers = Markers("p", 13, brush="k", draggable=True)
         for z, item in enumerate([self.polygon_item, self.curve_item, self.knot_markers, self.point_markers]):
@@ -46,6 +46,9 @@ class CurveView(PlotView):
         self._connect_drags(self.point_markers)
 
         self.sampler = LodSampler(document.curve, with_points=True)
+        self._plan_of = None  # (plan, view rect, pixel size) of the last plan, for the next one during a drag
+        self._changed = None  # the blocks the last change reached (None: plan all of them)
+        self._drawn_planes = None  # the sampler arrays whose samples the curve line shows
         self._draw_points(document.curve)
         self._set_title(document.curve)
         self.fit()
@@ -69,15 +72,17 @@ class CurveView(PlotView):
         diff, curve = change.diff, change.curve
         if diff.empty:
             return
-        self.sampler.update(curve, diff)
+        lo, hi = self.sampler.update(curve, diff)
+        self._changed = None if diff.layout else (lo, hi)
         if diff.layout:
             self._set_title(curve)
-        if diff.points_moved:
+        if diff.points_moved or diff.weights.size:
             self._draw_points(curve)
         if change.kind == "replace":
             self.fit()
         if not self._relayout(force=diff.layout):
-            self._draw_curve()
+            self._draw_curve(lo, hi)
+        self._changed = None
 
     def _redraw_all(self) -> None:
         self.sampler.update(self.curve)  # after a time without pixels: the change is worked out here
@@ -100,10 +105,16 @@ class CurveView(PlotView):
         self.polygon_item.antialias = len(polygon) <= ANTIALIAS_LIMIT // 4
         self.polygon_item.set_data(polygon[:, 0], polygon[:, 1])
 
-    def _draw_curve(self) -> None:
-        xy = self.sampler.xy
-        self.curve_item.antialias = len(xy) <= ANTIALIAS_LIMIT
-        self.curve_item.set_data(xy[:, 0], xy[:, 1], self.sampler.connect)
+    def _draw_curve(self, lo: int | None = None, hi: int | None = None) -> None:
+        """The curve line and the knot markers; with ``lo, hi`` only blocks ``lo .. hi-1`` changed (same layout)."""
+        sampler = self.sampler
+        if lo is not None and self._drawn_planes is sampler.planes:  # the line holds views of the same samples
+            self.curve_item.samples_changed(int(sampler.offsets[lo]), int(sampler.offsets[hi]))
+        else:
+            xy = sampler.xy
+            self.curve_item.antialias = len(xy) <= ANTIALIAS_LIMIT
+            self.curve_item.set_data(xy[:, 0], xy[:, 1], sampler.connect)
+            self._drawn_planes = sampler.planes
         knot_xy = self.sampler.knot_points()
         if self.curve.closed:
             knot_xy = knot_xy[:-1]  # C(t_{n+d}) = C(t_d)
@@ -111,7 +122,15 @@ class CurveView(PlotView):
 
     # -- level of detail ------------------------------------------------------
     def _plan(self) -> Plan:
-        return curve_plan(self.sampler.curve, self.view_rect(), self.pixel_size())
+        """The core's plan; during a drag (same view, a few blocks changed) only those blocks are planned again."""
+        view, pixel = self.view_rect(), self.pixel_size()
+        last = self._plan_of
+        if last is not None and self._changed is not None and last[1] == view and last[2] == pixel:
+            plan = curve_plan(self.sampler.curve, view, pixel, previous=last[0], blocks=self._changed)
+        else:
+            plan = curve_plan(self.sampler.curve, view, pixel)
+        self._plan_of = (plan, view, pixel)
+        return plan
 
     def _laid_out(self) -> None:
         self._draw_curve()

@@ -144,16 +144,26 @@ class Markers(PaddedBounds):
 
     # -- drawing --------------------------------------------------------------
     def paint(self, painter, option, widget=None):
-        n = self._x.size
-        if n == 0:
+        if self._x.size == 0:
             return
         tr = painter.transform()
-        dx = np.clip(tr.m11() * self._x + tr.m21() * self._y + tr.m31(), -_DEVICE_LIMIT, _DEVICE_LIMIT)
-        dy = np.clip(tr.m12() * self._x + tr.m22() * self._y + tr.m32(), -_DEVICE_LIMIT, _DEVICE_LIMIT)
+        dx = tr.m11() * self._x + tr.m21() * self._y + tr.m31()
+        dy = tr.m12() * self._x + tr.m22() * self._y + tr.m32()
+        engine = painter.paintEngine()
+        vector = engine is not None and engine.type() in _VECTOR_ENGINES
+        if widget is not None and not vector:  # on screen: only the markers in the widget (and a margin)
+            margin = self.size
+            seen = (dx > -margin) & (dx < widget.width() + margin) & (dy > -margin) & (dy < widget.height() + margin)
+            if not seen.all():
+                dx, dy = dx[seen], dy[seen]
+            if dx.size == 0:
+                return
+        else:
+            dx = np.clip(dx, -_DEVICE_LIMIT, _DEVICE_LIMIT)
+            dy = np.clip(dy, -_DEVICE_LIMIT, _DEVICE_LIMIT)
         painter.save()
         painter.resetTransform()
-        engine = painter.paintEngine()
-        if engine is not None and engine.type() in _VECTOR_ENGINES:
+        if vector:
             painter.setRenderHint(QtGui.QPainter.RenderHint.Antialiasing, True)
             painter.setPen(self.pen)
             painter.setBrush(self.brush)
@@ -163,6 +173,7 @@ class Markers(PaddedBounds):
             dpr = float(widget.devicePixelRatioF()) if widget is not None else 1.0
             pixmap = self._pixmap(dpr)
             side = float(pixmap.width())
+            n = dx.size
             fragments = np.empty((n, 10))  # QPainter::PixmapFragment: x, y, sx, sy, sw, sh, scaleX, scaleY, rotation, opacity
             fragments[:, 0] = dx
             fragments[:, 1] = dy

@@ -113,3 +113,59 @@ class Polylines(PaddedBounds):
             if not path.isEmpty():
                 painter.setPen(pen)
                 painter.drawPath(path)
+
+
+class ChunkedLine(Polylines):
+    """One long polyline kept as paths of :data:`CHUNK` samples each, so that a change of a few
+    samples (a dragged point reaches ``d + 1`` spans) rebuilds one or two short paths, not all of it.
+
+    :meth:`set_data` takes the whole line; :meth:`samples_changed` tells it which
+    samples of the same arrays changed since. ``getData`` and ``line(0)`` give the
+    whole line, as for a one-line :class:`Polylines`.
+    """
+
+    CHUNK = 1024
+
+    def __init__(self, pen, antialias: bool = True):
+        super().__init__([], antialias)
+        self.pen = pen
+        self._x = self._y = np.zeros(0)
+        self._joined = None
+
+    def set_data(self, x, y, connect=None) -> None:
+        self._x = np.asarray(x, dtype=float)
+        self._y = np.asarray(y, dtype=float)
+        self._joined = None if connect is None else np.asarray(connect, dtype=bool)
+        chunks = max(1, -(-len(self._x) // self.CHUNK))
+        if len(self.pens) != chunks:
+            self.set_pens([self.pen] * chunks)
+        for k in range(chunks):
+            self._set_chunk(k)
+        self.finish()
+
+    def samples_changed(self, lo: int, hi: int) -> None:
+        """Samples ``lo .. hi-1`` of the arrays given to :meth:`set_data` have new values: rebuild their chunks."""
+        if hi <= lo:
+            return
+        first = max(0, (lo - 1) // self.CHUNK)  # a chunk also holds the first sample of the next one
+        for k in range(first, min(len(self.pens), (hi - 1) // self.CHUNK + 1)):
+            self._set_chunk(k)
+        self.finish()
+
+    def _set_chunk(self, k: int) -> None:
+        lo, hi = k * self.CHUNK, min(len(self._x), (k + 1) * self.CHUNK + 1)
+        connect = None
+        if self._joined is not None:
+            connect = self._joined[lo:hi].copy()
+            if len(connect):
+                connect[-1] = False
+        self.set_line(k, self._x[lo:hi], self._y[lo:hi], connect)
+
+    def line(self, k: int = 0):
+        return self._x, self._y
+
+    def getData(self):
+        return self._x, self._y
+
+    def connections(self, k: int = 0) -> np.ndarray:
+        return np.ones(len(self._x), dtype=bool) if self._joined is None else self._joined
