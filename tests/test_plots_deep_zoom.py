@@ -42,3 +42,21 @@ def test_half_a_pixel_at_every_zoom(window, qtbot, far_point):
             assert error <= 0.5 + floor, f"zoom {zoom:g} at t = {t}: the true curve is {error:.3g} px from the drawn one"
             assert drawn_curve_error_px(window) <= 0.5 + floor
             assert len(window.curve_view.sampler.t) <= 20 * window.curve_plot.width() + 40 * curve.n
+
+
+def test_a_point_at_the_coordinate_limit_draws_without_overflow(window, qtbot):
+    """A point dragged as far as the editor goes (1e12): the views fit, zoom and draw with no warning."""
+    from bspline_editor.app import drive
+    from bspline_editor.editing.limits import MAX_COORDINATE
+
+    c = window.curve
+    window.document.apply(c.with_point(7, (MAX_COORDINATE, -MAX_COORDINATE)), "far")
+    window.curve_view.fit()
+    qtbot.wait(10)
+    plot = window.curve_plot
+    centre = plot.viewport().rect().center()
+    for notches in (30, 30, -60, -30):  # zoom in far, and out again past the fit
+        drive.wheel(plot, centre, notches)
+        qtbot.wait(5)
+    assert drawn_curve_error_px(window) <= 1.0 + 8 * np.finfo(float).eps * MAX_COORDINATE / window.curve_view.pixel_size()[0]
+    plot.grab()  # paints
