@@ -14,7 +14,7 @@ the number of points drawn is set by the screen, not by ``n`` or the zoom:
   ``u = 1/2`` (de Casteljau), keeping the halves whose boxes meet the view,
   until the pieces are small (vectorised over all pieces; only spans far larger
   than the screen loop). The block's window is the hull of the kept pieces,
-  widened by :data:`MARGIN` of its width on each side for panning.
+  widened by :data:`.view_cuts.MARGIN` of its width on each side for panning.
 * *How many*: a chord of parameter step ``h`` over a piece ``C(v)``, ``v in [0, 1]``,
   sags at most ``h^2/8 max |C''|``. For a polynomial piece of degree ``m`` with
   control points ``X_j`` (in pixels) ``|C''| <= m(m-1) max |X_{j+2} - 2X_{j+1} + X_j|``;
@@ -24,7 +24,7 @@ the number of points drawn is set by the screen, not by ``n`` or the zoom:
   ``px_per_segment`` pixels of the control polygon's length.
 
 Every length is computed in pixels relative to the view's centre from
-coordinates clipped to :data:`FAR` pixels first (the box test is unchanged by
+coordinates clipped to :data:`.view_cuts.FAR` pixels first (the box test is unchanged by
 that clip, a far piece gets the most samples anyway), and every count is clipped
 before it is cast, so no finite input overflows or warns. A view without pixels
 (zero, NaN or infinite sizes) gets an empty plan: draw nothing, compute nothing.
@@ -35,12 +35,11 @@ before it is cast, so no finite input overflows or warns. A view without pixels
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from .bernstein import split_half, window_matrices
+from .view_cuts import FAR, axis, projected, sub_pieces, to_pixels, visible_parts, widen
 from .chords import counts_for, over_points, sample_counts, second_derivative_bound
 from .curve import Curve, check_curve
 
@@ -58,16 +57,8 @@ __all__ = [
 TOLERANCE = 0.25
 #: A piece larger than this many view sizes is subdivided to find the part on screen.
 LARGE = 2.0
-#: A window is widened by this fraction of its width on each side.
-MARGIN = 0.5
 #: Samples per block at most.
 MOST = 4096
-#: Coordinates are clipped to this many pixels from the view's centre before lengths are taken.
-FAR = 2.0**40
-#: Windows narrower than this (in the span's parameter) are not split further: doubles resolve no finer.
-NARROWEST = 2.0**-46
-#: At most this many pieces are followed at once while looking for the part on screen.
-MOST_PIECES = 4096
 
 
 @dataclass(frozen=True)
@@ -151,94 +142,6 @@ def counts_for_lengths(length_px, px_per_segment: float = 3.0, most: int = 256) 
     return np.clip(np.ceil(segments).astype(np.int64) + 1, 2, most)
 
 
-# -- the view --------------------------------------------------------------------------
-
-
-def _axis(lo, hi, pixel):
-    """``(centre, pixel, half-extent in pixels)`` of one axis, or ``None`` if it has no pixels."""
-    try:
-        lo, hi, pixel = float(lo), float(hi), float(pixel)
-    except (TypeError, ValueError):
-        return None
-    if not (math.isfinite(lo) and math.isfinite(hi) and math.isfinite(pixel) and hi > lo and 0.5 * pixel > 0.0):
-        return None
-    half = (0.5 * hi - 0.5 * lo) / pixel
-    if not (math.isfinite(half) and half >= 0.5):  # less than one pixel
-        return None
-    return 0.5 * lo + 0.5 * hi, pixel, half
-
-
-def _to_pixels(x: np.ndarray, centre: float, pixel: float) -> np.ndarray:
-    """``(x - centre) / pixel`` clipped to ``+-FAR`` (divided last, after the clip, so nothing overflows)."""
-    limit = FAR * (0.5 * pixel)  # a Python float: may be inf, without a warning
-    diff = 0.5 * x - 0.5 * centre
-    return np.clip(diff, -limit, limit) / (0.5 * pixel)
-
-
-def _projected(Q: np.ndarray):
-    """Control points ``(.., m+1, 2)`` and Bezier weights (``None`` for a polynomial curve) of pieces ``Q``."""
-    if Q.shape[-1] == 2:
-        return Q, None
-    w = Q[..., 2]
-    return Q[..., :2] / w[..., None], w
-
-
-# -- where the view cuts a span ------------------------------------------------------
-
-
-def _visible_parts(Q: np.ndarray, blocks: np.ndarray, classify):
-    """For pieces ``Q`` ``(K, m+1, D)`` of ``blocks``: the hull ``[a, b]`` of their parts on screen.
-
-    ``classify(Q)`` says which pieces' boxes meet the view and which are small
-    enough to stop at. Returns ``(blocks, a, b)`` of the blocks with a part on screen.
-    """
-    a = np.zeros(len(blocks))
-    b = np.ones(len(blocks))
-    found_block, found_a, found_b = [], [], []
-    while len(blocks):
-        keep, small = classify(Q)
-        Q, blocks, a, b, small = Q[keep], blocks[keep], a[keep], b[keep], small[keep]
-        done = small | (b - a <= NARROWEST) | (2 * len(blocks) > MOST_PIECES)
-        found_block.append(blocks[done])
-        found_a.append(a[done])
-        found_b.append(b[done])
-        split = ~done
-        if not split.any():
-            break
-        Q, blocks, a, b = Q[split], blocks[split], a[split], b[split]
-        left, right = split_half(Q)
-        mid = 0.5 * a + 0.5 * b
-        Q = np.concatenate([left, right])
-        blocks = np.concatenate([blocks, blocks])
-        a, b = np.concatenate([a, mid]), np.concatenate([mid, b])
-    blocks = np.concatenate(found_block) if found_block else np.zeros(0, dtype=np.intp)
-    if blocks.size == 0:
-        return blocks, np.zeros(0), np.zeros(0)
-    a, b = np.concatenate(found_a), np.concatenate(found_b)
-    unique, first = np.unique(blocks, return_inverse=True)
-    lo = np.full(len(unique), np.inf)
-    hi = np.full(len(unique), -np.inf)
-    np.minimum.at(lo, first, a)
-    np.maximum.at(hi, first, b)
-    return unique, lo, hi
-
-
-def _widen(a: np.ndarray, b: np.ndarray):
-    width = b - a
-    return np.maximum(a - MARGIN * width, 0.0), np.minimum(b + MARGIN * width, 1.0)
-
-
-def _sub_pieces(Q: np.ndarray, windows: np.ndarray) -> np.ndarray:
-    """The pieces ``Q`` ``(K, m+1, D)`` restricted to their ``windows`` (unchanged where a window is the whole span)."""
-    part = (windows[:, 0] > 0.0) | (windows[:, 1] < 1.0)
-    if not part.any():
-        return Q
-    Q = Q.copy()
-    W = window_matrices(Q.shape[1] - 1, windows[part, 0], windows[part, 1])
-    Q[part] = np.matmul(W, Q[part])
-    return Q
-
-
 # -- the plans --------------------------------------------------------------------------
 
 
@@ -272,15 +175,15 @@ def curve_plan(
         px, py = pixel_size
     except (TypeError, ValueError):
         return _nothing(S)
-    ax, ay = _axis(x0, x1, px), _axis(y0, y1, py)
+    ax, ay = axis(x0, x1, px), axis(y0, y1, py)
     if ax is None or ay is None:
         return _nothing(S)
     (cx, px, hx), (cy, py, hy) = ax, ay
     reach = LARGE * max(hx, hy) * 2.0  # pixels
 
     def pixels(Q):
-        P, w = _projected(Q)
-        return np.stack([_to_pixels(P[..., 0], cx, px), _to_pixels(P[..., 1], cy, py)], axis=-1), w
+        P, w = projected(Q)
+        return np.stack([to_pixels(P[..., 0], cx, px), to_pixels(P[..., 1], cy, py)], axis=-1), w
 
     def classify(Q, X=None):
         """Which pieces' control boxes meet the view, and which are small enough to draw whole."""
@@ -304,16 +207,16 @@ def curve_plan(
         counts[whole] = sample_counts(X[whole], None if w is None else w[whole], tolerance, px_per_segment, MOST)
     if large.any():
         blocks = np.flatnonzero(large)
-        found, a, b = _visible_parts(Q[blocks], blocks, classify)
+        found, a, b = visible_parts(Q[blocks], blocks, classify)
         visible[blocks] = False
         visible[found] = True
         inner[found, 0], inner[found, 1] = a, b
         if found.size:
-            part = np.column_stack(_widen(a, b))
-            Xf, wf = pixels(_sub_pieces(Q[found], part))
+            part = np.column_stack(widen(a, b))
+            Xf, wf = pixels(sub_pieces(Q[found], part))
             counts[found] = sample_counts(Xf, wf, tolerance, px_per_segment, MOST)
     windows = inner.copy()
-    windows[:, 0], windows[:, 1] = _widen(inner[:, 0], inner[:, 1])
+    windows[:, 0], windows[:, 1] = widen(inner[:, 0], inner[:, 1])
     if (lo_block, hi_block) == (0, S):
         return Plan(counts, windows, inner, visible, visible | empty)
     part = slice(lo_block, hi_block)
@@ -354,8 +257,8 @@ def basis_plan(
         t0, t1 = t_range
     except (TypeError, ValueError):
         return _nothing(S)
-    at_ = _axis(t0, t1, pixel_size_t)
-    ay = _axis(0.0, 1.0, pixel_size_y)
+    at_ = axis(t0, t1, pixel_size_t)
+    ay = axis(0.0, 1.0, pixel_size_y)
     if at_ is None or ay is None:
         return _nothing(S)
     (ct, pt, ht), (_, py, _) = at_, ay
@@ -372,11 +275,11 @@ def basis_plan(
             offset = np.clip(0.5 * edge - 0.5 * left[large], -half, 2.0 * half)
             inner[large, k] = np.clip(offset / half, 0.0, 1.0)
     windows = inner.copy()
-    windows[:, 0], windows[:, 1] = _widen(inner[:, 0], inner[:, 1])
+    windows[:, 0], windows[:, 1] = widen(inner[:, 0], inner[:, 1])
     counts = np.full(S, 2, dtype=np.int64)
     at = np.flatnonzero(visible)
     if at.size:
-        Z = _sub_pieces(basis.bezier(0)[at], windows[at])  # (K, d+1, d+1): column k is b_{d,w+k}
+        Z = sub_pieces(basis.bezier(0)[at], windows[at])  # (K, d+1, d+1): column k is b_{d,w+k}
         K, m1, cols = Z.shape
         span_px = width_px[at] * (windows[at, 1] - windows[at, 0])
         ys = np.moveaxis(Z, 2, 1).reshape(K * cols, m1, 1) / py  # every function's piece, in pixels
