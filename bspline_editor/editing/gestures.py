@@ -5,6 +5,7 @@ it the mouse positions (data coordinates) and finishes it on release:
 
     gesture = PointDrag(document, index, press_xy)
     gesture.move(xy)        # every mouse move: one preview of the document
+                            # (optionally snapped: move(xy, snap=Snapping(grid=0.5), constrain=shift))
     gesture.finish()        # release: one undo step (none if nothing changed)
 
 Esc calls ``document.gesture.cancel()``: the curve goes back to where the drag
@@ -22,6 +23,7 @@ import numpy as np
 from .knot_drag import drag_knot, resolve_stack_index
 from .limits import clamp_position
 from .point_drag import drag_point, dragged_position
+from .snapping import Snapping, constrained_offset
 
 __all__ = ["Gesture", "KnotDrag", "PointDrag"]
 
@@ -69,15 +71,24 @@ class PointDrag(Gesture):
         self.press = np.asarray(press, dtype=float)
         super().__init__(document, f"Move point p{self.index}")
 
-    def target(self, xy) -> np.ndarray:
-        """Where the point goes for the mouse at ``xy``."""
-        return clamp_position(dragged_position(self.start_point, self.press, xy))
+    def target(self, xy, snap: Snapping | None = None, constrain: bool = False) -> np.ndarray:
+        """Where the point goes for the mouse at ``xy``: snapped to ``snap``'s grid, and with
+        ``constrain`` (Shift) moved only horizontally or vertically, whichever the mouse moved more."""
+        axis = None
+        if constrain:
+            offset, axis = constrained_offset(self.press, xy)
+            xy = self.press + offset
+        position = dragged_position(self.start_point, self.press, xy)
+        if snap is not None:
+            position = snap.point(position, axis, self.start_point)
+        return clamp_position(position)
 
-    def move(self, xy) -> None:
+    def move(self, xy, snap: Snapping | None = None, constrain: bool = False) -> None:
+        """The mouse at ``xy`` (see :meth:`target` for ``snap`` and ``constrain``)."""
         if not self.active:
             return
         try:
-            curve = drag_point(self.document.curve, self.index, self.target(xy))
+            curve = drag_point(self.document.curve, self.index, self.target(xy, snap, constrain))
         except ValueError:
             return
         self._show(curve)
@@ -98,8 +109,9 @@ class KnotDrag(Gesture):
         self.start_value = float(document.curve.knots[self.stack_index])
         super().__init__(document, "Move knot")
 
-    def move(self, x: float, min_gap: float = 0.0) -> None:
-        """The mouse at ``x`` on the t axis; a full neighbour stops the knot ``min_gap`` short."""
+    def move(self, x: float, min_gap: float = 0.0, snap: Snapping | None = None) -> None:
+        """The mouse at ``x`` on the t axis; a full neighbour stops the knot ``min_gap`` short;
+        with ``snap`` the knot goes to a multiple of its knot step where the rules allow."""
         if not self.active:
             return
         curve = self.document.curve
@@ -111,7 +123,10 @@ class KnotDrag(Gesture):
             if self.index is None:
                 return
         try:
-            new = drag_knot(curve, self.index, self.start_value + (x - self.press_x), min_gap=min_gap)
+            target = self.start_value + (x - self.press_x)
+            if snap is not None:
+                target = snap.knot(curve, self.index, target, min_gap)
+            new = drag_knot(curve, self.index, target, min_gap=min_gap)
         except ValueError:
             return
         self._show(new)

@@ -16,12 +16,13 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..core import Curve
 
-__all__ = ["drag_knot", "knot_stack", "movable_knot_mask", "resolve_stack_index", "stack_levels", "SAFE_GAP"]
+__all__ = ["KnotRange", "drag_knot", "knot_range", "knot_stack", "movable_knot_mask", "resolve_stack_index", "stack_levels", "SAFE_GAP"]
 
 #: A knot stopped short of a full neighbour stays at least this fraction of the
 #: domain away from it: far above rounding, so periodic copies cannot cross, and
@@ -105,19 +106,47 @@ def _run_length(curve: Curve, start: int, step: int, value: float) -> int:
     return count
 
 
-def drag_knot(curve: Curve, index: int, target: float, min_gap: float = 0.0) -> Curve:
-    """The curve with knot ``index`` moved as close to ``target`` as the rules allow.
+@dataclass(frozen=True)
+class KnotRange:
+    """Where knot ``index`` may go: ``lo <= value <= hi`` (``lo > hi``: nowhere, it cannot move).
 
-    ``target`` is clamped to ``[t_{index-1}, t_{index+1}]``; landing on a
-    neighbour is allowed while the resulting multiplicity stays ``<= degree``,
-    otherwise the knot stops ``min_gap`` (at least ``SAFE_GAP`` times the
-    domain's length) short of it. A target closer to a neighbour than that
-    joins the neighbour (or stops short of it), so no gap is ever too small to
-    divide by.
-    Returns ``curve`` itself when the knot cannot move. Raises ``ValueError``
-    for an index out of range, a fixed end knot of an open curve, or a target
-    that is not a finite number.
+    ``left`` and ``right`` are its neighbours' values (a closed curve's periodic
+    neighbours beyond the stored vector included); ``left_full`` / ``right_full``
+    say that a neighbour's stack already has ``degree`` knots, so the knot stops
+    ``gap`` short of it instead of joining it.
     """
+
+    index: int
+    left: float
+    right: float
+    left_full: bool
+    right_full: bool
+    gap: float
+
+    @property
+    def lo(self) -> float:
+        return self.left + self.gap if self.left_full else self.left
+
+    @property
+    def hi(self) -> float:
+        return self.right - self.gap if self.right_full else self.right
+
+    def clamp(self, target: float) -> float:
+        """``target`` moved into ``[lo, hi]``; closer to a neighbour than ``gap``, it joins it (or stops short)."""
+        lo, hi = self.lo, self.hi
+        new = min(max(target, lo), hi)
+        # a knot closer to a neighbour than the safe gap joins it (a full one is >= gap away already)
+        if self.left < new < self.right:
+            if new - self.left < self.gap:
+                new = lo
+            elif self.right - new < self.gap:
+                new = hi
+        return new
+
+
+def knot_range(curve: Curve, index: int, min_gap: float = 0.0) -> KnotRange:
+    """The rules of a move of knot ``index`` (see :func:`drag_knot`), or ``ValueError`` for an index out of
+    range, a fixed end knot of an open curve, or a bad ``min_gap``."""
     k, d = curve.knots, curve.degree
     if isinstance(index, bool) or not isinstance(index, (int, np.integer)):
         raise ValueError(f"knot index must be an integer, got {index!r}")
@@ -128,34 +157,45 @@ def drag_knot(curve: Curve, index: int, target: float, min_gap: float = 0.0) -> 
         raise ValueError(
             f"knot {index} is an end knot of an open curve (t_0..t_{d} and t_{curve.n}..t_{curve.n + d} stay fixed)"
         )
+    if not (min_gap >= 0 and math.isfinite(min_gap)):
+        raise ValueError(f"min_gap must be a finite number >= 0, got {min_gap}")
+    left, right = _value(curve, index - 1), _value(curve, index + 1)
+    left_full = _run_length(curve, index - 1, -1, left) + 1 > d
+    right_full = _run_length(curve, index + 1, +1, right) + 1 > d
+    lo_domain, hi_domain = curve.domain
+    gap = max(min_gap, SAFE_GAP * (hi_domain - lo_domain))
+    return KnotRange(index, left, right, left_full, right_full, gap)
+
+
+def drag_knot(curve: Curve, index: int, target: float, min_gap: float = 0.0) -> Curve:
+    """The curve with knot ``index`` moved as close to ``target`` as the rules allow.
+
+    ``target`` is clamped to ``[t_{index-1}, t_{index+1}]``; landing on a
+    neighbour is allowed while the resulting multiplicity stays ``<= degree``,
+    otherwise the knot stops ``min_gap`` (at least ``SAFE_GAP`` times the
+    domain's length) short of it. A target closer to a neighbour than that
+    joins the neighbour (or stops short of it), so no gap is ever too small to
+    divide by (:class:`KnotRange`).
+    Returns ``curve`` itself when the knot cannot move. Raises ``ValueError``
+    for an index out of range, a fixed end knot of an open curve, or a target
+    that is not a finite number.
+    """
+    rules = knot_range(curve, index, min_gap)
+    index = rules.index
     try:
         target = float(target)
     except (TypeError, ValueError):
         raise ValueError(f"knot target must be a number, got {target!r}") from None
     if not math.isfinite(target):
         raise ValueError(f"knot target must be finite, got {target}")
-    if not (min_gap >= 0 and math.isfinite(min_gap)):
-        raise ValueError(f"min_gap must be a finite number >= 0, got {min_gap}")
-
-    current = float(k[index])
-    left, right = _value(curve, index - 1), _value(curve, index + 1)
-    left_full = _run_length(curve, index - 1, -1, left) + 1 > d
-    right_full = _run_length(curve, index + 1, +1, right) + 1 > d
-    lo_domain, hi_domain = curve.domain
-    gap = max(min_gap, SAFE_GAP * (hi_domain - lo_domain))
-    lo = left + gap if left_full else left
-    hi = right - gap if right_full else right
-    if lo > hi:
+    if rules.lo > rules.hi:
         return curve
-    new = min(max(target, lo), hi)
-    # a knot closer to a neighbour than the safe gap joins it (a full one is >= gap away already)
-    if left < new < right:
-        if new - left < gap:
-            new = lo
-        elif right - new < gap:
-            new = hi
+    k = curve.knots
+    current = float(k[index])
+    new = rules.clamp(target)
     if new == current:
         return curve
+    left, right = rules.left, rules.right
 
     knots = np.array(k)
     if not curve.closed:

@@ -1,0 +1,172 @@
+"""Numbers typed into the tables: parsed, checked against the editor's rules, turned into a curve. No Qt.
+
+A typed value is refused with a :class:`TypedValueError` whose message names the
+row and the rule it breaks, and the curve stays as it was:
+
+* the text must be one finite number (``1.25``, ``-3e-2``; a comma for the
+  decimal point, ``1,25``, is read too);
+* a coordinate may not go beyond ``±MAX_COORDINATE`` (:mod:`.limits`);
+* a weight must lie in ``MIN_WEIGHT .. MAX_WEIGHT``;
+* a knot must follow the knot-drag rules (:func:`.knot_drag.knot_range`): it
+  stays between its neighbours, joins a neighbour only up to multiplicity ``d``,
+  and the end knots of an open curve are fixed. On a closed curve its periodic
+  copies move with it, as in a drag (:func:`.knot_drag.drag_knot` builds the
+  curve).
+
+A typed knot is never moved silently: where a drag would stop at a neighbour,
+a typed value beyond it is refused.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+from ..core import Curve
+from .knot_drag import drag_knot, knot_range
+from .limits import MAX_COORDINATE
+
+__all__ = [
+    "MAX_WEIGHT",
+    "MIN_WEIGHT",
+    "POINT_COLUMNS",
+    "TypedValueError",
+    "parse_number",
+    "point_label",
+    "typed_knot",
+    "typed_point_value",
+]
+
+#: The weights the editor takes. The weight editing (``editing/weights.py``) keeps the same
+#: range; when it lands, these two names become imports from there.
+MIN_WEIGHT = 1e-3
+MAX_WEIGHT = 1e3
+
+#: The editable columns of a control point's row.
+POINT_COLUMNS = ("x", "y", "w")
+
+
+class TypedValueError(ValueError):
+    """A typed value the editor refuses; the message names the row and the rule."""
+
+
+def parse_number(text) -> float:
+    """``text`` as a finite float; ``ValueError`` saying what is wrong.
+
+    Takes a number (from a spin-box editor) or text with surrounding blanks; a
+    single comma stands for the decimal point when there is no dot.
+    """
+    if isinstance(text, bool):
+        raise ValueError(f"{text!r} is not a number")
+    if isinstance(text, numbers.Real):
+        value = float(text)
+    else:
+        raw = str(text).strip()
+        if not raw:
+            raise ValueError("the cell is empty: type a number")
+        candidate = raw.replace(",", ".") if raw.count(",") == 1 and "." not in raw else raw
+        try:
+            value = float(candidate)
+        except ValueError:
+            raise ValueError(f"{raw!r} is not a number") from None
+    if not math.isfinite(value):
+        raise ValueError(f"{value} is not a finite number")
+    return value
+
+
+def _subscript(i: int) -> str:
+    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
+
+
+def point_label(index: int, column: str) -> str:
+    """The undo label of a typed point value: ``"Edit p3 x"``."""
+    return f"Edit p{index} {column}"
+
+
+def typed_point_value(curve: Curve, index: int, column: str, text) -> Curve:
+    """``curve`` with coordinate ``column`` (``"x"``, ``"y"``) or weight (``"w"``) of point ``index`` typed as ``text``.
+
+    Returns ``curve`` itself when the value is the one it has. Raises
+    :class:`TypedValueError` naming the point and the rule.
+    """
+    if column not in POINT_COLUMNS:
+        raise ValueError(f"a control point has the columns {', '.join(POINT_COLUMNS)}, not {column!r}")
+    if isinstance(index, bool) or not isinstance(index, numbers.Integral) or not 0 <= index < curve.n:
+        raise TypedValueError(f"there is no control point {index!r} among the {curve.n} points")
+    name = f"p{_subscript(int(index))} {column}"
+    try:
+        value = parse_number(text)
+    except ValueError as exc:
+        raise TypedValueError(f"{name}: {exc}") from None
+    i = int(index)
+    if column == "w":
+        if not MIN_WEIGHT <= value <= MAX_WEIGHT:
+            rule = "positive" if value <= 0 else f"at least {MIN_WEIGHT:g}" if value < MIN_WEIGHT else f"at most {MAX_WEIGHT:g}"
+            raise TypedValueError(
+                f"{name} = {value:g}: a weight must be {rule} "
+                f"(the editor takes weights from {MIN_WEIGHT:g} to {MAX_WEIGHT:g})"
+            )
+        if value == float(curve.weights[i]):
+            return curve
+        return curve.with_weight(i, value)
+    if abs(value) > MAX_COORDINATE:
+        raise TypedValueError(
+            f"{name} = {value:.6g} is beyond ±{MAX_COORDINATE:.0e}, the largest coordinate the editor works with"
+        )
+    xy = curve.points[i].copy()
+    xy["xy".index(column)] = value
+    if (xy == curve.points[i]).all():
+        return curve
+    return curve.with_point(i, xy)
+
+
+def typed_knot(curve: Curve, index: int, text) -> Curve:
+    """``curve`` with knot ``index`` typed as ``text`` (its periodic copies too on a closed curve).
+
+    Returns ``curve`` itself when the value is the one it has. Raises
+    :class:`TypedValueError` naming the knot and the rule it would break.
+    """
+    k = curve.knots
+    if isinstance(index, bool) or not isinstance(index, numbers.Integral) or not 0 <= index < len(k):
+        raise TypedValueError(f"there is no knot {index!r} among the {len(k)} knots")
+    j = int(index)
+    name = f"t{_subscript(j)}"
+    try:
+        value = parse_number(text)
+    except ValueError as exc:
+        raise TypedValueError(f"{name}: {exc}") from None
+    if value == float(k[j]):
+        return curve
+    d = curve.degree
+    try:
+        rules = knot_range(curve, j)
+    except ValueError:
+        raise TypedValueError(
+            f"{name} is an end knot of an open curve: t₀..t{_subscript(d)} and "
+            f"t{_subscript(curve.n)}..t{_subscript(curve.n + d)} stay fixed"
+        ) from None
+    if abs(value) > MAX_COORDINATE:
+        raise TypedValueError(
+            f"{name} = {value:.6g} is beyond ±{MAX_COORDINATE:.0e}, the largest knot value the editor works with"
+        )
+    left, right = f"t{_subscript(j - 1)}", f"t{_subscript(j + 1)}"
+    if value < rules.left or value > rules.right:
+        raise TypedValueError(
+            f"{name} = {value:.6g}: knots stay in order, {name} must lie between "
+            f"{left} = {rules.left:.6g} and {right} = {rules.right:.6g}"
+        )
+    for full, neighbour, at in ((rules.left_full, left, rules.left), (rules.right_full, right, rules.right)):
+        if full and abs(value - at) < rules.gap:
+            raise TypedValueError(
+                f"{name} = {value:.6g}: {neighbour} = {at:.6g} already has multiplicity {d}; "
+                f"inside the domain a knot repeats at most d = {d} times (the curve stays continuous)"
+            )
+    if rules.clamp(value) != value:
+        near, at = (left, rules.left) if abs(value - rules.left) < abs(value - rules.right) else (right, rules.right)
+        raise TypedValueError(
+            f"{name} = {value!r} is too close to {near} = {at!r} to divide by: type {at!r} to join it, or keep them apart"
+        )
+    new = drag_knot(curve, j, value)
+    if float(new.knots[j]) != value:  # the drag rules moved it elsewhere: never silently
+        raise TypedValueError(f"{name} = {value:.6g} breaks the knot rules of this curve")
+    return new
