@@ -39,8 +39,24 @@ def press(plot_widget, point: QtCore.QPoint, button=LEFT, modifiers=NO_MODIFIER)
     QTest.mousePress(plot_widget.viewport(), button, modifiers, point)
 
 
-def move(plot_widget, point: QtCore.QPoint) -> None:
-    QTest.mouseMove(plot_widget.viewport(), point)
+def move(plot_widget, point: QtCore.QPoint, modifiers=NO_MODIFIER, buttons=LEFT) -> None:
+    """Move the mouse to ``point``; with ``modifiers`` (e.g. Shift held during a drag) the move event carries
+    them and the ``buttons`` held (QTest's own moves carry no modifiers)."""
+    if modifiers == NO_MODIFIER:
+        QTest.mouseMove(plot_widget.viewport(), point)
+        return
+    from PySide6 import QtGui
+
+    viewport = plot_widget.viewport()
+    event = QtGui.QMouseEvent(
+        QtCore.QEvent.Type.MouseMove,
+        QtCore.QPointF(point),
+        QtCore.QPointF(viewport.mapToGlobal(point)),
+        QtCore.Qt.MouseButton.NoButton,
+        buttons,
+        modifiers,
+    )
+    QtWidgets.QApplication.sendEvent(viewport, event)
 
 
 def release(plot_widget, point: QtCore.QPoint, button=LEFT, modifiers=NO_MODIFIER) -> None:
@@ -82,20 +98,22 @@ def wheel(plot_widget, point: QtCore.QPoint, steps: int, modifiers=NO_MODIFIER) 
     QtWidgets.QApplication.sendEvent(viewport, event)
 
 
-def drag(plot_widget, start: QtCore.QPoint, end: QtCore.QPoint, steps: int = 8, during=None, wait_ms: float = 15.0):
-    """Press at ``start``, move in ``steps`` straight steps to ``end``, release.
+def drag(
+    plot_widget, start: QtCore.QPoint, end: QtCore.QPoint, steps: int = 8, during=None, wait_ms: float = 15.0, modifiers=NO_MODIFIER
+):
+    """Press at ``start``, move in ``steps`` straight steps to ``end``, release (all with ``modifiers`` held).
 
     ``during(i)`` (if given) is called after each move, before the release,
     so that a test can look at the live state of the drag.
     """
-    press(plot_widget, start)
+    press(plot_widget, start, modifiers=modifiers)
     pause(wait_ms)
     for i in range(1, steps + 1):
         f = i / steps
         p = QtCore.QPoint(round(start.x() + (end.x() - start.x()) * f), round(start.y() + (end.y() - start.y()) * f))
-        move(plot_widget, p)
+        move(plot_widget, p, modifiers)
         pause(wait_ms)
         if during is not None:
             during(i)
-    release(plot_widget, end)
+    release(plot_widget, end, modifiers=modifiers)
     pause(wait_ms)

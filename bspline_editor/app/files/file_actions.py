@@ -1,9 +1,9 @@
 """The File menu: New, Open..., Open Recent, Save, Save As..., Export image...,
-Export curve points..., Quit; the window title with ``*`` while there are unsaved
+Export curve points..., Background image..., Quit; the window title with ``*`` while there are unsaved
 changes; the Save / Discard / Cancel question before work would be lost.
 
 Every question to the user goes through a small hook method (``ask_save_changes``,
-``ask_open_path``, ``ask_save_path``, ``ask_export_image``, ``show_error``), so
+``ask_open_path``, ``ask_save_path``, ``ask_export_image``, ``ask_background_path``, ``show_error``), so
 tests and scripts answer them by replacing the method instead of a modal loop.
 Files are read and written by :mod:`bspline_editor.io`, images by
 :mod:`.image_export`; a file that fails to load shows its
@@ -40,6 +40,7 @@ RECENT_LIMIT = 8
 DOCUMENT_FILTER = f"B-spline documents (*{io.EXTENSION});;JSON files (*.json);;All files (*)"
 IMAGE_FILTER = "PNG image (*.png);;SVG image (*.svg)"
 CSV_FILTER = "CSV files (*.csv);;All files (*)"
+BACKGROUND_FILTER = "Images (*.png *.jpg *.jpeg);;All files (*)"
 
 
 # --------------------------------------------------------------------------
@@ -118,6 +119,10 @@ class FileActions(QtCore.QObject):
             "Export curve &points…", self.export_points, ["Ctrl+Shift+E"], "Save sampled points t, x, y of the curve as CSV"
         )
         menu.addSeparator()
+        self.background_action = action(
+            "&Background image…", self.background_image, (), "Put a PNG or JPEG under the curve plot to trace"
+        )
+        menu.addSeparator()
         self.quit_action = action("&Quit", self.quit, _standard_shortcuts(S.Quit, "Ctrl+Q"), "Close the editor")
         self.quit_action.setMenuRole(QtGui.QAction.MenuRole.QuitRole)
         self._fill_recent_menu()
@@ -149,6 +154,10 @@ class FileActions(QtCore.QObject):
     def ask_export_image(self) -> ExportImageRequest | None:
         dialog = ExportImageDialog(self.window, self.window)
         return dialog.request() if dialog.exec() == QtWidgets.QDialog.DialogCode.Accepted else None
+
+    def ask_background_path(self) -> str | None:
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Background image", self._folder(), BACKGROUND_FILTER)
+        return path or None
 
     def show_error(self, title: str, message: str) -> None:
         QtWidgets.QMessageBox.warning(self.window, title, message)
@@ -333,6 +342,18 @@ class FileActions(QtCore.QObject):
             self.show_error("Cannot export points", f"{path}: {exc}")
             return False
         self.show_status(f"Exported curve points to {path}")
+        return True
+
+    def background_image(self, path: str | None = None) -> bool:
+        """Put the image at ``path`` (asked for when ``None``) under the curve plot; False if cancelled.
+
+        The file is read in the background; a file that is not an image is refused with a message.
+        """
+        if path is None:
+            path = self.ask_background_path()
+            if not path:
+                return False
+        self.window.background_group.open_image(os.path.abspath(path))
         return True
 
     def quit(self) -> bool:

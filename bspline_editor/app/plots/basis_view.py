@@ -211,7 +211,7 @@ class BasisView(PlotView):
     def _move_gesture(self, gesture: KnotDrag, x: float, y: float) -> None:
         before = self.document.curve
         pixel = self.pixel_size()
-        gesture.move(x, min_gap=FULL_STACK_GAP_PX * pixel[0] if pixel else 0.0)
+        gesture.move(x, min_gap=FULL_STACK_GAP_PX * pixel[0] if pixel else 0.0, snap=self.snapping)
         if self.document.curve is before:
             self._draw_knots(before)  # the knot stopped (at a neighbour): the label still shows it
 

@@ -140,4 +140,5 @@ class CurveView(PlotView):
         return PointDrag(self.document, index, (x, y))
 
     def _move_gesture(self, gesture: PointDrag, x: float, y: float) -> None:
-        gesture.move((x, y))
+        shift = bool(self.drag_modifiers() & QtCore.Qt.KeyboardModifier.ShiftModifier)
+        gesture.move((x, y), snap=self.snapping, constrain=shift)  # Shift: horizontal or vertical only

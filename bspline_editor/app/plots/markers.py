@@ -54,7 +54,9 @@ class Markers(PaddedBounds):
     """Markers of one style. Signals (``index`` into the positions, ``x, y`` data coordinates):
     ``dragStarted(index, x, y)`` with the press position, ``dragMoved(index, x, y)``
     for every mouse move (a ``horizontal_only`` item reports the press's ``y``),
-    ``dragFinished(index)`` on release.
+    ``dragFinished(index)`` on release. While a signal of a drag is emitted,
+    ``drag_modifiers`` holds the keyboard modifiers of the mouse event it reports
+    (Shift, Ctrl, ...).
     """
 
     dragStarted = QtCore.Signal(int, float, float)
@@ -77,6 +79,7 @@ class Markers(PaddedBounds):
         self.pick_radius_px = float(pick_radius_px)
         self.pickable: np.ndarray | None = None  #: optional boolean mask: markers that may be dragged
         self.dragging: int | None = None
+        self.drag_modifiers = QtCore.Qt.KeyboardModifier.NoModifier
         self._press_y = 0.0
         self._hovering = False
         self._x = np.zeros(0)
@@ -214,6 +217,7 @@ class Markers(PaddedBounds):
         if not self.draggable or ev.button() != QtCore.Qt.MouseButton.LeftButton:
             ev.ignore()
             return
+        self.drag_modifiers = ev.modifiers()
         if ev.isStart():
             index = self.marker_near(ev.buttonDownScenePos())
             if index is None:

@@ -12,6 +12,9 @@ headroom so that a span growing under a drag does not re-lay out at every move.
 A drag is one :class:`~bspline_editor.editing.gestures.Gesture`: the view
 creates it when its marker item reports a press, passes it the moves and
 finishes it on release. Esc cancels it through ``document.gesture`` directly.
+A view's ``snapping`` (an :class:`~bspline_editor.editing.snapping.Snapping`,
+or ``None``) is the snap rule its drags pass to the gesture, and
+:meth:`PlotView.drag_modifiers` the keyboard modifiers of the move (Shift).
 
 A view whose plot has no pixels (a splitter collapsed to zero) draws and
 computes nothing and catches up when it gets its size back.
@@ -45,6 +48,8 @@ class PlotView(QtCore.QObject):
         self.plot_widget = book_plot(title, x_label, y_label)
         self.view_box = self.plot_widget.getPlotItem().getViewBox()
         self.gesture = None
+        self.snapping = None  # what the drags snap to (editing.snapping.Snapping), or None
+        self._drag_items = []
         self.sampler = None
         self._stale = False  # a change arrived while the plot had no pixels
 
@@ -133,9 +138,17 @@ class PlotView(QtCore.QObject):
 
     # -- mouse -> gesture ---------------------------------------------------
     def _connect_drags(self, markers) -> None:
+        self._drag_items.append(markers)
         markers.dragStarted.connect(self._drag_started)
         markers.dragMoved.connect(self._drag_moved)
         markers.dragFinished.connect(self._drag_finished)
+
+    def drag_modifiers(self) -> QtCore.Qt.KeyboardModifier:
+        """The keyboard modifiers of the drag's mouse event being handled (none outside a drag)."""
+        for markers in self._drag_items:
+            if markers.dragging is not None:
+                return markers.drag_modifiers
+        return QtCore.Qt.KeyboardModifier.NoModifier
 
     def _begin_gesture(self, index: int, x: float, y: float):
         raise NotImplementedError

@@ -18,7 +18,10 @@ from ..mathematics.layer import MathLayer
 from ..mathematics.panel import MathPanel
 from ..plots.basis_view import BasisView
 from ..plots.curve_view import CurveView
+from ..table import TableDock
+from .background_group import BackgroundGroup
 from .side_menu import SideMenu
+from .snap_group import SnapControls
 from .window_state import WindowState, default_settings
 
 __all__ = ["MainWindow"]
@@ -35,7 +38,10 @@ class MainWindow(QtWidgets.QMainWindow):
     curvature comb: :class:`MathLayer`) and ``math_panel`` (the matrix form at
     t, in the ``math_dock``; its toggles are ``math_controls``);
     ``file_actions``, ``edit_actions`` and ``edit_gestures`` (File / Edit menus
-    and click gestures, each with overridable dialog hooks); ``settings`` and
+    and click gestures, each with overridable dialog hooks); ``table_dock``
+    (the points and knots tables, hidden at first); ``snap_controls`` (View >
+    Snap to grid, the grid and the snapping group of the side menu);
+    ``background_group`` (the tracing image and its group in the side menu); ``settings`` and
     ``window_state`` (the window's geometry and docks, restored at start).
     """
 
@@ -89,6 +95,19 @@ class MainWindow(QtWidgets.QMainWindow):
         self.edit_gestures.knotInserted.connect(self.math.show_corner_cutting)  # the old polygon, dashed
         self.file_actions = FileActions(self, self.settings)
         self.edit_actions = EditActions(self, self.edit_gestures)
+        # the points and knots tables (hidden at first; View shows them), sharing the selection
+        self.table_dock = TableDock(self, self.edit_gestures)
+        self.addDockWidget(QtCore.Qt.DockWidgetArea.LeftDockWidgetArea, self.table_dock)
+        self.table_dock.hide()
+        self.view_menu.addAction(self.table_dock.toggleViewAction())
+        # snapping of the drags (View > Snap to grid) and its spacing and step in the side menu
+        self.snap_controls = SnapControls(self, self.settings)
+        self.side_menu.add_group(self.snap_controls)
+        self.view_menu.addSeparator()
+        self.view_menu.addAction(self.snap_controls.action)
+        # the tracing image under the curve plot (File > Background image...) and its placement
+        self.background_group = BackgroundGroup(self)
+        self.side_menu.add_group(self.background_group)
         self.statusBar()
         self.window_state = WindowState(self, self.settings)
         if not self.window_state.restore():
