@@ -1,4 +1,4 @@
-"""Smoke test of the drag benchmark's options (``--construction``, ``--degree``, ``--sizes``, ``--steps``): it runs
+"""Smoke test of the drag benchmark's options (``--construction``, ``--table``, ``--degree``, ``--sizes``, ``--steps``): it runs
 and reports what it ran in its JSON. No timing is asserted."""
 
 from __future__ import annotations
@@ -35,3 +35,10 @@ def test_bad_options_are_refused():
     for args in (["--construction", "nonsense"], ["--sizes", "ten"], ["--degree", "5", "--sizes", "4"], ["--steps", "0"]):
         result = bench(*args)
         assert result.returncode == 2 and "error" in result.stderr, args
+
+
+def test_the_drags_run_with_the_table_shown():
+    result = bench("--json", "--sizes", "10", "--steps", "3", "--table")
+    assert result.returncode == 0, result.stderr
+    out = json.loads(result.stdout)
+    assert out["table"] is True and out["per_n"]["10"]["point_steps_changed"] == 3

@@ -24,6 +24,11 @@ the construction changes at every move; ``--degree D`` (default 3) and
 ``degree``). Compare a run with and without ``--construction`` for the cost
 the constructions add per move.
 
+``--table`` shows the points and knots table dock during the drags, with the
+dragged point's (or knot's) row in view, so that its row repaints at every
+move; the forced repaint then includes the table. Compare a run with and
+without ``--table`` for the cost the table adds per move.
+
 Between steps the benchmark waits (untimed) 12 ms, because pyqtgraph drops
 mouse moves closer than 10 ms.
 For the knot drag the basis plot shows about 20 spans around the knot, as a
@@ -49,7 +54,7 @@ STEPS = 200
 CONSTRUCTION_PARTS = ("de_boor", "bezier", "blossom")
 
 
-def _window(n: int, degree: int = DEGREE, construction=()):
+def _window(n: int, degree: int = DEGREE, construction=(), table: bool = False):
     from PySide6 import QtCore
 
     from .. import examples
@@ -63,6 +68,9 @@ def _window(n: int, degree: int = DEGREE, construction=()):
     for part, show in (("de_boor", layer.set_de_boor_shown), ("bezier", layer.set_bezier_shown), ("blossom", layer.set_blossom_shown)):
         if part in construction:
             show(True)
+    window.table_dock.setVisible(table)
+    if table:
+        window._bench_table_rows = _TableRows(window)
     _settle()
     return window
 
@@ -81,11 +89,40 @@ def _settle(ms: float = 30.0) -> None:
     pause(ms)
 
 
+class _TableRows:
+    """The part of the shown table a step changed: the cells its model reported (what Qt repaints)."""
+
+    def __init__(self, window):
+        from PySide6 import QtGui
+
+        self.window = window
+        self.region = QtGui.QRegion()
+        for model in (window.table_dock.points_model, window.table_dock.knots_model):
+            model.dataChanged.connect(lambda a, b, roles=(), m=model: self._changed(m, a, b))
+
+    def _changed(self, model, top_left, bottom_right) -> None:
+        view = self.window.table_dock.tabs.currentWidget()
+        if view.model() is model:
+            rect = view.visualRect(top_left).united(view.visualRect(bottom_right))
+            self.region = self.region.united(rect.intersected(view.viewport().rect()))
+
+    def repaint(self) -> None:
+        from PySide6 import QtGui
+
+        if not self.region.isEmpty():
+            self.window.table_dock.tabs.currentWidget().viewport().repaint(self.region)
+        self.region = QtGui.QRegion()
+
+
 def _repaint(window) -> None:
-    """Repaint now what a drag changes: both plots and the side menu's knot vector text."""
+    """Repaint now what a drag changes: both plots, the side menu's knot vector text and, when the
+    table is shown, the cells of it that changed."""
     window.basis_plot.viewport().repaint()
     window.curve_plot.viewport().repaint()
     window.side_menu.knot_text.viewport().repaint()
+    rows = getattr(window, "_bench_table_rows", None)
+    if rows is not None and window.table_dock.isVisible():
+        rows.repaint()
 
 
 def _timed_steps(window, widget, start, offsets, event_loop=False):
@@ -133,6 +170,7 @@ def _point_drag(window, event_loop=False, steps=STEPS):
     n = window.curve.n
     index = n // 2
     _cursor_in_span(window, index + 1)  # p_index is one of c_{i-d} .. c_i: every move changes the construction
+    window.table_dock.show_row("point", index)  # (hidden: nothing to see)
     start = viewport_point(window.curve_plot, window.curve_view.point_scene_position(index))
     offsets = [
         (round(6 + 30 * math.cos(2 * math.pi * i / 40)), round(30 * math.sin(2 * math.pi * i / 40)))
@@ -149,6 +187,7 @@ def _knot_drag(window, event_loop=False, steps=STEPS):
     index = (len(curve.knots)) // 2
     k = curve.knots
     _cursor_in_span(window, index - 1)  # the span left of t_index: its construction uses t_index
+    window.table_dock.show_row("knot", index)
     view = window.basis_view
     lo, hi = float(k[max(d, index - 10)]), float(k[min(len(k) - d - 1, index + 10)])
     view.view_box.setRange(xRange=(lo, hi), padding=0.0)
@@ -173,9 +212,9 @@ def _stats(times):
     return float(np.median(ms)), float(np.percentile(ms, 95))
 
 
-def run(sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS) -> dict:
+def run(sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS, table: bool = False) -> dict:
     """Run both drags for each ``n``, forced and through the event loop (``construction``: parts shown, see
-    :data:`CONSTRUCTION_PARTS`).
+    :data:`CONSTRUCTION_PARTS`; ``table``: the table dock shown).
 
     Returns ``{n: {"point": (median, p95, changed), "knot": ..., "point_event_loop": ..., "knot_event_loop": ...}}``.
     """
@@ -185,7 +224,7 @@ def run(sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS) 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     results = {}
     for n in sizes:
-        window = _window(n, degree, construction)
+        window = _window(n, degree, construction, table)
         results[n] = {}
         for key, drag in (("point", _point_drag), ("knot", _knot_drag)):
             for suffix, event_loop in (("", False), ("_event_loop", True)):
@@ -205,6 +244,7 @@ def main(argv=None) -> int:
         "--construction", nargs="?", const="de_boor", default="", metavar="PARTS",
         help="show the constructions during the drags: de_boor (default), bezier, blossom, comma-separated, or all",
     )  # fmt: skip
+    parser.add_argument("--table", action="store_true", help="show the points and knots table dock during the drags")
     parser.add_argument("--degree", type=int, default=DEGREE, help=f"degree of the curves (default {DEGREE})")
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="numbers of control points, comma-separated")
     parser.add_argument("--steps", type=int, default=STEPS, help=f"mouse-move steps per drag (default {STEPS})")
@@ -219,7 +259,7 @@ def main(argv=None) -> int:
     if args.steps < 1:
         parser.error(f"--steps must be at least 1, got {args.steps}")
     degree, steps = args.degree, args.steps
-    results = run(sizes, degree, parts, steps)
+    results = run(sizes, degree, parts, steps, args.table)
     big, small = max(results), min(results)
 
     def section(suffix):
@@ -240,12 +280,16 @@ def main(argv=None) -> int:
             },
         }
 
-    summary = {**section(""), "steps": steps, "degree": degree, "construction": list(parts), "event_loop": section("_event_loop")}
+    summary = {
+        **section(""), "steps": steps, "degree": degree, "construction": list(parts), "table": args.table,
+        "event_loop": section("_event_loop"),
+    }  # fmt: skip
     if args.json:
         print(json.dumps(summary))
         return 0
     shown = ", ".join(parts) if parts else "none"
-    print(f"drag benchmark: {steps} mouse-move steps per drag, degree {degree}, constructions shown: {shown}; ms per step")
+    table = ", table shown" if args.table else ""
+    print(f"drag benchmark: {steps} mouse-move steps per drag, degree {degree}, constructions shown: {shown}{table}; ms per step")
     for suffix, title in (("", "move + forced repaint of both plots and the knot vector text"),
                           ("_event_loop", "move + one event-loop turn (Qt paints what changed, deferred work runs)")):
         print(f"\n{title}")

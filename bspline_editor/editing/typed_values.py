@@ -31,6 +31,7 @@ __all__ = [
     "MIN_WEIGHT",
     "POINT_COLUMNS",
     "TypedValueError",
+    "fixed_knot_message",
     "parse_number",
     "point_label",
     "typed_knot",
@@ -120,6 +121,15 @@ def typed_point_value(curve: Curve, index: int, column: str, text) -> Curve:
     return curve.with_point(i, xy)
 
 
+def fixed_knot_message(curve: Curve, index: int) -> str:
+    """Why knot ``index`` of an open curve cannot be typed: it is an end knot."""
+    d = curve.degree
+    return (
+        f"t{_subscript(index)} is an end knot of an open curve: t₀..t{_subscript(d)} and "
+        f"t{_subscript(curve.n)}..t{_subscript(curve.n + d)} stay fixed"
+    )
+
+
 def typed_knot(curve: Curve, index: int, text) -> Curve:
     """``curve`` with knot ``index`` typed as ``text`` (its periodic copies too on a closed curve).
 
@@ -141,10 +151,7 @@ def typed_knot(curve: Curve, index: int, text) -> Curve:
     try:
         rules = knot_range(curve, j)
     except ValueError:
-        raise TypedValueError(
-            f"{name} is an end knot of an open curve: t₀..t{_subscript(d)} and "
-            f"t{_subscript(curve.n)}..t{_subscript(curve.n + d)} stay fixed"
-        ) from None
+        raise TypedValueError(fixed_knot_message(curve, j)) from None
     if abs(value) > MAX_COORDINATE:
         raise TypedValueError(
             f"{name} = {value:.6g} is beyond ±{MAX_COORDINATE:.0e}, the largest knot value the editor works with"

@@ -21,7 +21,7 @@ from ...core import Curve
 from ...core.knots import merged_ranges
 from ...document import Change, Document
 from ...editing import movable_knot_mask
-from ...editing.typed_values import POINT_COLUMNS, TypedValueError, typed_knot, typed_point_value
+from ...editing.typed_values import POINT_COLUMNS, TypedValueError, fixed_knot_message, typed_knot, typed_point_value
 
 __all__ = ["CurveTableModel", "KnotsModel", "PointsModel", "format_value"]
 
@@ -31,6 +31,13 @@ Role = Qt.ItemDataRole
 RANGE_LIMIT = 32
 FIXED_GREY = QtGui.QColor(150, 150, 150)
 INDEX_GREY = QtGui.QColor(110, 110, 110)
+_DISPLAY, _EDIT, _TOOLTIP = int(Role.DisplayRole), int(Role.EditRole), int(Role.ToolTipRole)
+_TEXT_ROLES = frozenset((_DISPLAY, _EDIT, _TOOLTIP))
+_ALIGN, _FOREGROUND = int(Role.TextAlignmentRole), int(Role.ForegroundRole)
+_RIGHT = int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+_NO_FLAGS = Qt.ItemFlag.NoItemFlags
+_READ_ONLY = Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable
+_EDITABLE = _READ_ONLY | Qt.ItemFlag.ItemIsEditable
 
 
 def format_value(value: float) -> str:
@@ -76,33 +83,31 @@ class CurveTableModel(QtCore.QAbstractTableModel):
 
     # -- cells ----------------------------------------------------------------
     def data(self, index, role=Role.DisplayRole):
-        if not index.isValid():
-            return None
-        row, col = index.row(), index.column()
-        if col == 0:
-            if role == Role.DisplayRole:
-                return str(row)
-            if role == Role.ForegroundRole:
+        # called for about seven roles per cell and repaint: the common ones first, nothing computed for the rest
+        role = int(role)
+        if role in _TEXT_ROLES:
+            if not index.isValid():
+                return None
+            row, col = index.row(), index.column()
+            if col == 0:
+                return str(row) if role == _DISPLAY else None
+            value = self._value(row, col)
+            if isinstance(value, str):
+                return value
+            return format_value(value) if role == _DISPLAY else repr(value)  # editing starts from the exact number
+        if role == _ALIGN:
+            return _RIGHT if index.column() > 0 else None
+        if role == _FOREGROUND and index.isValid():
+            if index.column() == 0:
                 return INDEX_GREY
-            return None
-        if role == Role.TextAlignmentRole:
-            return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-        value = self._value(row, col)
-        if role == Role.DisplayRole:
-            return value if isinstance(value, str) else format_value(value)
-        if role in (Role.EditRole, Role.ToolTipRole):
-            return value if isinstance(value, str) else repr(float(value))  # the exact number
-        if role == Role.ForegroundRole and self._greyed(row, col):
-            return FIXED_GREY
+            if self._greyed(index.row(), index.column()):
+                return FIXED_GREY
         return None
 
     def flags(self, index):
         if not index.isValid():
-            return Qt.ItemFlag.NoItemFlags
-        flags = Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable
-        if self._editable(index.row(), index.column()):
-            flags |= Qt.ItemFlag.ItemIsEditable
-        return flags
+            return _NO_FLAGS
+        return _EDITABLE if self._editable(index.row(), index.column()) else _READ_ONLY
 
     def setData(self, index, value, role=Role.EditRole) -> bool:
         """Take ``value`` (typed text, or a number) for a cell, as an editor delegate hands it over."""
@@ -141,7 +146,7 @@ class CurveTableModel(QtCore.QAbstractTableModel):
             self.endResetModel()
             return
         self.curve = change.curve
-        ranges = self._changed_ranges(diff, change.curve)
+        ranges = self._changed_ranges(change)
         last = len(self.HEADERS) - 1
         if len(ranges) > RANGE_LIMIT:
             ranges = [(0, self.rowCount())]
@@ -167,7 +172,8 @@ class CurveTableModel(QtCore.QAbstractTableModel):
     def _typed(self, curve: Curve, row: int, col: int, value) -> tuple[Curve, str]:
         raise NotImplementedError
 
-    def _changed_ranges(self, diff, curve: Curve) -> list[tuple[int, int]]:
+    def _changed_ranges(self, change: Change) -> list[tuple[int, int]]:
+        """The row ranges ``[lo, hi)`` whose cells show something else after ``change`` (same layout)."""
         raise NotImplementedError
 
     def _row_name(self, row: int) -> str:
@@ -179,6 +185,7 @@ class PointsModel(CurveTableModel):
 
     HEADERS = ("i",) + POINT_COLUMNS
     KIND = "point"
+    _weights_of = None
 
     def _row_count(self, curve: Curve) -> int:
         return curve.n
@@ -186,15 +193,18 @@ class PointsModel(CurveTableModel):
     def _value(self, row: int, col: int):
         if col <= 2:
             return float(self.curve.points[row, col - 1])
-        return float(self.curve.weights[row])
+        if self._weights_of is not self.curve:  # a plain curve makes its weights anew at each call: once per curve here
+            self._weights, self._weights_of = self.curve.weights, self.curve
+        return float(self._weights[row])
 
     def _typed(self, curve: Curve, row: int, col: int, value) -> tuple[Curve, str]:
         column = self.HEADERS[col]
         return typed_point_value(curve, row, column, value), f"Edit p{row} {column}"
 
-    def _changed_ranges(self, diff, curve: Curve) -> list[tuple[int, int]]:
+    def _changed_ranges(self, change: Change) -> list[tuple[int, int]]:
+        diff = change.diff
         rows = diff.points if diff.weights.size == 0 else np.union1d(diff.points, diff.weights)
-        return merged_ranges(rows, rows + 1, curve.n)
+        return merged_ranges(rows, rows + 1, change.curve.n)
 
     def _row_name(self, row: int) -> str:
         return f"p{row}"
@@ -234,17 +244,25 @@ class KnotsModel(CurveTableModel):
 
     def _fixed_message(self, row: int, col: int) -> str:
         if col == 1:
-            c = self.curve
-            return f"t{row} is an end knot of an open curve: t0..t{c.degree} and t{c.n}..t{c.n + c.degree} stay fixed"
+            return fixed_knot_message(self.curve, row)
         return super()._fixed_message(row, col)
 
     def _typed(self, curve: Curve, row: int, col: int, value) -> tuple[Curve, str]:
         return typed_knot(curve, row, value), f"Edit t{row}"
 
-    def _changed_ranges(self, diff, curve: Curve) -> list[tuple[int, int]]:
-        # a moved knot changes its value and the multiplicities of the stacks it leaves and joins
-        d, size = curve.degree, len(curve.knots)
-        return merged_ranges(diff.knots - d - 1, diff.knots + d + 2, size)
+    def _changed_ranges(self, change: Change) -> list[tuple[int, int]]:
+        # a moved knot changes its value and the multiplicities of the stack it leaves and of the one it joins
+        moved = change.diff.knots
+        old, new = change.previous.knots, change.curve.knots
+        starts = [moved]
+        stops = [moved + 1]
+        for k in (old, new):
+            values = k[moved]
+            starts.append(np.searchsorted(new, values, "left"))  # the rows of that value's stack, now
+            stops.append(np.searchsorted(new, values, "right"))
+            starts.append(np.searchsorted(old, values, "left"))  # and before
+            stops.append(np.searchsorted(old, values, "right"))
+        return merged_ranges(np.concatenate(starts), np.concatenate(stops), len(new))
 
     def _row_name(self, row: int) -> str:
         return f"t{row}"

@@ -173,6 +173,9 @@ class BackgroundGroup(QtWidgets.QGroupBox):
             return
         new = change.drawing.background
         old = change.previous_drawing.background if change.previous_drawing is not None else None
+        if change.kind == "replace":  # an opened document: its image is read from the disk again
+            self._cache = None
+            self._shown_path = None
         if change.kind == "replace" or new != old:
             self._follow(new)
 
