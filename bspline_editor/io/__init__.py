@@ -1,5 +1,7 @@
 """Files: the ``.bspline.json`` document format (:mod:`.document`), atomic writing and
-bounded reading (:mod:`.files`), and sampled points as CSV (:mod:`.points_csv`).
+bounded reading (:mod:`.files`), sampled points as CSV (:mod:`.points_csv`), and the
+exchange with CAD: DXF splines and polylines (:mod:`.dxf`) and SVG paths
+(:mod:`.svg_path`), each export described by an :class:`ExportResult`.
 
 Every reader refuses a bad file with a :class:`DocumentError` that names the
 problem and where it is; every writer writes a temporary file in the target's
@@ -24,13 +26,17 @@ from .document import (
     save,
     save_drawing,
 )
+from .dxf import export_dxf, import_dxf
 from .errors import DocumentError
+from .export_result import ExportResult
 from .files import MAX_BYTES
 from .points_csv import export_points_csv, sample_parameters
+from .svg_path import export_svg
 
 __all__ = [
     "DocumentError",
     "EXTENSION",
+    "ExportResult",
     "FORMAT",
     "VERSION",
     "MAX_BYTES",
@@ -40,7 +46,10 @@ __all__ = [
     "drawing_to_dict",
     "dumps",
     "dumps_drawing",
+    "export_dxf",
     "export_points_csv",
+    "export_svg",
+    "import_dxf",
     "load",
     "load_drawing",
     "loads",
