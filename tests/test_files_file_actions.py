@@ -83,8 +83,11 @@ def test_standard_shortcuts(window):
     assert "Ctrl+S" in keys(fa.save_action) and "Ctrl+Shift+S" in keys(fa.save_as_action)
     assert "Ctrl+Q" in keys(fa.quit_action)
     texts = [a.text() for a in window.file_menu.actions()]
-    for text in ("&New", "&Open…", "Open &Recent", "&Save", "Save &As…", "Export &image…", "Export curve &points…", "&Quit"):
+    for text in ("&New", "&Open…", "Open &Recent", "&Import DXF…", "&Save", "Save &As…", "&Export", "&Quit"):
         assert text in texts
+    exports = [a.text() for a in fa.export_menu.actions()]  # File ▸ Export
+    for text in ("&Image…", "Curve &points (CSV)…", "&DXF spline…", "DXF p&olyline…", "&SVG path…"):
+        assert text in exports
 
 
 def test_open_good_file(window, answers, tmp_path):

@@ -1,12 +1,15 @@
-"""The File menu: New, Open..., Open Recent, Save, Save As..., Export image...,
-Export curve points..., Quit; the window title with ``*`` while there are unsaved
-changes; the Save / Discard / Cancel question before work would be lost.
+"""The File menu: New, Open..., Open Recent, Import DXF..., Save, Save As..., the Export
+submenu (Image..., Curve points (CSV)..., DXF spline..., DXF polyline..., SVG path...),
+Quit; the window title with ``*`` while there are unsaved changes; the Save / Discard /
+Cancel question before work would be lost.
 
 Every question to the user goes through a small hook method (``ask_save_changes``,
 ``ask_open_path``, ``ask_save_path``, ``ask_export_image``, ``show_error``), so
 tests and scripts answer them by replacing the method instead of a modal loop.
 Files are read and written by :mod:`bspline_editor.io`, images by
-:mod:`.image_export`; a file that fails to load shows its
+:mod:`.image_export`; the DXF and SVG exports and the DXF import are the mixins
+:class:`.curve_export.CurveExportActions` and :class:`.dxf_import.DxfImportActions`
+(with their own hooks, e.g. ``ask_polyline_tolerance``, ``ask_dxf_spline``); a file that fails to load shows its
 :class:`~bspline_editor.io.DocumentError` and leaves the document as it was.
 """
 
@@ -22,6 +25,8 @@ from ...core import Curve
 from ...editing.limits import load_editable
 from ..window.menus import add_action
 from ..window.window_state import default_settings
+from .curve_export import CurveExportActions
+from .dxf_import import DxfImportActions
 from .image_export import ExportImageDialog, ExportImageRequest, export_image
 
 __all__ = [
@@ -73,7 +78,7 @@ def _standard_shortcuts(key: QtGui.QKeySequence.StandardKey, fallback: str | Non
     return keys if keys or fallback is None else [QtGui.QKeySequence(fallback)]
 
 
-class FileActions(QtCore.QObject):
+class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
     """The File menu of ``window`` (a :class:`MainWindow`) and the title that follows its document.
 
     ``closing(clean)`` is emitted when the window closes; ``clean`` is True when
@@ -105,18 +110,17 @@ class FileActions(QtCore.QObject):
         self.recent_menu = menu.addMenu("Open &Recent")
         self.recent_menu.setObjectName("recentMenu")
         self.recent_menu.aboutToShow.connect(self._fill_recent_menu)
+        self._add_import_action(menu)
         menu.addSeparator()
         self.save_action = action("&Save", self.save, _standard_shortcuts(S.Save, "Ctrl+S"), "Save the document")
         self.save_as_action = action(
             "Save &As…", self.save_as, _standard_shortcuts(S.SaveAs, "Ctrl+Shift+S"), "Save the document under a new name"
         )
         menu.addSeparator()
-        self.export_image_action = action(
-            "Export &image…", self.export_image, ["Ctrl+E"], "Save the plots as a PNG (any size) or SVG image"
-        )
-        self.export_points_action = action(
-            "Export curve &points…", self.export_points, ["Ctrl+Shift+E"], "Save sampled points t, x, y of the curve as CSV"
-        )
+        self.export_menu = menu.addMenu("&Export")
+        self.export_menu.setObjectName("exportMenu")
+        self.export_menu.setToolTipsVisible(True)
+        self._build_export_menu(self.export_menu)  # Image, Curve points (CSV), DXF spline, DXF polyline, SVG path
         menu.addSeparator()
         self.quit_action = action("&Quit", self.quit, _standard_shortcuts(S.Quit, "Ctrl+Q"), "Close the editor")
         self.quit_action.setMenuRole(QtGui.QAction.MenuRole.QuitRole)

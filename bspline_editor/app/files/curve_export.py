@@ -1,0 +1,125 @@
+"""File ▸ Export: the curve to CAD, laser cutters and vector editors (DXF spline, DXF polyline, SVG path).
+
+:class:`CurveExportActions` is a mixin of :class:`~.file_actions.FileActions`: it
+fills the Export submenu (with today's image and CSV exports, whose actions stay
+``export_image_action`` and ``export_points_action``) and adds the actions
+``export_dxf_action``, ``export_dxf_polyline_action`` and ``export_svg_action``.
+The files are written by :mod:`bspline_editor.io.dxf` and
+:mod:`bspline_editor.io.svg_path`; the status bar says what was written and, for
+an approximation, the measured deviation. The questions go through hooks that
+tests replace: ``ask_save_path`` (of FileActions) and ``ask_polyline_tolerance``.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from PySide6 import QtWidgets
+
+from ... import io
+from ...core.approximation import curve_size
+from ..window.menus import add_action
+
+__all__ = ["CurveExportActions", "DXF_FILTER", "SVG_FILTER", "suggested_tolerance"]
+
+DXF_FILTER = "DXF files (*.dxf);;All files (*)"
+SVG_FILTER = "SVG files (*.svg);;All files (*)"
+
+
+def suggested_tolerance(curve) -> float:
+    """``1e-4`` of the curve's size, rounded down to one significant digit (e.g. ``0.0009``)."""
+    value = 1e-4 * curve_size(curve)
+    exponent = math.floor(math.log10(value))
+    return math.floor(value / 10.0**exponent) * 10.0**exponent
+
+
+class CurveExportActions:
+    """The Export submenu's actions and the curve exports (a mixin of FileActions)."""
+
+    def _build_export_menu(self, menu: QtWidgets.QMenu) -> None:
+        window = self.window
+
+        def action(text, slot, shortcuts=(), tip=""):
+            return add_action(menu, window, text, slot, shortcuts, tip)
+
+        self.export_image_action = action(
+            "&Image…", self.export_image, ["Ctrl+E"], "Save the plots as a PNG (any size) or SVG image"
+        )
+        self.export_points_action = action(
+            "Curve &points (CSV)…", self.export_points, ["Ctrl+Shift+E"], "Save sampled points t, x, y of the curve as CSV"
+        )
+        menu.addSeparator()
+        self.export_dxf_action = action(
+            "&DXF spline…", self.export_dxf, (), "Save the curve as one exact DXF SPLINE (degree, knots, control points, weights)"
+        )
+        self.export_dxf_polyline_action = action(
+            "DXF p&olyline…", self.export_dxf_polyline, (), "Save the curve as a DXF LWPOLYLINE within a tolerance you choose"
+        )
+        self.export_svg_action = action(
+            "&SVG path…", self.export_svg, (), "Save the curve alone as an SVG path (exact up to degree 3)"
+        )
+
+    # -- hooks (replace in tests and scripts) -------------------------------
+    def ask_polyline_tolerance(self, suggested: float) -> float | None:
+        """The largest distance the polyline may have from the curve, or ``None`` to cancel."""
+        text, ok = QtWidgets.QInputDialog.getText(
+            self.window,
+            "Export DXF polyline",
+            "Largest distance from the curve (in the curve's units):",
+            text=f"{suggested:g}",
+        )
+        if not ok:
+            return None
+        try:
+            value = float(text)
+        except ValueError:
+            value = float("nan")
+        if not (math.isfinite(value) and value > 0):
+            self.show_error("Cannot export DXF polyline", f"the tolerance must be a positive number, got {text!r}")
+            return None
+        return value
+
+    # -- actions ------------------------------------------------------------
+    def _export_path(self, caption: str, extension: str, filters: str, path: str | None) -> str | None:
+        if path is not None:
+            return path
+        path = self.ask_save_path(caption, self._suggested(extension), filters)
+        if path and not Path(path).suffix:
+            path += extension
+        return path or None
+
+    def _run_export(self, title: str, write, path: str) -> bool:
+        if self.document.in_gesture:
+            self.document.end_gesture()
+        try:
+            result = write(self.document.curve, path)
+        except (OSError, ValueError) as exc:
+            self.show_error(title, f"{path}: {exc}")
+            return False
+        self.last_export = result
+        self.show_status(f"Exported {result.summary()} to {path}")
+        return True
+
+    def export_dxf(self, path: str | None = None) -> bool:
+        """Export the curve as one exact DXF SPLINE; False if cancelled or it failed."""
+        path = self._export_path("Export DXF spline", ".dxf", DXF_FILTER, path)
+        return bool(path) and self._run_export("Cannot export DXF", io.export_dxf, path)
+
+    def export_dxf_polyline(self, path: str | None = None, tolerance: float | None = None) -> bool:
+        """Export the curve as a DXF LWPOLYLINE within ``tolerance`` (asked for when ``None``)."""
+        if tolerance is None:
+            tolerance = self.ask_polyline_tolerance(suggested_tolerance(self.document.curve))
+            if tolerance is None:
+                return False
+        path = self._export_path("Export DXF polyline", ".dxf", DXF_FILTER, path)
+        return bool(path) and self._run_export(
+            "Cannot export DXF polyline", lambda c, p: io.export_dxf(c, p, polyline_tolerance=tolerance), path
+        )
+
+    def export_svg(self, path: str | None = None, tolerance: float | None = None, control_polygon: bool = False) -> bool:
+        """Export the curve alone as an SVG path (cubics within ``tolerance`` where it cannot be exact)."""
+        path = self._export_path("Export SVG path", ".svg", SVG_FILTER, path)
+        return bool(path) and self._run_export(
+            "Cannot export SVG", lambda c, p: io.export_svg(c, p, tolerance, control_polygon), path
+        )
