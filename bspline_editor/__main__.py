@@ -4,6 +4,8 @@
 ``bspline-editor --render OUT.png`` saves a screenshot of the window without
 showing it; ``bspline-editor [--render OUT.png] FILE`` opens (renders) the
 document FILE, and a bad FILE prints its error and exits with status 2.
+``bspline-editor --export OUT [--tolerance T] [FILE]`` writes the curve as DXF,
+SVG, CSV or PNG by OUT's extension and exits (:mod:`.cli_export`).
 Unknown arguments print the usage and exit with status 2.
 
 To add an option, extend :func:`build_parser` and read it in
@@ -15,6 +17,8 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+
+from .cli_export import add_export_arguments, run_export
 
 __all__ = ["build_parser", "make_window", "main"]
 
@@ -42,6 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--size", metavar="WxH", type=_size, default=(1400, 900), help="window size in pixels (default 1400x900)"
     )
+    add_export_arguments(parser)
     return parser
 
 
@@ -60,6 +65,10 @@ def main(argv=None) -> int:
     """Run the editor (or render it); returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)  # exits 2 with the usage on bad arguments
+    if args.export is not None:
+        return run_export(args, make_window)
+    if args.tolerance is not None:
+        parser.error("--tolerance needs --export")
     if args.file:
         from . import io
         from .editing.limits import load_editable

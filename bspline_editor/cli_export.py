@@ -1,0 +1,116 @@
+"""``bspline-editor --export OUT [--tolerance T] [FILE]``: write a document's curve to a file, without a window.
+
+The format follows OUT's extension:
+
+* ``.dxf`` -- one exact SPLINE entity; with ``--tolerance T`` an LWPOLYLINE within
+  ``T`` of the curve instead (:func:`bspline_editor.io.export_dxf`);
+* ``.svg`` -- the curve alone as an SVG path, exact up to degree 3, else cubics
+  within ``T`` (default ``1e-4`` of the curve's size) (:func:`bspline_editor.io.export_svg`);
+* ``.csv`` -- sampled points ``t,x,y`` (:func:`bspline_editor.io.export_points_csv`);
+* ``.png`` -- the window drawn offscreen, as ``--render`` does (``--size`` applies).
+
+Only the PNG starts Qt (on its offscreen platform); the others need no screen.
+FILE is a ``.bspline.json`` document (the page's example when left out). A bad
+FILE, an unknown extension, ``--tolerance`` where it has no meaning and an
+unwritable OUT print a message on stderr and exit with status 2; success prints
+what was written and exits 0.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+
+__all__ = ["EXPORT_FORMATS", "add_export_arguments", "run_export"]
+
+#: OUT's extension: what is written there.
+EXPORT_FORMATS = {
+    ".dxf": "a DXF SPLINE (an LWPOLYLINE with --tolerance)",
+    ".svg": "an SVG path",
+    ".csv": "sampled points t,x,y",
+    ".png": "the window, rendered offscreen",
+}
+
+
+def _tolerance(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"tolerance must be a positive number, got {text!r}")
+    return value
+
+
+def add_export_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--export OUT`` and ``--tolerance T``."""
+    formats = ", ".join(f"{ext} {what}" for ext, what in EXPORT_FORMATS.items())
+    parser.add_argument(
+        "--export", metavar="OUT", help=f"write FILE's curve to OUT and exit; the format follows the extension: {formats}"
+    )
+    parser.add_argument(
+        "--tolerance",
+        metavar="T",
+        type=_tolerance,
+        help="with --export: the largest distance from the curve, in its units, of a .dxf polyline "
+        "(without it the DXF holds the exact spline) or of the cubics of a .svg path",
+    )
+
+
+def _fail(message: str) -> int:
+    print(f"bspline-editor: {message}", file=sys.stderr)
+    return 2
+
+
+def run_export(args: argparse.Namespace, make_window) -> int:
+    """Carry out ``--export``; returns the exit status. ``make_window(args)`` builds the window for a PNG."""
+    out = args.export
+    ext = os.path.splitext(out)[1].lower()
+    if ext not in EXPORT_FORMATS:
+        known = ", ".join(EXPORT_FORMATS)
+        return _fail(f"cannot export to {out!r}: unknown extension {ext or '(none)'!r}; use one of {known}")
+    if args.tolerance is not None and ext not in (".dxf", ".svg"):
+        return _fail(f"--tolerance applies to .dxf and .svg exports, not to {ext}")
+    if args.render:
+        return _fail("--export and --render cannot be used together")
+    from . import examples, io
+    from .app.files.render import check_writable
+    from .editing.limits import load_editable
+
+    try:
+        curve = load_editable(args.file).curve if args.file else examples.figure_6_7()
+        check_writable(out)
+    except io.DocumentError as exc:
+        return _fail(str(exc))
+    except OSError as exc:
+        return _fail(str(exc))
+    try:
+        if ext == ".png":
+            return _export_png(args, make_window)
+        if ext == ".dxf":
+            summary = io.export_dxf(curve, out, polyline_tolerance=args.tolerance).summary()
+        elif ext == ".svg":
+            summary = io.export_svg(curve, out, tolerance=args.tolerance).summary()
+        else:
+            io.export_points_csv(curve, out)
+            summary = "curve points (CSV)"
+    except (OSError, ValueError) as exc:
+        return _fail(f"cannot export {out!r}: {exc}")
+    print(f"wrote {out}: {summary}")
+    return 0
+
+
+def _export_png(args, make_window) -> int:
+    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+    from PySide6 import QtWidgets
+
+    from .app.files.render import render_window
+
+    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
+    app.setApplicationName("bspline-editor")
+    window = make_window(args)
+    render_window(args.export, args.size, window)  # OSError: caught by run_export
+    print(f"wrote {args.export}: the window, {args.size[0]}x{args.size[1]} pixels")
+    return 0
