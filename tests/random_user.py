@@ -6,7 +6,8 @@ knots and points (small, onto a neighbour, past the ends, far outside the view,
 Esc mid-drag), clicks, double-clicks, Ctrl+clicks, Delete, the degree typed or
 stepped, closed, uniform knots, insertion, elevation, runs of undo and redo,
 wheel zooms to extremes, pans, splitter moves (collapse included), window
-resizes, the mathematics toggles, image export, save and load.
+resizes, the mathematics toggles, image export, save and load, and the exports
+to CAD (DXF spline, DXF polyline, SVG path) read back to the curve.
 
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
@@ -125,6 +126,7 @@ class RandomUser:
             ("math_toggle", 3),
             ("export_image", 1),
             ("save_and_load", 1),
+            ("export_cad", 1),
         ):
             self.rule(name, weight, getattr(self, f"_{name}"))
 
@@ -557,3 +559,39 @@ class RandomUser:
         assert same_bits(w.curve, curve)
         self.base = w.curve  # opening clears the history
         return f"n = {curve.n}, d = {curve.degree}"
+
+    def _export_cad(self):
+        """File ▸ Export ▸ DXF spline, DXF polyline and SVG path, the dialogs answered; each file reads back to the curve."""
+        from exchange_checks import curve_fine, distance_to_polyline, svg_chain, svg_path_data
+
+        w = self.window
+        fa = w.file_actions
+        curve = w.curve
+        size = float(np.hypot(*np.ptp(curve.points, axis=0))) or 1.0
+        name = {"Export DXF spline": "cad.dxf", "Export DXF polyline": "cad-polyline.dxf", "Export SVG path": "cad.svg"}
+        paths = {}
+        fa.ask_save_path = lambda caption, suggested, filters: paths.setdefault(caption, os.path.join(self.folder, name[caption]))
+        fa.ask_polyline_tolerance = lambda suggested: suggested
+        fa.export_dxf_action.trigger()
+        (back,) = io.import_dxf(paths["Export DXF spline"])
+        t = np.linspace(*curve.domain, 257)
+        assert back.domain == curve.domain and np.abs(back.evaluate(t) - curve.evaluate(t)).max() <= 1e-12 * size
+        fa.export_dxf_polyline_action.trigger()
+        result = fa.last_export
+        import ezdxf
+
+        (pl,) = ezdxf.readfile(paths["Export DXF polyline"]).modelspace().query("LWPOLYLINE")
+        vertices = np.array(list(pl.vertices()))
+        if pl.closed:
+            vertices = np.concatenate([vertices, vertices[:1]])
+        assert result.max_deviation <= result.tolerance
+        assert distance_to_polyline(curve.evaluate(np.linspace(*curve.domain, 2001)), vertices).max() <= 1.001 * result.tolerance
+        fa.export_svg_action.trigger()
+        svg = fa.last_export
+        with open(paths["Export SVG path"], encoding="utf-8") as f:
+            chain = svg_chain(svg_path_data(f.read()))
+        ends = np.array([c[-1] for c in chain])
+        slack = 1e-9 * size if svg.exact else 1.1 * svg.tolerance
+        assert distance_to_polyline(ends, curve_fine(curve, slack / 10)).max() <= slack
+        assert "Exported SVG path" in w.statusBar().currentMessage()
+        return f"d = {curve.degree}, n = {curve.n}: polyline {result.count} vertices, svg {svg.count} segments"
