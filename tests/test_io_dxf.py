@@ -307,3 +307,10 @@ def test_a_file_too_large_is_refused_before_it_is_read(tmp_path, monkeypatch):
     monkeypatch.setattr(dxf, "MAX_DXF_BYTES", 1000)
     with pytest.raises(io.DocumentError, match="larger than"):
         io.import_dxf(path)
+
+
+def test_a_file_padded_after_its_end_marker_is_complete(tmp_path):
+    path = tmp_path / "padded.dxf"
+    io.export_dxf(examples.figure_6_7(), path)
+    path.write_bytes(path.read_bytes().replace(b"\n", b"\r\n") + b"\x00\x00\x1a")  # CRLF lines, NULs, DOS EOF
+    assert io.import_dxf(path) == [examples.figure_6_7()]

@@ -158,7 +158,8 @@ def _check_file(path) -> str:
     if not head.strip():
         raise DocumentError(f"{name}: the file is empty")
     if not head.startswith(_BINARY_SENTINEL):
-        lines = [line.strip() for line in tail.replace(b"\r", b"").split(b"\n") if line.strip()]
+        blank = b" \t\r\x00\x1a"  # some writers pad the end with NULs or a DOS end-of-file byte
+        lines = [line.strip(blank) for line in tail.split(b"\n") if line.strip(blank)]
         if lines[-2:] != [b"0", b"EOF"]:
             raise DocumentError(
                 f"{name}: not a complete DXF file: it does not end with the end-of-file marker "

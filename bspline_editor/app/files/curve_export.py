@@ -37,6 +37,9 @@ def suggested_tolerance(curve) -> float:
 class CurveExportActions:
     """The Export submenu's actions and the curve exports (a mixin of FileActions)."""
 
+    #: The :class:`~bspline_editor.io.ExportResult` of the last DXF or SVG export (``None`` before one).
+    last_export = None
+
     def _build_export_menu(self, menu: QtWidgets.QMenu) -> None:
         window = self.window
 
