@@ -20,17 +20,17 @@ same domain, exact to rounding (knot insertion, convex combinations only).
 Why not the unrolled periodic vector with flag 2? ``ezdxf`` evaluates a spline's
 parameters right, but its flattening and its path conversion (what its drawing
 add-on and the tools built on it draw) walk the whole knot vector, so an unclamped
-spline is drawn with extra arcs outside its domain. FreeCAD's importers pass the
-knots to OpenCASCADE as non-periodic either way (its writer too sets flag 1 for a
-curve whose ends meet, 2 only for OCC's own periodic form), and Rhino and AutoCAD
-read clamped splines as they are. The clamped form is read alike by all of them;
-it only loses the information that the seam is smooth, which CAD tools re-derive
-from the geometry when asked.
+spline is drawn with extra arcs outside its domain. FreeCAD's importers hand the
+knots to OpenCASCADE as a non-periodic curve (the Python one always, the C++ one
+unless the flags are exactly 2), and FreeCAD's writer too sets flag 1 for a curve
+whose ends meet, 2 only for OCC's own periodic form. A clamped spline is the form
+every reader evaluates alike; it only loses the record that the seam is smooth.
 
 The knot tolerance (42) is written as ``10^(e - 16)`` for knots up to ``10^(e+1)``
 in magnitude: about the spacing of doubles there, so a reader that compares or
 rounds knots to it (``ezdxf`` rounds them to that many decimals) keeps them. Numbers
-are written with 17 significant digits, so they read back exactly. Drawing units
+are written in the shortest form that reads back as the same double (Python's
+``repr``), so they read back exactly. Drawing units
 are left unset (``$INSUNITS`` 0): coordinates are the curve's own.
 
 **What is read.** :func:`import_dxf` takes every SPLINE of the model space. Control

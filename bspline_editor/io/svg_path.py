@@ -4,8 +4,8 @@ SVG paths (SVG 1.1, §8.3 "Path data") draw lines (``L``), quadratic (``Q``) and
 cubic (``C``) Bézier curves. A polynomial B-spline of degree ``d <= 3`` is, span by
 span, a Bézier curve of degree ``d`` (:func:`bspline_editor.core.bezier_pieces`,
 Piegl & Tiller A5.6), so it is written exactly: ``L`` for degree 1, ``Q`` for 2,
-``C`` for 3, one command per non-empty span, every number with 17 significant
-digits. Higher degrees and rational curves have no SVG command: they are written as
+``C`` for 3, one command per non-empty span, every number in the shortest form
+that reads back as the same double. Higher degrees and rational curves have no SVG command: they are written as
 cubic Bézier curves by :func:`bspline_editor.core.approximation.cubics_within`,
 within ``tolerance`` (default ``1e-4`` of the curve's size), and the *measured*
 largest distance is written in the file's ``<desc>`` and ``<metadata>`` and
