@@ -23,10 +23,13 @@ __all__ = [
     "check_index",
     "check_integer",
     "check_number",
+    "check_point_array",
     "check_points",
+    "check_real",
     "check_sample_counts",
     "check_weights",
     "check_xy",
+    "domain_parameter",
     "domain_parameters",
     "finite_parameters",
     "one_parameter",
@@ -71,11 +74,25 @@ def check_index(name: str, index, size: int) -> int:
 
 
 def check_number(name: str, value) -> float:
-    """``value`` as a finite float."""
+    """``value`` as a finite float: anything ``float()`` takes (a numeric string too)."""
     try:
         number = float(value)
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be a number, got {value!r}") from None
+    return _finite(name, number)
+
+
+def check_real(name: str, value) -> float:
+    """``value`` as a finite float if it is one real number: a Python or numpy integer or float, or a 0-d
+    numeric array. Bools, strings and arrays of any other shape are refused (the constructions' parameters)."""
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        value = value[()]
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be one real number, got {value!r}")
+    return _finite(name, float(value))
+
+
+def _finite(name: str, number: float) -> float:
     if not math.isfinite(number):
         raise ValueError(f"{name} must be finite, got {number}")
     return number
@@ -125,6 +142,19 @@ def reduced_parameters(t, lo: float, hi: float, period: float) -> np.ndarray:
     return np.clip(reduced, lo, hi)
 
 
+def domain_parameter(t: float, lo: float, hi: float, period: float | None = None, clamp: bool = False) -> float:
+    """One checked parameter brought into the domain ``[lo, hi]``: kept inside it; outside it reduced modulo
+    ``period`` (a closed curve, as :func:`reduced_parameters`), else clamped to the nearer end (``clamp``) or
+    refused, ``"t = .. is outside the domain [lo, hi]"``."""
+    if lo <= t <= hi:
+        return t
+    if period is not None:
+        return float(reduced_parameters([t], lo, hi, period)[0])
+    if clamp:
+        return min(max(t, lo), hi)
+    raise ValueError(f"t = {t} is outside the domain [{lo}, {hi}]")
+
+
 def one_parameter(t, message: str = "expected one parameter t") -> None:
     """Refuse anything but a scalar ``t`` (arrays of any shape)."""
     if np.ndim(t) != 0:
@@ -136,25 +166,32 @@ def one_parameter(t, message: str = "expected one parameter t") -> None:
 
 def check_points(points, degree: int) -> np.ndarray:
     """``points`` as a read-only ``(n, 2)`` float array of finite values, ``n >= degree + 1``."""
+    p = check_point_array(points)
+    if len(p) < degree + 1:
+        raise ValueError(f"a degree-{degree} curve needs at least {degree + 1} control points, got {len(p)}")
+    return p
+
+
+def check_point_array(points, name: str = "points", count: str = "n") -> np.ndarray:
+    """``points`` as a read-only ``(count, 2)`` float array of finite values (control points, or the data points
+    of a fit with ``name="data points", count="m"``); the messages name the shape or the coordinate."""
     try:
         p = np.array(points, dtype=float)
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"points must be an (n, 2) array of numbers: {exc}") from None
+        raise ValueError(f"{name} must be an ({count}, 2) array of numbers: {exc}") from None
     if p.ndim != 2 or p.shape[1] != 2:
-        raise ValueError(f"points must have shape (n, 2), got {p.shape}")
-    _all_finite(p)
-    if len(p) < degree + 1:
-        raise ValueError(f"a degree-{degree} curve needs at least {degree + 1} control points, got {len(p)}")
+        raise ValueError(f"{name} must have shape ({count}, 2), got {p.shape}")
+    _all_finite(p, name=name)
     p.setflags(write=False)
     return p
 
 
-def _all_finite(p: np.ndarray, first: int = 0) -> None:
+def _all_finite(p: np.ndarray, first: int = 0, name: str = "points") -> None:
     """Raise naming the first point (``first + row``) with a coordinate that is not finite."""
     finite = np.isfinite(p)
     if not finite.all():
         i, c = np.argwhere(~finite)[0]
-        raise ValueError(f"points must be finite, point {first + i} has {'xy'[c]} = {p[i, c]}")
+        raise ValueError(f"{name} must be finite, point {first + i} has {'xy'[c]} = {p[i, c]}")
 
 
 def check_xy(xy, index: int | None = None) -> np.ndarray:
@@ -182,9 +219,11 @@ def check_weights(weights, n: int) -> np.ndarray:
     try:
         w = np.array(weights, dtype=float)
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"weights must be a sequence of n numbers: {exc}") from None
+        raise ValueError(f"weights must be {n} positive numbers: {exc}") from None
     if w.ndim != 1 or w.size != n:
-        raise ValueError(f"expected {n} weights, one per control point, got shape {w.shape}")
+        raise ValueError(
+            f"weights must have shape ({n},), one per control point, got {w.shape}; {n} points take {n} weights"
+        )
     good = np.isfinite(w) & (w > 0)
     if not good.all():
         i = int(np.argmin(good))

@@ -32,6 +32,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .checks import check_point_array
+
 __all__ = [
     "KINDS",
     "check_data",
@@ -48,18 +50,7 @@ KINDS = ("uniform", "chordal", "centripetal")
 
 def check_data(points) -> np.ndarray:
     """``points`` as a read-only ``(m, 2)`` float array, or ``ValueError`` naming the bad shape or coordinate."""
-    try:
-        p = np.array(points, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"data points must be an (m, 2) array of numbers: {exc}") from None
-    if p.ndim != 2 or p.shape[1] != 2:
-        raise ValueError(f"data points must have shape (m, 2), got {p.shape}")
-    bad = np.argwhere(~np.isfinite(p))
-    if bad.size:
-        i, c = bad[0]
-        raise ValueError(f"data points must be finite, point {i} has {'xy'[c]} = {p[i, c]}")
-    p.setflags(write=False)
-    return p
+    return check_point_array(points, "data points", "m")
 
 
 def _check_kind(kind) -> str:

@@ -40,17 +40,16 @@ def weight_scale(weights: np.ndarray) -> float:
 
 
 def homogeneous(points: np.ndarray, weights: np.ndarray, scale: float = 1.0) -> np.ndarray:
-    """``(n, 3)`` rows ``(s w x, s w y, s w)`` of ``points`` ``(n, 2)`` with ``weights`` ``(n,)``, ``s = scale``."""
-    out = np.empty((len(points), 3))
-    np.multiply(weights, scale, out=out[:, 2])
-    np.multiply(points, out[:, 2:], out=out[:, :2])
+    """Rows ``(s w x, s w y, s w)`` ``(..., 3)`` of ``points`` ``(..., 2)`` with ``weights`` ``(...)``, ``s = scale``."""
+    out = np.empty(points.shape[:-1] + (3,))
+    np.multiply(weights, scale, out=out[..., 2])
+    np.multiply(points, out[..., 2:], out=out[..., :2])
     return out
 
 
 def project(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """``(points, weights)`` of homogeneous rows ``(n, 3)``."""
-    w = rows[:, 2]
-    return rows[:, :2] / w[:, None], w.copy()
+    """``(points, weights)`` of homogeneous rows ``(..., 3)``: ``(X / W, Y / W)`` ``(..., 2)`` and ``W`` ``(...)``."""
+    return rows[..., :2] / rows[..., 2:], rows[..., 2].copy()
 
 
 def project_derivatives(H: list[np.ndarray]) -> list[np.ndarray]:
