@@ -21,7 +21,7 @@ from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 from bspline_editor.core import Curve
-from test_core_helpers import local_scipy_piece, random_curve
+from oracles_core import local_scipy_piece, random_curve
 
 __all__ = [
     "CURVE_TAKES_WEIGHTS",

@@ -4,7 +4,7 @@ scipy's ``BSpline.design_matrix`` (values) and ``BSpline(t, I, d)(x, nu=r)`` (ev
 derivative of every basis function) are the independent oracle, on random valid
 knot vectors: clamped, unclamped, periodic, with repeated knots, degrees 1..7.
 Values agree to 1e-12; the ``r``-th derivative to 1e-12 of its natural size on
-the span (see :func:`test_core_helpers.derivative_scale`).
+the span (see :func:`oracles_core.derivative_scale`).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 from bspline_editor.core import basis, basis_factors, basis_matrix, find_spans
-from test_core_helpers import (
+from oracles_core import (
     derivative_scale,
     local_scipy_piece,
     random_open_knots,

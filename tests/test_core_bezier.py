@@ -12,7 +12,7 @@ import pytest
 from bspline_editor.core import Curve, bezier_pieces, bezier_segments, de_boor
 from bspline_editor.examples import wave
 from oracles_construction import CURVE_TAKES_WEIGHTS, DEGREES, close, make_case, nonempty_spans, rational_point, scale
-from test_core_helpers import local_scipy_piece
+from oracles_core import local_scipy_piece
 
 
 @pytest.mark.parametrize("closed", [False, True])

@@ -11,29 +11,16 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.interpolate import BSpline
 
 from bspline_editor.core import Curve, clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
-from test_core_helpers import (
+from oracles_core import (
     derivative_scale,
-    local_scipy_piece,
     random_curve,
     sample_parameters,
-    scipy_agrees_on_span,
+    scipy_curve,
 )
 
 DEGREES = range(1, 8)
-
-
-def scipy_curve(curve: Curve, t: np.ndarray, r: int) -> np.ndarray:
-    """scipy's ``C^(r)(t)`` on the curve's knots and coefficients; at a right end whose span is empty, the book's piece."""
-    knots, d, c = curve.knots, curve.degree, curve.coefficients
-    out = BSpline(knots, c, d, extrapolate=False)(t, nu=r)
-    differ = ~scipy_agrees_on_span(knots, d, t)
-    for m in np.flatnonzero(differ):
-        i = find_spans(knots, d, t[m : m + 1])[0]
-        out[m] = local_scipy_piece(knots, d, i, c)(t[m], nu=r)
-    return out
 
 
 def size(curve: Curve, t: np.ndarray, r: int) -> np.ndarray:

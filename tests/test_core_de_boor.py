@@ -21,7 +21,7 @@ from oracles_construction import (
     textbook_de_boor,
     textbook_span,
 )
-from test_core_helpers import sample_parameters
+from oracles_core import sample_parameters
 
 
 @pytest.mark.parametrize("rational", [False, True])

@@ -22,25 +22,9 @@ from bspline_editor.core import (
     periodic_uniform_knots,
 )
 
+from oracles_core import KNOTS, POINTS, knots_with, raises
+
 NAN, INF = float("nan"), float("inf")
-POINTS = np.column_stack([np.arange(10.0), np.sin(np.arange(10.0))])  # 10 points
-KNOTS = clamped_uniform_knots(10, 2)  # the page's {0,0,0,1,...,7,8,8,8}
-
-
-def knots_with(index, value, base=KNOTS):
-    k = np.array(base, dtype=float)
-    k[index] = value
-    return k
-
-
-def raises(call, *fragments):
-    """``call()`` raises ``ValueError`` whose message contains every fragment (case-insensitive)."""
-    with pytest.raises(ValueError) as info:
-        call()
-    message = str(info.value).lower()
-    for fragment in fragments:
-        assert str(fragment).lower() in message, f"{fragment!r} not in {message!r}"
-    return message
 
 
 # -- degree ----------------------------------------------------------------------------------

@@ -17,8 +17,7 @@ from hypothesis import strategies as st
 
 from bspline_editor.core import Curve, find_spans
 from bspline_editor.core.evaluation import TABLE_FROM
-from test_core_curve import scipy_curve
-from test_core_helpers import derivative_scale, random_curve
+from oracles_core import derivative_scale, many_parameters, random_curve, scipy_curve
 
 DEGREES = range(1, 8)
 pytestmark = pytest.mark.filterwarnings("error")
@@ -29,12 +28,6 @@ def size(curve: Curve, t: np.ndarray, r: int) -> np.ndarray:
     spans = find_spans(curve.knots, d, t)
     windows = curve.coefficients[spans[:, None] - d + np.arange(d + 1)]
     return derivative_scale(curve.knots, d, spans, min(r, d)) * np.abs(windows).max(axis=(1, 2))
-
-
-def many_parameters(rng, curve: Curve, count: int) -> np.ndarray:
-    lo, hi = curve.domain
-    inner = curve.knot_values_in_domain()
-    return np.concatenate([rng.uniform(lo, hi, count - len(inner)), inner])
 
 
 @pytest.mark.parametrize("closed", [False, True], ids=["open", "closed"])

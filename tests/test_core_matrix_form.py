@@ -10,7 +10,7 @@ from bspline_editor.core import de_boor
 from bspline_editor.core.matrix_form import matrix_form_at
 from bspline_editor.examples import figure_6_7
 from oracles_construction import DEGREES, close, make_case, scale
-from test_core_helpers import sample_parameters
+from oracles_core import sample_parameters
 
 
 @pytest.mark.parametrize("closed", [False, True])

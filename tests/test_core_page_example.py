@@ -13,7 +13,7 @@ import pytest
 
 from bspline_editor.core import Curve, SpanSampler, basis, basis_matrix, clamped_uniform_knots, periodic_uniform_knots
 from bspline_editor.examples import figure_6_7
-from test_core_helpers import random_open_knots, random_periodic_knots
+from oracles_core import random_open_knots, random_periodic_knots
 
 PAGE_KNOTS = [0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 8, 8]
 

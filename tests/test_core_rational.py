@@ -15,7 +15,6 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.interpolate import BSpline
 
 from bspline_editor import examples
 from bspline_editor.core import Curve, LodSampler, SpanSampler, basis, rational_basis
@@ -26,10 +25,8 @@ from bspline_editor.core.level_of_detail import apply_plan, curve_plan
 from bspline_editor.core.matrix_form import matrix_form_at
 from bspline_editor.core.support import support_samples
 from lod_oracle import chord_errors
-from test_core_curve import scipy_curve
-from test_core_errors import POINTS, raises
-from test_core_evaluation import many_parameters as parameters
-from test_core_helpers import random_curve
+from oracles_core import POINTS, raises, random_curve, scipy_curve
+from oracles_core import many_parameters as parameters
 
 DEGREES = range(1, 8)
 pytestmark = pytest.mark.filterwarnings("error")

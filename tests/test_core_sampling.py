@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 
 from bspline_editor.core import Curve, SpanSampler, basis, clamped_uniform_knots, find_spans, multiplicities
 from bspline_editor.examples import wave
-from test_core_helpers import derivative_scale, random_curve
+from oracles_core import derivative_scale, random_curve
 
 DEGREES = range(1, 8)
 EPS = np.finfo(float).eps

@@ -19,7 +19,7 @@ from bspline_editor.core import Curve
 from bspline_editor.core import curve as curve_module
 from bspline_editor.core.changes import CurveChange
 from bspline_editor.editing import drag_knot, movable_knot_mask
-from test_core_errors import POINTS, knots_with, raises
+from oracles_core import POINTS, knots_with, raises
 
 pytestmark = pytest.mark.filterwarnings("error")
 

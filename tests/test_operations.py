@@ -12,7 +12,7 @@ from scipy.interpolate import BSpline, insert
 from bspline_editor.core import Curve, clamped_uniform_knots, multiplicities
 from bspline_editor.core import operations as ops
 from bspline_editor.examples import figure_6_7, wave
-from test_core_helpers import random_curve
+from oracles_core import random_curve
 
 DEGREES = range(1, 8)
 
