@@ -6,15 +6,13 @@
   coordinates, the NURBS oracle;
 * ``blossom_tolerance``: a forward error bound for blossoms with arguments outside the span;
 * ``make_case`` / ``cases``: random curves (repeated knots likely), degrees 1 to 7,
-  open and closed, and weights from 0.01 to 100;
-* ``WeightedCurve``: a stand-in for the coming rational ``Curve``.
+  open and closed, rational ones with weights from 0.01 to 100;
+* ``plain``: the same curve without its weights.
 
 A helper module, not a test file: pytest collects nothing here.
 """
 
 from __future__ import annotations
-
-import inspect
 
 import numpy as np
 from hypothesis import strategies as st
@@ -24,10 +22,8 @@ from bspline_editor.core import Curve
 from oracles_core import local_scipy_piece, random_curve
 
 __all__ = [
-    "CURVE_TAKES_WEIGHTS",
     "DEGREES",
     "TOL",
-    "WeightedCurve",
     "blossom_tolerance",
     "cases",
     "close",
@@ -36,6 +32,7 @@ __all__ = [
     "make_case",
     "nonempty_spans",
     "pick_span",
+    "plain",
     "random_weights",
     "rational_point",
     "scale",
@@ -45,7 +42,6 @@ __all__ = [
 
 DEGREES = range(1, 8)
 TOL = 1e-12
-CURVE_TAKES_WEIGHTS = "weights" in inspect.signature(Curve).parameters
 
 
 def random_weights(rng: np.random.Generator, n: int) -> np.ndarray:
@@ -54,11 +50,20 @@ def random_weights(rng: np.random.Generator, n: int) -> np.ndarray:
 
 
 def make_case(seed: int, degree: int, closed: bool, rational: bool, extra: int | None = None):
-    """A random curve (repeated knots likely) and its weights (``None`` when not rational)."""
+    """``(rng, curve, weights)``: a random curve (repeated knots likely), with ``rational`` a rational ``Curve``
+    of random ``weights`` (``None`` when not rational)."""
     rng = np.random.default_rng(seed)
     n = degree + 1 + (int(rng.integers(0, 8)) if extra is None else extra)
     curve = random_curve(rng, degree, n, closed, repeat_probability=0.35)
-    return rng, curve, (random_weights(rng, n) if rational else None)
+    if not rational:
+        return rng, curve, None
+    weights = random_weights(rng, n)
+    return rng, Curve(curve.points, degree, curve.knots, closed, weights), weights
+
+
+def plain(curve: Curve) -> Curve:
+    """The same points and knots without weights: the polynomial B-spline."""
+    return Curve(curve.points, curve.degree, curve.knots, curve.closed)
 
 
 def scale(curve: Curve) -> float:
@@ -137,22 +142,6 @@ def nonempty_spans(curve: Curve) -> list[int]:
 
 def close(a, b, size: float, tol: float = TOL) -> bool:
     return bool(np.max(np.abs(np.asarray(a) - np.asarray(b)), initial=0.0) <= tol * size)
-
-
-class WeightedCurve(Curve):
-    """A stand-in for the coming rational ``Curve``: ``weights`` and ``rational`` attributes, nothing else."""
-
-    def __init__(self, points, degree, knots=None, closed=False, weights=None):
-        super().__init__(points, degree, knots, closed)
-        self._w = np.ones(self.n) if weights is None else np.asarray(weights, float)
-
-    @property
-    def weights(self):
-        return self._w
-
-    @property
-    def rational(self):
-        return bool(np.any(self._w != 1.0))
 
 
 cases = st.builds(

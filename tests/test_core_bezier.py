@@ -11,7 +11,7 @@ import pytest
 
 from bspline_editor.core import Curve, bezier_pieces, bezier_segments, de_boor
 from bspline_editor.examples import wave
-from oracles_construction import CURVE_TAKES_WEIGHTS, DEGREES, close, make_case, nonempty_spans, rational_point, scale
+from oracles_construction import DEGREES, close, make_case, nonempty_spans, rational_point, scale
 from oracles_core import local_scipy_piece
 
 
@@ -38,7 +38,7 @@ def test_rational_bezier_pieces_are_the_rational_pieces(degree, closed):
     """Each piece, evaluated as a rational Bézier curve by Bernstein polynomials, is the NURBS piece."""
     for seed in range(4):
         rng, curve, w = make_case(6800 + 100 * degree + seed, degree, closed, True)
-        pieces = bezier_pieces(curve, weights=w)
+        pieces = bezier_pieces(curve)
         assert pieces.rational
         np.testing.assert_array_equal(pieces.spans, nonempty_spans(curve))
         for s, a, b, P, W in zip(*pieces):
@@ -89,21 +89,17 @@ def test_bezier_pieces_scale_to_a_thousand_points():
 
 def test_rational_bezier_segments_carry_their_weights():
     rng, curve, w = make_case(7900, 3, False, True)
-    if not CURVE_TAKES_WEIGHTS:
-        with pytest.raises(ValueError, match="Curve does not take weights yet: use bezier_pieces"):
-            bezier_segments(curve, weights=w)
-        return
-    pieces = bezier_pieces(curve, weights=w)  # pragma: no cover - once Curve takes weights
-    for seg, W in zip(bezier_segments(curve, weights=w), pieces.weights):
+    pieces = bezier_pieces(curve)
+    for seg, W in zip(bezier_segments(curve), pieces.weights):
         np.testing.assert_array_equal(seg.weights, W)
 
 
 @pytest.mark.parametrize("closed", [False, True])
 def test_bezier_pieces_of_some_spans_are_those_rows_of_all(closed):
     rng, curve, w = make_case(8100 + closed, 4, closed, True, extra=9)
-    every = bezier_pieces(curve, weights=w)
+    every = bezier_pieces(curve)
     chosen = [int(s) for s in every.spans[[2, 0, 3]]] + [-5, 0, 10**6, int(every.spans[2])]
-    some = bezier_pieces(curve, weights=w, spans=chosen)
+    some = bezier_pieces(curve, spans=chosen)
     rows = np.searchsorted(every.spans, sorted({int(s) for s in every.spans[[0, 2, 3]]}))
     np.testing.assert_array_equal(some.spans, every.spans[rows])
     for a, b in zip(some, every):

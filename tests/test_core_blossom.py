@@ -20,6 +20,7 @@ from oracles_construction import (
     make_case,
     nonempty_spans,
     pick_span,
+    plain,
     rational_point,
     scale,
 )
@@ -33,9 +34,9 @@ def test_blossom_gives_the_control_points_and_the_curve(case):
     i = pick_span(rng, curve)
     for j in range(i - d, i + 1):
         u = knots[j + 1 : j + d + 1]  # outside the span: the recursion extrapolates, so the bound decides
-        assert close(blossom(curve, u, i, weights=w), curve.coefficients[j], 1.0, blossom_tolerance(curve, w, u, i))
+        assert close(blossom(curve, u, i), curve.coefficients[j], 1.0, blossom_tolerance(curve, w, u, i))
     for t in np.concatenate([rng.uniform(knots[i], knots[i + 1], 5), knots[i : i + 2]]):
-        assert close(blossom(curve, [t] * d, i, weights=w), rational_point(curve, w, i, t)[0], scale(curve))
+        assert close(blossom(curve, [t] * d, i), rational_point(curve, w, i, t)[0], scale(curve))
         if w is None and knots[i] <= t < knots[i + 1]:
             assert close(blossom(curve, [t] * d, i), curve.evaluate([t])[0], scale(curve))
 
@@ -47,10 +48,10 @@ def test_blossom_is_symmetric(case):
     d, knots = curve.degree, curve.knots
     i = pick_span(rng, curve)
     u = rng.uniform(knots[i], knots[i + 1], d)
-    value = blossom(curve, u, i, weights=w)
+    value = blossom(curve, u, i)
     perms = list(itertools.permutations(range(d)))
     for p in [perms[m] for m in rng.choice(len(perms), min(len(perms), 12), replace=False)]:
-        assert close(blossom(curve, u[list(p)], i, weights=w), value, scale(curve))
+        assert close(blossom(curve, u[list(p)], i), value, scale(curve))
 
 
 @settings(max_examples=80, deadline=None)
@@ -68,7 +69,7 @@ def test_blossom_is_affine_in_each_argument(case):
     for m in range(d):
         ux, uy, um = u.copy(), u.copy(), u.copy()
         ux[m], uy[m], um[m] = x, y, lam * x + (1 - lam) * y
-        fx, fy, fm = (blossom(curve, v, i, weights=w, homogeneous=True) for v in (ux, uy, um))
+        fx, fy, fm = (blossom(curve, v, i, homogeneous=True) for v in (ux, uy, um))
         size = max(np.max(np.abs(fx)), np.max(np.abs(fy)), 1e-300)
         assert close(fm, lam * fx + (1 - lam) * fy, size, 1e-11)
     if w is None:
@@ -83,7 +84,7 @@ def test_blossom_labels_give_de_boors_points(case):
     d = curve.degree
     t = float(rng.uniform(*curve.domain))
     labels = blossom_arguments(curve, t)
-    c = de_boor_construction(curve, t, weights=w)
+    c = de_boor_construction(curve, t)
     assert labels.span == c.span and labels.t == c.t
     for k in range(d + 1):
         args, mask = labels.levels[k], labels.parameter_masks[k]
@@ -91,7 +92,7 @@ def test_blossom_labels_give_de_boors_points(case):
         assert np.all(np.count_nonzero(mask, axis=1) == k)
         assert np.all(args[mask] == c.t)
         assert np.all(np.diff(args, axis=1) >= 0)
-        got = blossom(curve, args, c.span, weights=w)  # all rows of the level at once
+        got = blossom(curve, args, c.span)  # all rows of the level at once
         for r in range(d + 1 - k):
             assert close(got[r], c.levels[k][r], 1.0, blossom_tolerance(curve, w, args[r], c.span)), (k, r)
     np.testing.assert_array_equal(labels.levels[0], labels.coefficient_arguments[c.coefficient_indices])
@@ -101,12 +102,12 @@ def test_blossom_takes_many_argument_lists_at_once():
     rng, curve, w = make_case(5100, 4, True, True)
     i = nonempty_spans(curve)[1]
     u = rng.uniform(curve.knots[i], curve.knots[i + 1], (3, 5, 4))
-    got = blossom(curve, u, i, weights=w)
+    got = blossom(curve, u, i)
     assert got.shape == (3, 5, 2)
     for idx in np.ndindex(3, 5):
-        np.testing.assert_array_equal(got[idx], blossom(curve, u[idx], i, weights=w))
-    assert blossom(curve, u, i, weights=w, homogeneous=True).shape == (3, 5, 3)
-    np.testing.assert_array_equal(blossom(curve, u[0, 0], i, homogeneous=True)[2], 1.0)
+        np.testing.assert_array_equal(got[idx], blossom(curve, u[idx], i))
+    assert blossom(curve, u, i, homogeneous=True).shape == (3, 5, 3)
+    np.testing.assert_array_equal(blossom(plain(curve), u[0, 0], i, homogeneous=True)[2], 1.0)
 
 
 def test_blossom_refuses_bad_input():

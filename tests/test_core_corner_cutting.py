@@ -12,12 +12,11 @@ from hypothesis import strategies as st
 from bspline_editor.core import Curve, corner_cutting, de_boor
 from bspline_editor.examples import figure_6_7
 from oracles_construction import (
-    CURVE_TAKES_WEIGHTS,
     DEGREES,
-    WeightedCurve,
     cases,
     close,
     make_case,
+    plain,
     rational_point,
     scale,
 )
@@ -78,11 +77,11 @@ def test_rational_corner_cutting_keeps_the_rational_curve(degree, closed):
         rng, curve, w = make_case(8800 + 100 * degree + seed, degree, closed, True)
         lo, hi = curve.domain
         for t in rng.uniform(lo, hi, 4):
-            cc = corner_cutting(curve, t, weights=w)
+            cc = corner_cutting(curve, t)
             check_cutting(curve, cc, w)
-            plain = corner_cutting(curve, t)
-            np.testing.assert_array_equal(cc.alphas, plain.alphas)  # Boehm's ratios do not depend on weights
-            np.testing.assert_array_equal(cc.legs, plain.legs)
+            polynomial = corner_cutting(plain(curve), t)
+            np.testing.assert_array_equal(cc.alphas, polynomial.alphas)  # Boehm's ratios do not depend on weights
+            np.testing.assert_array_equal(cc.legs, polynomial.legs)
             np.testing.assert_array_equal(cc.old_weights, w)
             # the new rational curve, by scipy on homogeneous coordinates, is the old one
             new = Curve(cc.new_points, degree, cc.new_knots, closed=closed)
@@ -93,14 +92,17 @@ def test_rational_corner_cutting_keeps_the_rational_curve(degree, closed):
 
 
 @pytest.mark.parametrize("closed", [False, True])
-def test_corner_cutting_on_a_weighted_curve_stand_in(closed):
-    rng, base, w = make_case(9600 + closed, 3, closed, True)
-    t = float(rng.uniform(*base.domain))
-    cc = corner_cutting(WeightedCurve(base.points, 3, base.knots, closed, weights=w), t)
+def test_corner_cutting_of_a_rational_curve_makes_the_rational_curve_after(closed):
+    rng, curve, w = make_case(9600 + closed, 3, closed, True)
+    t = float(rng.uniform(*curve.domain))
+    cc = corner_cutting(curve, t)
     assert cc.new_weights is not None
-    if not CURVE_TAKES_WEIGHTS:
-        with pytest.raises(ValueError, match="Curve does not take weights yet"):
-            cc.curve()
+    after = cc.curve()
+    assert after.rational and after.closed == closed
+    np.testing.assert_array_equal(after.weights, cc.new_weights)
+    np.testing.assert_array_equal(after.knots, curve.insert_knot(t).knots)
+    x = np.linspace(*curve.domain, 25)
+    assert close(after.evaluate(x), curve.evaluate(x), scale(curve), 1e-11)
 
 
 @settings(max_examples=60, deadline=None)
@@ -110,12 +112,12 @@ def test_corner_cutting_hypothesis(case, where):
     lo, hi = curve.domain
     t = lo + where * (hi - lo)
     try:
-        want = curve.insert_knot(t)
+        want = plain(curve).insert_knot(t)
     except ValueError:
         with pytest.raises(ValueError):
-            corner_cutting(curve, t, weights=w)
+            corner_cutting(curve, t)
         return
-    cc = corner_cutting(curve, t, weights=w)
+    cc = corner_cutting(curve, t)
     check_cutting(curve, cc, w)
     if w is None:
         assert close(cc.new_points, want.points, scale(curve))

@@ -1,6 +1,6 @@
 """De Boor's algorithm (:mod:`bspline_editor.core.de_boor`) against a textbook recursion, the page's
 matrices multiplied from the right (``basis_factors``), ``Curve.evaluate`` and scipy on homogeneous
-coordinates; degrees 1 to 7, open and closed, rational through explicit weights.
+coordinates; degrees 1 to 7, open and closed, rational curves with random weights.
 """
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from bspline_editor.core import basis_factors, de_boor, de_boor_construction
+from bspline_editor.core import Curve, basis_factors, de_boor, de_boor_construction
 from bspline_editor.examples import figure_6_7, wave
 from oracles_construction import (
     DEGREES,
@@ -16,6 +16,7 @@ from oracles_construction import (
     coefficient_weights,
     homogeneous_piece,
     make_case,
+    plain,
     rational_point,
     scale,
     textbook_de_boor,
@@ -33,7 +34,7 @@ def test_de_boor_matches_the_textbook_recursion(degree, closed, rational):
         d, knots, N = curve.degree, curve.knots, len(curve.coefficients)
         cw = coefficient_weights(curve, w)
         for t in sample_parameters(rng, knots, d, 15):
-            i, levels = de_boor(curve, t, weights=w)
+            i, levels = de_boor(curve, t)
             assert i == textbook_span(knots, d, N, t)
             expected = textbook_de_boor(knots, curve.coefficients, cw, d, t, i)
             assert len(levels) == d + 1
@@ -53,7 +54,7 @@ def test_de_boor_levels_are_the_page_matrices_multiplied_from_the_right(degree, 
         d = curve.degree
         cw = coefficient_weights(curve, w)
         for t in sample_parameters(rng, curve.knots, d, 10):
-            i, levels = de_boor(curve, t, weights=w)
+            i, levels = de_boor(curve, t)
             j, factors = basis_factors(curve.knots, d, t)
             assert i == j
             H = np.column_stack([curve.coefficients * cw[:, None], cw])[i - d : i + 1]
@@ -85,7 +86,7 @@ def test_rational_de_boor_point_is_the_nurbs_point(degree, closed):
     for seed in range(6):
         rng, curve, w = make_case(2300 + 100 * degree + seed, degree, closed, True)
         for t in sample_parameters(rng, curve.knots, degree, 10):
-            i, levels = de_boor(curve, t, weights=w)
+            i, levels = de_boor(curve, t)
             assert close(levels[degree], rational_point(curve, w, i, t), scale(curve))
 
 
@@ -106,16 +107,16 @@ def test_closed_de_boor_reduces_t_modulo_the_period(degree):
     rng, curve, w = make_case(3100 + degree, degree, True, True)
     lo, hi = curve.domain
     for t in rng.uniform(lo, hi, 5):
-        i, levels = de_boor(curve, t, weights=w)
+        i, levels = de_boor(curve, t)
         for shift in (-2, 1, 3):
-            j, other = de_boor(curve, t + shift * curve.period, weights=w)
+            j, other = de_boor(curve, t + shift * curve.period)
             if j == i:  # an ulp from a knot the reduced t may fall in the neighbouring span
                 for a, b in zip(levels, other):
                     assert close(a, b, scale(curve), 1e-9)
             assert close(other[degree], levels[degree], scale(curve), 1e-9)
     if np.count_nonzero(curve.knots == lo) <= degree:  # no jump at the seam: the curve closes
-        i, levels = de_boor(curve, hi)
-        np.testing.assert_allclose(levels[degree][0], de_boor(curve, lo)[1][degree][0], atol=1e-12 * scale(curve))
+        i, levels = de_boor(plain(curve), hi)
+        np.testing.assert_allclose(levels[degree][0], de_boor(plain(curve), lo)[1][degree][0], atol=1e-12 * scale(curve))
 
 
 @pytest.mark.parametrize("closed", [False, True])
@@ -124,8 +125,8 @@ def test_de_boor_construction_extras(degree, closed):
     for rational in (False, True):
         rng, curve, w = make_case(3900 + 10 * degree + rational, degree, closed, rational)
         for t in sample_parameters(rng, curve.knots, degree, 5):
-            c = de_boor_construction(curve, t, weights=w)
-            i, levels = de_boor(curve, t, weights=w)
+            c = de_boor_construction(curve, t)
+            i, levels = de_boor(curve, t)
             assert c.span == i and c.degree == degree and c.rational == rational
             for a, b in zip(c.levels, levels):
                 np.testing.assert_array_equal(a, b)
@@ -157,7 +158,7 @@ def test_de_boor_construction_extras(degree, closed):
 
 
 def test_de_boor_results_are_read_only():
-    c = de_boor_construction(wave(6, 3), 1.5, weights=np.linspace(1, 2, 6))
+    c = de_boor_construction(wave(6, 3).with_weights(np.linspace(1, 2, 6)), 1.5)
     for arrays in (c.levels, c.alphas, c.level_weights):
         for a in arrays:
             with pytest.raises(ValueError):
@@ -167,13 +168,13 @@ def test_de_boor_results_are_read_only():
 def test_weights_all_ones_or_all_equal_are_the_plain_curve():
     rng, curve, _ = make_case(4700, 4, False, False)
     t = 0.5 * sum(curve.domain)
-    i, plain = de_boor(curve, t)
-    _, ones = de_boor(curve, t, weights=np.ones(curve.n))
-    _, twos = de_boor(curve, t, weights=np.full(curve.n, 2.0))
-    for a, b, c in zip(plain, ones, twos):
+    i, polynomial = de_boor(curve, t)
+    _, ones = de_boor(curve.with_weights(np.ones(curve.n)), t)
+    _, twos = de_boor(curve.with_weights(np.full(curve.n, 2.0)), t)
+    for a, b, c in zip(polynomial, ones, twos):
         np.testing.assert_array_equal(a, b)
         assert close(a, c, scale(curve))
-    assert not de_boor_construction(curve, t, weights=np.ones(curve.n)).rational
+    assert not de_boor_construction(curve.with_weights(np.ones(curve.n)), t).rational
 
 
 def test_de_boor_refuses_bad_input():
@@ -189,13 +190,17 @@ def test_de_boor_refuses_bad_input():
     assert de_boor(curve, np.float32(1.5))[0] == de_boor(curve, np.array(1.5))[0] == de_boor(curve, 1.5)[0]
     with pytest.raises(ValueError, match="expected a Curve, got list"):
         de_boor([[0, 0]], 0.5)
+    # the weights are the curve's, checked where it is made
+    def weighted(weights):
+        return Curve(curve.points, curve.degree, curve.knots, weights=weights)
+
     with pytest.raises(ValueError, match=r"weights must have shape \(6,\), one per control point, got \(5,\)"):
-        de_boor(curve, 1.0, weights=np.ones(5))
+        de_boor(weighted(np.ones(5)), 1.0)
     with pytest.raises(ValueError, match="weight 2 is -1.0"):
-        de_boor(curve, 1.0, weights=[1, 1, -1, 1, 1, 1])
+        de_boor(weighted([1, 1, -1, 1, 1, 1]), 1.0)
     with pytest.raises(ValueError, match="weight 0 is 0.0"):
-        de_boor(curve, 1.0, weights=[0, 1, 1, 1, 1, 1])
+        de_boor(weighted([0, 1, 1, 1, 1, 1]), 1.0)
     with pytest.raises(ValueError, match="weight 5 is nan"):
-        de_boor(curve, 1.0, weights=[1, 1, 1, 1, 1, float("nan")])
+        de_boor(weighted([1, 1, 1, 1, 1, float("nan")]), 1.0)
     with pytest.raises(ValueError, match="weights must be 6 positive numbers"):
-        de_boor(curve, 1.0, weights=["a"] * 6)
+        de_boor(weighted(["a"] * 6), 1.0)

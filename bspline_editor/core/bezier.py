@@ -6,7 +6,9 @@ result of Piegl & Tiller's A5.6 (DecomposeCurve, §5.3). :func:`bezier_pieces`
 gives them as arrays (what the editor draws); :func:`bezier_segments` as one
 :class:`Curve` per span.
 
-Rational curves and the conventions: :mod:`.homogeneous`. Pure numpy.
+A rational curve's pieces are those of its homogeneous coefficients
+``(w x, w y, w)``; the points are their projections and the weights the homogeneous
+ones. Pure numpy.
 """
 
 from __future__ import annotations
@@ -15,8 +17,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .curve import Curve
-from .homogeneous import check_curve, coefficient_weights, curve_takes_weights, curve_weights, project, to_homogeneous
+from .curve import Curve, check_curve
+from .rational import homogeneous, project
 
 __all__ = ["BezierPieces", "bezier_pieces", "bezier_segments"]
 
@@ -41,7 +43,7 @@ class BezierPieces(NamedTuple):
         return bool(np.any(self.weights != 1.0))
 
 
-def bezier_pieces(curve: Curve, *, weights=None, spans=None) -> BezierPieces:
+def bezier_pieces(curve: Curve, *, spans=None) -> BezierPieces:
     """The Bézier control points of every non-empty span of the domain, all spans at once.
 
     On the span ``[a, b] = [t_i, t_{i+1}]`` the piece is the degree-``d`` Bézier
@@ -62,7 +64,7 @@ def bezier_pieces(curve: Curve, *, weights=None, spans=None) -> BezierPieces:
     order of ``i``, one per span.
     """
     curve = check_curve(curve)
-    w = curve_weights(curve, weights)
+    w = curve.weights if curve.rational else None
     d, knots = curve.degree, curve.knots
     N = len(curve.coefficients)
     if spans is None:
@@ -78,7 +80,7 @@ def bezier_pieces(curve: Curve, *, weights=None, spans=None) -> BezierPieces:
     window = s[:, None] - d + np.arange(d + 1)  # (S, d+1)
     P = curve.coefficients[window]
     if w is not None:
-        P = to_homogeneous(P, coefficient_weights(curve, w, window))
+        P = homogeneous(P, w[window % curve.n])
     # Point r takes b at levels 1..r and a at levels r+1..d. After level k the points
     # r >= k have all taken b so far and share one state: level k keeps k + 1 states,
     # the k that take a and the last one (all b) that also takes b.
@@ -96,25 +98,22 @@ def bezier_pieces(curve: Curve, *, weights=None, spans=None) -> BezierPieces:
     if w is None:
         points, pw = result, np.ones(result.shape[:2])
     else:
-        points, pw = project(result), result[..., 2]
+        points, pw = project(result)
     return BezierPieces(s, a, b, points, pw)
 
 
 
-def bezier_segments(curve: Curve, *, weights=None) -> list[Curve]:
+def bezier_segments(curve: Curve) -> list[Curve]:
     """One :class:`Curve` per non-empty span of the domain: the span's piece as a Bézier curve.
 
     Each has the curve's degree ``d``, the ``d + 1`` control points of
     :func:`bezier_pieces` and the single-span clamped knots ``[a]*(d+1) + [b]*(d+1)``
     on ``[a, b] = [t_i, t_{i+1}]``, so on its span it equals the original to
-    rounding. A rational curve's segments carry their weights (``weights=``); this
-    needs :class:`Curve` to take weights, and raises ``ValueError`` until it does.
+    rounding. A rational curve's segments carry their weights.
     """
-    pieces = bezier_pieces(curve, weights=weights)
+    pieces = bezier_pieces(curve)
     d = curve.degree
     rational = pieces.rational
-    if rational and not curve_takes_weights():
-        raise ValueError("this curve is rational, but Curve does not take weights yet: use bezier_pieces")
     out = []
     for a, b, p, w in zip(pieces.left, pieces.right, pieces.points, pieces.weights):
         knots = np.concatenate([np.full(d + 1, a), np.full(d + 1, b)])

@@ -8,19 +8,38 @@ different argument at every level, and it labels the whole construction:
 ``c_j = f_i(t_{j+1}, .., t_{j+d})`` for ``j = i-d .. i``, and
 ``P_j^[k] = f_i(t_{j+1}, .., t_{j+d-k}, t, .., t)`` with ``t`` repeated ``k`` times.
 
-Rational curves and the conventions: :mod:`.homogeneous`. Pure numpy.
+A rational curve's blossom is that of its homogeneous piece ``(w x, w y, w)``;
+the span of ``t`` and the checks of ``t`` are de Boor's (:func:`.de_boor.span_of`).
+Pure numpy.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numbers
+
 import numpy as np
 
-from .curve import Curve
-from .homogeneous import check_curve, check_span, coefficient_weights, curve_weights, project, span_of, to_homogeneous
+from .curve import Curve, check_curve
+from .de_boor import span_of
+from .rational import homogeneous as homogeneous_rows
+from .rational import project
 
-__all__ = ["BlossomLabels", "blossom", "blossom_arguments", "format_blossom"]
+__all__ = ["BlossomLabels", "blossom", "blossom_arguments", "check_span", "format_blossom"]
+
+
+def check_span(curve: Curve, span) -> int:
+    """``span`` as the index of a non-empty span ``[t_span, t_{span+1})`` of the domain, or ``ValueError``."""
+    if isinstance(span, (bool, np.bool_)) or not isinstance(span, numbers.Integral):
+        raise ValueError(f"span must be an integer knot index, got {span!r}")
+    span = int(span)
+    d, knots, N = curve.degree, curve.knots, len(curve.coefficients)
+    if not d <= span < N:
+        raise ValueError(f"span {span} is not a span of the domain: the domain's spans are {d} .. {N - 1}")
+    if not knots[span] < knots[span + 1]:
+        raise ValueError(f"span {span} is empty: t_{span} = t_{span + 1} = {knots[span]}")
+    return span
 
 
 def _blossom_kernel(knots: np.ndarray, d: int, spans: np.ndarray, P: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -40,7 +59,7 @@ def _blossom_kernel(knots: np.ndarray, d: int, spans: np.ndarray, P: np.ndarray,
     return P[..., 0, :]
 
 
-def blossom(curve: Curve, u, span, *, weights=None, homogeneous: bool = False) -> np.ndarray:
+def blossom(curve: Curve, u, span, *, homogeneous: bool = False) -> np.ndarray:
     """The polar form (blossom) ``f_i(u_1, .., u_d)`` of the polynomial piece on ``[t_i, t_{i+1})``, ``i = span``.
 
     Ramshaw's blossom: the unique function of ``d`` arguments that is symmetric,
@@ -73,14 +92,12 @@ def blossom(curve: Curve, u, span, *, weights=None, homogeneous: bool = False) -
     bad = np.argwhere(~np.isfinite(args))
     if bad.size:
         raise ValueError(f"u must be finite, u{[int(x) for x in bad[0]]} is {args[tuple(bad[0])]}")
-    w = curve_weights(curve, weights)
-    index = np.arange(span - d, span + 1)
-    P = curve.coefficients[index]
-    if w is not None or homogeneous:
-        cw = coefficient_weights(curve, w, index) if w is not None else np.ones(d + 1)
-        P = to_homogeneous(P, cw)
+    P = curve.coefficients[span - d : span + 1]
+    if curve.rational or homogeneous:
+        index = np.arange(span - d, span + 1) % curve.n
+        P = homogeneous_rows(P, curve.weights[index] if curve.rational else np.ones(d + 1))
     result = _blossom_kernel(curve.knots, d, np.asarray(span), P, args)
-    return result if homogeneous else project(result)
+    return result if homogeneous or not curve.rational else project(result)[0]
 
 
 def _format_number(value: float, digits: int) -> str:

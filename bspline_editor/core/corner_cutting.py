@@ -7,7 +7,8 @@ A5.1): inserting ``t`` into span ``k`` puts ``d`` new points
 :func:`corner_cutting` returns both polygons and the leg and ratio of every new
 point, numbered as :meth:`Curve.insert_knot` numbers them.
 
-Rational curves and the conventions: :mod:`.homogeneous`. Pure numpy.
+A rational curve's points are blended in homogeneous coordinates ``(w x, w y, w)``.
+Pure numpy.
 """
 
 from __future__ import annotations
@@ -16,8 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .curve import Curve
-from .homogeneous import check_curve, check_number, curve_takes_weights, curve_weights, project, span_of, to_homogeneous
+from .checks import check_real
+from .curve import Curve, check_curve
+from .de_boor import span_of
+from .rational import homogeneous, project
 
 __all__ = ["CornerCutting", "corner_cutting"]
 
@@ -55,17 +58,13 @@ class CornerCutting:
     new_weights: np.ndarray | None
 
     def curve(self) -> Curve:
-        """The curve after the insertion (with ``new_weights`` once :class:`Curve` takes weights)."""
-        if self.new_weights is None:
-            return Curve(self.new_points, self.degree, self.new_knots, closed=self.closed)
-        if not curve_takes_weights():
-            raise ValueError("this curve is rational, but Curve does not take weights yet")
+        """The curve after the insertion (with ``new_weights`` when rational)."""
         return Curve(self.new_points, self.degree, self.new_knots, closed=self.closed, weights=self.new_weights)
 
 
 def _insertion_parameter(curve: Curve, t) -> tuple[float, int]:
     """``t`` checked for insertion as :meth:`Curve.insert_knot` checks it, and its span ``k``."""
-    value = check_number("knot value t", t)
+    value = check_real("knot value t", t)
     lo, hi = curve.domain
     if curve.closed:
         value = float(curve.reduce_parameters([value])[0]) if not lo <= value <= hi else value
@@ -96,7 +95,7 @@ def _extended_knots(curve: Curve, j: np.ndarray) -> np.ndarray:
     return knots[j - r * n] + r * T
 
 
-def corner_cutting(curve: Curve, t, *, weights=None) -> CornerCutting:
+def corner_cutting(curve: Curve, t) -> CornerCutting:
     """Knot insertion at ``t`` as corner cutting: the old polygon, the new one, and where each new point sits.
 
     Boehm's algorithm (Boehm 1980; Piegl & Tiller A5.1): for ``t`` in span
@@ -111,7 +110,7 @@ def corner_cutting(curve: Curve, t, *, weights=None) -> CornerCutting:
     see :class:`CornerCutting`.
     """
     curve = check_curve(curve)
-    w = curve_weights(curve, weights)
+    w = curve.weights if curve.rational else None
     t, k = _insertion_parameter(curve, t)
     d, knots, n = curve.degree, curve.knots, curve.n
     j = np.arange(k - d + 1, k + 1)  # the cut points; t_j .. t_{j+d} are stored knots
@@ -139,11 +138,10 @@ def corner_cutting(curve: Curve, t, *, weights=None) -> CornerCutting:
         new_points = (1.0 - ratios)[:, None] * P[first] + ratios[:, None] * P[second]
         new_weights = None
     else:
-        H = to_homogeneous(P, w)
+        H = homogeneous(P, w)
         Hn = (1.0 - alphas)[:, None] * H[first] + alphas[:, None] * H[second]
-        new_weights = Hn[:, 2]
+        new_points, new_weights = project(Hn)
         ratios = alphas * w[second] / new_weights
-        new_points = project(Hn)
         new_points[~cut] = P[first[~cut]]
     if curve.closed:
         new_knots = _closed_knots_after(curve, t, k)

@@ -15,7 +15,16 @@ the one point ``C(t)``. Level ``k`` point ``j`` (``j = i-d+k .. i``) is
 
     P_j^[k] = (1 - a) P_{j-1}^[k-1] + a P_j^[k-1],   a = w_{d-k+1,j}(t) = (t - t_j) / (t_{j+d+1-k} - t_j).
 
-Rational curves and the conventions: :mod:`.homogeneous`. Pure numpy.
+**Rational curves** (``curve.rational``): the recursion runs on the homogeneous
+points ``(w x, w y, w)`` of the curve's weights (wrapped like the points on a
+closed curve) and each returned point is projected; a curve whose weights are
+all equal is the plain B-spline and takes the plain path.
+
+Conventions are the core's: the span of ``t`` is the ``i`` with
+``t_i <= t < t_{i+1}``, the right end of the domain in the last non-empty span
+(:func:`.knots.last_span`); a closed curve reduces ``t`` modulo its period
+(:func:`span_of`, which :mod:`.blossom` shares). Bad input raises ``ValueError``
+naming the problem and the value. Pure numpy.
 """
 
 from __future__ import annotations
@@ -25,10 +34,24 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .curve import Curve
-from .homogeneous import check_curve, coefficient_weights, curve_weights, span_of
+from .checks import check_real, domain_parameter
+from .curve import Curve, check_curve
+from .knots import last_span
 
-__all__ = ["DeBoorConstruction", "de_boor", "de_boor_construction"]
+__all__ = ["DeBoorConstruction", "de_boor", "de_boor_construction", "span_of"]
+
+
+def span_of(curve: Curve, t) -> tuple[float, int]:
+    """``(t, i)``: ``t`` checked (one real number; reduced modulo the period on a closed curve, refused
+    outside the domain of an open one) and its span ``t_i <= t < t_{i+1}``, the right end in the last
+    non-empty span."""
+    lo, hi = curve.domain
+    value = domain_parameter(check_real("t", t), lo, hi, curve.period)
+    knots = curve.knots
+    i = int(np.searchsorted(knots, value, "right")) - 1
+    if i >= len(curve.coefficients):  # t = t_N
+        i = last_span(knots, curve.degree)
+    return value, i
 
 
 @functools.lru_cache(maxsize=None)
@@ -100,17 +123,16 @@ class DeBoorConstruction:
         return tuple(out)
 
 
-def _de_boor_kernel(curve: Curve, t, weights):
+def _de_boor_kernel(curve: Curve, t):
     """``(t, i, w, H, a)`` shared by :func:`de_boor` and :func:`de_boor_construction`.
 
-    ``t`` checked (reduced on a closed curve), ``i`` its span, ``w`` the weights or
-    ``None``. ``H`` (shape ``((d+1)(d+2)/2, c)``) holds all levels one after the
+    ``t`` checked (reduced on a closed curve), ``i`` its span, ``w`` the weights of
+    ``c_{i-d} .. c_i`` (``None`` when the curve is not rational). ``H`` (shape ``((d+1)(d+2)/2, c)``) holds all levels one after the
     other, homogeneous (``c = 3``) for a rational curve: level 0 in rows ``0 .. d``,
     then ``d`` rows of level 1, and so on; ``a`` the ratios of all levels in the
     same order (:func:`_triangle`). About ``3d + 10`` small numpy operations.
     """
     t, i = span_of(curve, t)
-    w = curve_weights(curve, weights)
     d, knots = curve.degree, curve.knots
     lower, upper, bounds = _triangle(d)
     left = knots[lower + i]
@@ -118,14 +140,14 @@ def _de_boor_kernel(curve: Curve, t, weights):
     a2 = a[:, None]
     b2 = 1.0 - a2
     P = curve.coefficients[i - d : i + 1]
+    w = _window_weights(curve, i)
     c = 2 if w is None else 3
     H = np.empty(((d + 1) * (d + 2) // 2, c))
     if w is None:
         H[: d + 1] = P
     else:
-        cw = coefficient_weights(curve, w, np.arange(i - d, i + 1))
-        np.multiply(P, cw[:, None], out=H[: d + 1, :2])
-        H[: d + 1, 2] = cw
+        np.multiply(P, w[:, None], out=H[: d + 1, :2])
+        H[: d + 1, 2] = w
     start = 0
     for k in range(1, d + 1):
         stop = start + d + 2 - k  # level k-1 is H[start:stop]
@@ -135,6 +157,16 @@ def _de_boor_kernel(curve: Curve, t, weights):
         out += a2[s] * H[start + 1 : stop]
         start = stop
     return t, i, w, H, a
+
+
+def _window_weights(curve: Curve, i: int) -> np.ndarray | None:
+    """The weights of ``c_{i-d} .. c_i`` (``w_{j mod n}`` on a closed curve), ``None`` for a non-rational curve."""
+    if not curve.rational:
+        return None
+    d, n = curve.degree, curve.n
+    if not curve.closed or i < n:
+        return curve.weights[i - d : i + 1]
+    return curve.weights[np.arange(i - d, i + 1) % n]
 
 
 def _level_views(flat: np.ndarray, d: int) -> tuple[np.ndarray, ...]:
@@ -156,7 +188,7 @@ def _projected_levels(curve: Curve, i: int, w, H: np.ndarray) -> tuple[np.ndarra
     return _level_views(H, d)
 
 
-def de_boor(curve: Curve, t, *, weights=None) -> tuple[int, tuple[np.ndarray, ...]]:
+def de_boor(curve: Curve, t) -> tuple[int, tuple[np.ndarray, ...]]:
     """De Boor's algorithm at one ``t``: ``(i, levels)``.
 
     ``i`` is the span of ``t`` (``t_i <= t < t_{i+1}``, after reducing ``t`` modulo
@@ -166,20 +198,20 @@ def de_boor(curve: Curve, t, *, weights=None) -> tuple[int, tuple[np.ndarray, ..
     ``(d+1-k, 2)``: row ``r`` is ``(1 - a) levels[k-1][r] + a levels[k-1][r+1]`` with
     ``a = w_{d-k+1,j}(t)``, ``j = i-d+k+r``. ``levels[d][0]`` is ``C(t)``.
 
-    Rational curves (``curve.weights``, or ``weights=``): the recursion runs on
+    Rational curves (``curve.rational``): the recursion runs on
     ``(w x, w y, w)`` and every level is returned projected (``levels[0]`` the
     points themselves). An open curve refuses ``t`` outside its domain.
     :func:`de_boor_construction` gives the ratios, weights and indices as well.
     """
     curve = check_curve(curve)
-    _, i, w, H, _ = _de_boor_kernel(curve, t, weights)
+    _, i, w, H, _ = _de_boor_kernel(curve, t)
     return i, _projected_levels(curve, i, w, H)
 
 
-def de_boor_construction(curve: Curve, t, *, weights=None) -> DeBoorConstruction:
+def de_boor_construction(curve: Curve, t) -> DeBoorConstruction:
     """:func:`de_boor` with everything the editor draws and labels: see :class:`DeBoorConstruction`."""
     curve = check_curve(curve)
-    t, i, w, H, a = _de_boor_kernel(curve, t, weights)
+    t, i, w, H, a = _de_boor_kernel(curve, t)
     d, knots = curve.degree, curve.knots
     lower, upper, bounds = _triangle(d)
     a.setflags(write=False)
