@@ -5,7 +5,9 @@ A5.1): inserting ``t`` into span ``k`` puts ``d`` new points
 ``q_j = (1 - a_j) c_{j-1} + a_j c_j`` on the legs of the old polygon,
 ``a_j = (t - t_j) / (t_{j+d} - t_j)``, ``j = k-d+1 .. k``; the other points stay.
 :func:`corner_cutting` returns both polygons and the leg and ratio of every new
-point, numbered as :meth:`Curve.insert_knot` numbers them.
+point, numbered as :meth:`Curve.insert_knot` numbers them. ``t`` is checked, and
+the knot vector after is made, by the code of :meth:`Curve.insert_knot` itself
+(:func:`.insertion.insertion_value`, :func:`.insertion.insert_once`).
 
 A rational curve's points are blended in homogeneous coordinates ``(w x, w y, w)``.
 Pure numpy.
@@ -19,7 +21,8 @@ import numpy as np
 
 from .checks import check_real
 from .curve import Curve, check_curve
-from .de_boor import span_of
+from .insertion import insert_once, insertion_value
+from .knots import find_spans
 from .rational import homogeneous, project
 
 __all__ = ["CornerCutting", "corner_cutting"]
@@ -62,39 +65,6 @@ class CornerCutting:
         return Curve(self.new_points, self.degree, self.new_knots, closed=self.closed, weights=self.new_weights)
 
 
-def _insertion_parameter(curve: Curve, t) -> tuple[float, int]:
-    """``t`` checked for insertion as :meth:`Curve.insert_knot` checks it, and its span ``k``."""
-    value = check_real("knot value t", t)
-    lo, hi = curve.domain
-    if curve.closed:
-        value = float(curve.reduce_parameters([value])[0]) if not lo <= value <= hi else value
-        if value == hi:
-            value = lo
-    elif not lo <= value <= hi:
-        raise ValueError(f"cannot insert a knot at t = {value}: it is outside the domain [{lo}, {hi}]")
-    knots, d = curve.knots, curve.degree
-    m = int(np.searchsorted(knots, value, "right") - np.searchsorted(knots, value, "left"))
-    if m + 1 > d:
-        if not curve.closed and m == d + 1 and value in (lo, hi):
-            end = "start" if value == lo else "end"
-            raise ValueError(
-                f"cannot insert a knot at t = {value}: it is the clamped {end} of the domain, "
-                f"where the knot already has multiplicity {d + 1}"
-            )
-        raise ValueError(
-            f"cannot insert knot t = {value}: its multiplicity {m} would become {m + 1}, above the degree {d}"
-        )
-    return value, span_of(curve, value)[1]
-
-
-def _extended_knots(curve: Curve, j: np.ndarray) -> np.ndarray:
-    """Knots ``t_j`` of a closed curve for any index, ``t_{j+n} = t_j + T``; stored values where stored."""
-    knots, n, T = curve.knots, curve.n, curve.period
-    size = len(knots)
-    r = np.where(j < 0, -((-j + n - 1) // n), np.where(j >= size, (j - size) // n + 1, 0))
-    return knots[j - r * n] + r * T
-
-
 def corner_cutting(curve: Curve, t) -> CornerCutting:
     """Knot insertion at ``t`` as corner cutting: the old polygon, the new one, and where each new point sits.
 
@@ -110,9 +80,10 @@ def corner_cutting(curve: Curve, t) -> CornerCutting:
     see :class:`CornerCutting`.
     """
     curve = check_curve(curve)
+    d, knots, n, P = curve.degree, curve.knots, curve.n, curve.points
+    t = insertion_value(knots, P, d, curve.closed, check_real("knot value t", t))
+    k = int(find_spans(knots, d, t))
     w = curve.weights if curve.rational else None
-    t, k = _insertion_parameter(curve, t)
-    d, knots, n = curve.degree, curve.knots, curve.n
     j = np.arange(k - d + 1, k + 1)  # the cut points; t_j .. t_{j+d} are stored knots
     width = knots[j + d] - knots[j]
     a = np.where(width > 0, (t - knots[j]) / np.where(width > 0, width, 1.0), 0.0)
@@ -132,7 +103,6 @@ def corner_cutting(curve: Curve, t) -> CornerCutting:
     alphas = np.zeros(n + 1)
     alphas[cut] = a[jj[cut] - (k - d + 1)]
     second = np.where(cut, second, first)
-    P = curve.points
     if w is None:
         ratios = alphas
         new_points = (1.0 - ratios)[:, None] * P[first] + ratios[:, None] * P[second]
@@ -143,10 +113,7 @@ def corner_cutting(curve: Curve, t) -> CornerCutting:
         new_points, new_weights = project(Hn)
         ratios = alphas * w[second] / new_weights
         new_points[~cut] = P[first[~cut]]
-    if curve.closed:
-        new_knots = _closed_knots_after(curve, t, k)
-    else:
-        new_knots = np.insert(knots, k + 1, t)
+    new_knots = insert_once(knots, P, d, curve.closed, t)[0]
     legs = np.column_stack([first, second])
     return CornerCutting(
         t=t,
@@ -163,26 +130,3 @@ def corner_cutting(curve: Curve, t) -> CornerCutting:
         old_weights=None if w is None else w.copy(),
         new_weights=new_weights,
     )
-
-
-def _closed_knots_after(curve: Curve, t: float, k: int) -> np.ndarray:
-    """The ``n + 2d + 2`` knots ``s_0 ..`` of a closed curve after inserting ``t`` (span ``k``) and its copies.
-
-    Numbered as :meth:`Curve.insert_knot` numbers them, so that ``s_d = t_d``:
-    ``s_j = t_j`` for ``k-n < j <= k``, ``s_{k+1} = t``, ``s_j = t_{j-1}`` for
-    ``k+2 <= j <= k+n+1``, and the copies ``t -/+ T`` at ``k-n`` and ``k+n+2``
-    (``t_j`` extended by the period where the stored vector ends). A copy is
-    placed relative to its neighbouring knot, as ``insert_knot`` does, so rounding
-    never makes the vector decrease.
-    """
-    n, d = curve.n, curve.degree
-    s = np.arange(n + 2 * d + 2)
-    old = np.where(s < k - n, s + 1, np.where(s <= k, s, np.where(s <= k + n + 1, s - 1, s - 2)))
-    out = _extended_knots(curve, old)
-    out[s == k + 1] = t
-    offset = t - curve.knots[k]
-    for copy, base in ((k - n, k - n), (k + n + 2, k + n)):
-        if 0 <= copy < out.size:
-            lo_knot, hi_knot = _extended_knots(curve, np.array([base, base + 1]))
-            out[copy] = min(max(lo_knot + offset, lo_knot), hi_knot)
-    return out

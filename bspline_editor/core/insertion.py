@@ -16,7 +16,7 @@ from .checks import check_integer, check_number, reduced_parameters
 from .knots import multiplicity
 from .periodic import copies, cut_period, track_insert, unroll
 
-__all__ = ["boehm", "boehm_many", "insert_knot", "refine"]
+__all__ = ["boehm", "boehm_many", "insert_knot", "insert_once", "insertion_value", "refine"]
 
 
 def boehm(U: np.ndarray, C: np.ndarray, d: int, t: float, k: int):
@@ -77,10 +77,19 @@ def insert_knot(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, 
     any ``t`` counts as its copy in the domain (the right end as the left end).
     """
     times = check_integer("times", times, 1)
+    value = insertion_value(knots, rows, degree, closed, check_number("knot value", t), times)
+    for _ in range(times):
+        knots, rows = insert_once(knots, rows, degree, closed, value)
+    return knots, rows
+
+
+def insertion_value(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, value: float, times: int = 1):
+    """The number ``value`` checked as a knot to insert ``times`` times (see :func:`insert_knot`) and brought
+    into the domain: a closed curve's copy in ``[t_d, t_{n+d})``; ``ValueError`` outside an open curve's domain
+    or where the multiplicity would exceed the degree."""
     d, n = degree, len(rows)
     N = n + d if closed else n
     lo, hi = float(knots[d]), float(knots[N])
-    value = check_number("knot value", t)
     if closed:
         value = float(reduced_parameters([value], lo, hi, hi - lo)[0])
         if value == hi:
@@ -100,9 +109,13 @@ def insert_knot(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, 
             f"cannot insert knot t = {value} {times} time(s): its multiplicity {m} would become {m + times}, "
             f"above the degree {d} ({where}, a degree-{d} curve allows at most {d} equal knots there)"
         )
-    for _ in range(times):
-        knots, rows = _insert_closed(knots, rows, d, value) if closed else _insert_open(knots, rows, d, value)
-    return knots, rows
+    return value
+
+
+def insert_once(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, value: float):
+    """``(knots, rows)`` with the checked ``value`` (:func:`insertion_value`) inserted once, and on a closed
+    curve its periodic copies, the result numbered as a closed curve's arrays are."""
+    return _insert_closed(knots, rows, degree, value) if closed else _insert_open(knots, rows, degree, value)
 
 
 def _insert_open(U: np.ndarray, C: np.ndarray, d: int, t: float):
