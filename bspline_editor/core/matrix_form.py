@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .basis import basis_factors
-from .checks import check_number
+from .checks import check_number, domain_parameter
 from .curve import Curve
 
 __all__ = ["MatrixForm", "matrix_form_at"]
@@ -81,21 +81,13 @@ class MatrixForm:
         return self.products[-1]
 
 
-def _clamp_parameter(curve: Curve, t) -> float:
-    t = check_number("t", t)
-    if curve.closed:
-        return float(curve.reduce_parameters([t])[0])
-    lo, hi = curve.domain
-    return min(max(t, lo), hi)
-
-
 def matrix_form_at(curve: Curve, t: float) -> MatrixForm:
     """The numbers of the page's matrix form of ``curve`` at ``t``.
 
     ``t`` outside the domain is clamped to the nearest end (open curve) or
     reduced modulo the period (closed curve); a non-finite ``t`` is a ``ValueError``.
     """
-    t = _clamp_parameter(curve, t)
+    t = domain_parameter(check_number("t", t), *curve.domain, curve.period, clamp=True)
     d, knots = curve.degree, curve.knots
     i, factors = basis_factors(knots, d, t)
     weights, weight_knots, products = [], [], []
