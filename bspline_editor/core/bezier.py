@@ -1,10 +1,12 @@
-"""The Bézier form of every span of a B-spline curve, all spans at once.
+"""The Bézier form of every span of a B-spline curve, all spans at once, read from the curve's pieces.
 
 From blossoms (:mod:`.blossom`): on the span ``[a, b] = [t_i, t_{i+1}]`` the piece is
 the degree-``d`` Bézier curve with control points ``b_r = f_i(a^{d-r}, b^r)``, the
-result of Piegl & Tiller's A5.6 (DecomposeCurve, §5.3). :func:`bezier_pieces`
-gives them as arrays (what the editor draws); :func:`bezier_segments` as one
-:class:`Curve` per span.
+result of Piegl & Tiller's A5.6 (DecomposeCurve, §5.3). The core computes them once
+per curve, for every span, in :class:`.pieces.CurvePieces` (``curve.pieces.bezier(0)``,
+kept by the immutable curve and updated locally when a point or knot moves);
+:func:`bezier_pieces` gives those of the non-empty spans as arrays in the plane (what
+the editor draws), :func:`bezier_segments` as one :class:`Curve` per span.
 
 A rational curve's pieces are those of its homogeneous coefficients
 ``(w x, w y, w)``; the points are their projections and the weights the homogeneous
@@ -18,7 +20,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .curve import Curve, check_curve
-from .rational import homogeneous, project
+from .rational import project, weight_scale
 
 __all__ = ["BezierPieces", "bezier_pieces", "bezier_segments"]
 
@@ -50,57 +52,43 @@ def bezier_pieces(curve: Curve, *, spans=None) -> BezierPieces:
     curve with control points ``b_r = f_i(a, .., a, b, .., b)`` (``d - r`` times
     ``a``, ``r`` times ``b``), ``f_i`` the span's blossom: the points Piegl & Tiller's
     A5.6 (DecomposeCurve, §5.3) obtains by raising every interior knot to
-    multiplicity ``d``. Here they come from the blossom directly, one vectorised
-    de Boor recursion over all spans and all ``d + 1`` points together; the
-    arguments lie in the span, so every step is a convex combination.
+    multiplicity ``d``. They are the rows of the curve's own pieces,
+    ``curve.pieces.bezier(0)`` (:mod:`.pieces`: computed once per curve and kept,
+    a curve made by moving a point or a knot recomputing only the spans it reaches),
+    so this costs a selection and, for a rational curve, a projection.
 
-    Rational curves: the homogeneous blossom, projected; ``weights[s, r]`` is the
-    homogeneous weight of ``b_r`` on span ``s``, so the rational Bézier curve with
-    these points and weights is the original piece.
+    Rational curves: the pieces of the homogeneous coefficients, projected;
+    ``weights[s, r]`` is the homogeneous weight of ``b_r`` on span ``s`` (of the
+    curve's own weights: the pieces' scaling by a power of two is undone), so the
+    rational Bézier curve with these points and weights is the original piece.
 
     ``spans`` (knot indices ``i``) restricts the result to those spans, e.g. the
     ``d + 1`` spans a moved control point reaches; indices that are not
     non-empty spans of the domain are left out, and the rows come in increasing
-    order of ``i``, one per span.
+    order of ``i``, one per span. Empty spans (whose blocks of the pieces borrow
+    a neighbour's piece) are never returned.
     """
     curve = check_curve(curve)
-    w = curve.weights if curve.rational else None
     d, knots = curve.degree, curve.knots
-    N = len(curve.coefficients)
+    pieces = curve.pieces
+    empty = pieces.basis.empty  # block b is span b + d
     if spans is None:
-        s = np.arange(d, N)
+        blocks = np.flatnonzero(~empty)
     else:
         try:
             s = np.unique(np.asarray(spans, dtype=np.int64).reshape(-1))
         except (TypeError, ValueError, OverflowError) as exc:
             raise ValueError(f"spans must be integer knot indices: {exc}") from None
-        s = s[(s >= d) & (s < N)]
-    s = s[knots[s] < knots[s + 1]]
-    a, b = knots[s], knots[s + 1]
-    window = s[:, None] - d + np.arange(d + 1)  # (S, d+1)
-    P = curve.coefficients[window]
-    if w is not None:
-        P = homogeneous(P, w[window % curve.n])
-    # Point r takes b at levels 1..r and a at levels r+1..d. After level k the points
-    # r >= k have all taken b so far and share one state: level k keeps k + 1 states,
-    # the k that take a and the last one (all b) that also takes b.
-    P = P[:, None]  # (S, states, window, c)
-    for k in range(1, d + 1):
-        r = np.arange(d + 1 - k)
-        left = knots[s[:, None] - d + k + r]  # (S, d+1-k): t_j, j = s-d+k+r
-        width = knots[s[:, None] + 1 + r] - left  # t_{j+d+1-k} - t_j > 0
-        alpha_a = ((a[:, None] - left) / width)[:, None, :, None]
-        alpha_b = ((b[:, None] - left) / width)[:, None, :, None]
-        take_a = (1.0 - alpha_a) * P[:, :, :-1] + alpha_a * P[:, :, 1:]
-        take_b = (1.0 - alpha_b) * P[:, -1:, :-1] + alpha_b * P[:, -1:, 1:]
-        P = np.concatenate([take_a, take_b], axis=1)
-    result = P[:, :, 0]  # (S, d+1, c)
-    if w is None:
-        points, pw = result, np.ones(result.shape[:2])
+        blocks = s[(s >= d) & (s < len(curve.coefficients))] - d
+        blocks = blocks[~empty[blocks]]
+    s = blocks + d
+    rows = pieces.bezier(0)[blocks]  # (S, d+1, 2), or (S, d+1, 3) homogeneous
+    if curve.rational:
+        points, weights = project(rows)
+        weights /= weight_scale(curve.weights)  # a power of two: exactly the unscaled weights' pieces
     else:
-        points, pw = project(result)
-    return BezierPieces(s, a, b, points, pw)
-
+        points, weights = rows, np.ones(rows.shape[:2])
+    return BezierPieces(s, knots[s], knots[s + 1], points, weights)
 
 
 def bezier_segments(curve: Curve) -> list[Curve]:
