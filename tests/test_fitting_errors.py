@@ -6,19 +6,10 @@ import numpy as np
 import pytest
 
 from bspline_editor.core import approximate, interpolate, interpolation, parameters
+from oracles_core import raises
 
 NAN, INF = float("nan"), float("inf")
 Q = np.column_stack([np.arange(8.0), np.sin(np.arange(8.0))])  # 8 points
-
-
-def raises(call, *fragments):
-    """``call()`` raises ``ValueError`` whose message contains every fragment (case-insensitive)."""
-    with pytest.raises(ValueError) as info:
-        call()
-    message = str(info.value).lower()
-    for fragment in fragments:
-        assert str(fragment).lower() in message, f"{fragment!r} not in {message!r}"
-    return message
 
 
 def fitters():

@@ -42,7 +42,7 @@ import numpy as np
 from .banded import band_from_entries, solve_banded
 from .basis import basis
 from .curve import Curve
-from .knots import check_degree
+from .checks import check_closed, check_degree, check_integer
 from .parametrization import approximation_knots, averaged_knots, check_data, parameters, periodic_fit_knots
 
 __all__ = ["Fit", "interpolation", "interpolate", "approximate"]
@@ -81,9 +81,7 @@ class Fit:
 def _prepare(points, degree, parametrization, closed):
     """Checked ``(Q, u, d, closed)``, or ``ValueError`` naming the bad argument."""
     d = check_degree(degree)
-    if not isinstance(closed, (bool, np.bool_)):
-        raise ValueError(f"closed must be True or False, got {closed!r}")
-    closed = bool(closed)
+    closed = check_closed(closed)
     q = check_data(points)
     m = len(q)
     if not closed and m < d + 1:
@@ -99,9 +97,7 @@ def _prepare(points, degree, parametrization, closed):
 
 
 def _check_count(n_control, d: int, m: int) -> int:
-    if isinstance(n_control, (bool, np.bool_)) or not isinstance(n_control, numbers.Integral):
-        raise ValueError(f"n_control must be an integer, got {n_control!r}")
-    n = int(n_control)
+    n = check_integer("n_control", n_control)
     if not d + 1 <= n <= m:
         raise ValueError(
             f"n_control = {n} is out of range: a degree-{d} fit to {m} points takes d + 1 = {d + 1} "
