@@ -21,7 +21,7 @@ import numpy as np
 
 from .checks import check_real
 from .curve import Curve, check_curve
-from .insertion import insert_once, insertion_value
+from .insertion import boehm_ratios, insert_once, insertion_value
 from .knots import find_spans
 from .rational import homogeneous, project
 
@@ -84,9 +84,7 @@ def corner_cutting(curve: Curve, t) -> CornerCutting:
     t = insertion_value(knots, P, d, curve.closed, check_real("knot value t", t))
     k = int(find_spans(knots, d, t))
     w = curve.weights if curve.rational else None
-    j = np.arange(k - d + 1, k + 1)  # the cut points; t_j .. t_{j+d} are stored knots
-    width = knots[j + d] - knots[j]
-    a = np.where(width > 0, (t - knots[j]) / np.where(width > 0, width, 1.0), 0.0)
+    a = boehm_ratios(knots, d, t, k)  # of the cut points j = k-d+1 .. k; t_j .. t_{j+d} are stored knots
     if curve.closed:
         # one period of new coefficients, j = k-d+1 .. k+n+1-d; new point m is the one with j = m mod (n+1)
         jj = np.arange(k - d + 1, k + n + 2 - d)

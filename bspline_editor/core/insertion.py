@@ -13,10 +13,18 @@ from __future__ import annotations
 import numpy as np
 
 from .checks import check_integer, check_number, reduced_parameters
-from .knots import multiplicity
+from .knots import find_spans, multiplicity
 from .periodic import copies, cut_period, track_insert, unroll
 
-__all__ = ["boehm", "boehm_many", "insert_knot", "insert_once", "insertion_value", "refine"]
+__all__ = ["boehm", "boehm_many", "boehm_ratios", "insert_knot", "insert_once", "insertion_value", "refine"]
+
+
+def boehm_ratios(U: np.ndarray, d: int, t: float, k: int) -> np.ndarray:
+    """Boehm's ``a_i = (t - t_i) / (t_{i+d} - t_i)``, ``i = k-d+1 .. k``, for ``t`` in span ``k`` (0 where
+    ``t_{i+d} = t_i``); :mod:`.corner_cutting` draws the new points on the legs at these ratios."""
+    i = np.arange(k - d + 1, k + 1)
+    width = U[i + d] - U[i]
+    return np.where(width > 0, (t - U[i]) / np.where(width > 0, width, 1.0), 0.0)
 
 
 def boehm(U: np.ndarray, C: np.ndarray, d: int, t: float, k: int):
@@ -26,8 +34,7 @@ def boehm(U: np.ndarray, C: np.ndarray, d: int, t: float, k: int):
     expression over the ``d`` changed rows.
     """
     i = np.arange(k - d + 1, k + 1)
-    width = U[i + d] - U[i]
-    a = np.where(width > 0, (t - U[i]) / np.where(width > 0, width, 1.0), 0.0)[:, None]
+    a = boehm_ratios(U, d, t, k)[:, None]
     blended = (1.0 - a) * C[i - 1] + a * C[i]
     C2 = np.concatenate([C[: k - d + 1], blended, C[k:]])
     U2 = np.concatenate([U[: k + 1], [t], U[k + 1 :]])
@@ -119,10 +126,7 @@ def insert_once(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, 
 
 
 def _insert_open(U: np.ndarray, C: np.ndarray, d: int, t: float):
-    N = len(C)
-    k = int(np.searchsorted(U, t, "right")) - 1
-    k = min(k, int(np.searchsorted(U, U[N], "left")) - 1)  # the right end is in the last span
-    return boehm(U, C, d, t, k)
+    return boehm(U, C, d, t, int(find_spans(U, d, t)))  # the right end is in the last span
 
 
 def _insert_closed(knots: np.ndarray, rows: np.ndarray, d: int, t: float):
