@@ -356,7 +356,7 @@ def basis_plan(
         ys = np.moveaxis(Z, 2, 1).reshape(K * cols, m1, 1) / py  # every function's piece, in pixels
         weights = None
         if getattr(curve, "rational", False) if rational is None else rational:
-            w = _coefficient_weights(curve)[basis.window_start[at, None] + np.arange(cols)]  # (K, cols)
+            w = curve.coefficient_weights[basis.window_start[at, None] + np.arange(cols)]  # (K, cols)
             denominator = Z @ w[..., None]  # (K, m+1, 1): the weight function's Bezier coefficients
             ys = np.moveaxis(Z * w[:, None, :] / denominator, 2, 1).reshape(K * cols, m1, 1) / py
             weights = np.repeat(denominator[..., 0], cols, axis=0)
@@ -366,11 +366,3 @@ def basis_plan(
         counts[at] = np.minimum(wanted, columns)
     drawn = np.ones(S, dtype=bool)
     return Plan(counts, windows, inner, visible, drawn)
-
-
-def _coefficient_weights(curve) -> np.ndarray:
-    """The weight each basis function's coefficient carries (wrapped on a closed curve)."""
-    w = curve.weights
-    if curve.closed:
-        return w[np.arange(len(curve.coefficients)) % curve.n]
-    return w
