@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .checks import check_integer, check_number, reduced_parameters
+from .checks import check_integer, check_number, domain_parameter
 from .knots import find_spans, multiplicity
 from .periodic import copies, cut_period, track_insert, unroll
 
@@ -98,7 +98,7 @@ def insertion_value(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bo
     N = n + d if closed else n
     lo, hi = float(knots[d]), float(knots[N])
     if closed:
-        value = float(reduced_parameters([value], lo, hi, hi - lo)[0])
+        value = domain_parameter(value, lo, hi, hi - lo)
         if value == hi:
             value = lo
     if not lo <= value <= hi:

@@ -185,14 +185,11 @@ def _period_tolerance(knots: np.ndarray) -> float:
 def check_periodic(knots: np.ndarray, degree: int, n: int) -> float:
     """Check that ``knots`` (sorted) is periodic for ``n`` points and return the period.
 
-    A closed curve's knot vector has ``n + 2*degree + 1`` knots with
-    ``knots[j + n] - knots[j]`` the same for every valid ``j`` (to rounding).
+    A closed curve's knot vector has ``n + 2*degree + 1`` knots (:class:`~bspline_editor.core.Curve`
+    checks that count first, naming it) with ``knots[j + n] - knots[j]`` the same for
+    every valid ``j`` (to rounding).
     """
     d = degree
-    if knots.size != n + 2 * d + 1:
-        raise ValueError(
-            f"a closed curve of {n} points and degree {d} needs {n + 2 * d + 1} knots, got {knots.size}"
-        )
     period = float(knots[n + d] - knots[d])
     _check_period_gaps(knots, n, d, np.arange(knots.size - n), period)
     return period
