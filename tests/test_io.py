@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from bspline_editor import io as bio
 from bspline_editor.core import Curve
 from bspline_editor.examples import figure_6_7, wave
-from test_core_helpers import random_open_knots, random_periodic_knots
+from oracles_core import random_open_knots, random_periodic_knots
 
 
 def bits(a: np.ndarray) -> bytes:
