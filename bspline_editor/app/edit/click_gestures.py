@@ -12,6 +12,11 @@
 * :meth:`EditGestures.delete_selected` (the Edit menu's Delete) removes the
   selected point (``delete_point``) or knot (``remove_knot``).
 
+In the through-points mode (``data_points``, set by the window, is on) the
+curve plot's clicks go to the data points instead: a click selects a data point
+(``("data", k)``), Ctrl+click adds one and Delete removes the selected one, each
+through the mode.
+
 Everything goes through ``document.apply``, so every change is one undo step.
 The plots are reached through the views' public API only (``plot_widget``,
 ``view_box``, ``add_item``, the markers' ``marker_near``); refusals from the core
@@ -54,8 +59,10 @@ def _subscript(i: int) -> str:
 class EditGestures(QtCore.QObject):
     """Mouse gestures on ``window``'s two plots and the selection they make.
 
-    ``selection`` is ``None``, ``("point", i)`` or ``("knot", j)``;
-    ``selectionChanged`` is emitted whenever it changes.
+    ``selection`` is ``None``, ``("point", i)``, ``("knot", j)`` or ``("data", k)``;
+    ``selectionChanged`` is emitted whenever it changes. ``data_points`` is the
+    through-points mode (``active``, ``marker_near``, ``position``, ``count``,
+    ``add_point``, ``delete_point``) or ``None``.
     """
 
     selectionChanged = QtCore.Signal()
@@ -67,6 +74,7 @@ class EditGestures(QtCore.QObject):
         self.basis_view = window.basis_view
         self.curve_view = window.curve_view
         self.selection: tuple[str, int] | None = None
+        self.data_points = None
         self._selected_shape: tuple[int, int] | None = None  # (n, len(knots)) when selected
         self.point_ring = _ring(24)
         self.knot_ring = _ring(18)
@@ -94,6 +102,8 @@ class EditGestures(QtCore.QObject):
             new = ("point", int(index))
         elif kind == "knot" and 0 <= index < len(curve.knots):
             new = ("knot", int(index))
+        elif kind == "data" and self._through() and 0 <= index < self.data_points.count():
+            new = ("data", int(index))
         else:
             raise ValueError(f"cannot select {kind} {index!r} of a curve with {curve.n} points, {len(curve.knots)} knots")
         changed = new != self.selection
@@ -102,9 +112,10 @@ class EditGestures(QtCore.QObject):
         self._draw_selection()
         if new is not None and changed:
             k, i = new
-            if k == "point":
-                x, y = curve.points[i]
-                self.show_status(f"Selected control point p{_subscript(i)} = ({x:.4g}, {y:.4g}); Delete removes it")
+            if k in ("point", "data"):
+                x, y = curve.points[i] if k == "point" else self.data_points.position(i)
+                what = "control point p" if k == "point" else "data point q"
+                self.show_status(f"Selected {what}{_subscript(i)} = ({x:.4g}, {y:.4g}); Delete removes it")
             else:
                 self.show_status(f"Selected knot t{_subscript(i)} = {curve.knots[i]:.6g}; Delete removes it")
         if changed:
@@ -112,8 +123,8 @@ class EditGestures(QtCore.QObject):
 
     def _draw_selection(self) -> None:
         sel = self.selection
-        if sel is not None and sel[0] == "point":
-            x, y = self.curve.points[sel[1]]
+        if sel is not None and sel[0] in ("point", "data"):
+            x, y = self.curve.points[sel[1]] if sel[0] == "point" else self.data_points.position(sel[1])
             self.point_ring.set_positions([x], [y])
             self.point_ring.show()
         else:
@@ -131,7 +142,7 @@ class EditGestures(QtCore.QObject):
         if self.selection is None:
             return
         curve = change.curve
-        if (curve.n, len(curve.knots)) != self._selected_shape:
+        if (curve.n, len(curve.knots)) != self._selected_shape or (self.selection[0] == "data") != self._through():
             self.select(None)  # points or knots were added or removed: the index means something else now
         else:
             self._draw_selection()
@@ -153,9 +164,10 @@ class EditGestures(QtCore.QObject):
         if ev.double():
             self.insert_knot_near(xy)
             return
-        index = self.curve_view.point_markers.marker_near(scene_pos)
+        through = self._through()
+        index = (self.data_points if through else self.curve_view.point_markers).marker_near(scene_pos)
         if index is not None:
-            self.select("point", index)
+            self.select("data" if through else "point", index)
         elif ev.modifiers() & CTRL:
             self.add_point(xy)
         else:
@@ -209,8 +221,16 @@ class EditGestures(QtCore.QObject):
             return None
         return self.insert_knot(t)
 
+    def _through(self) -> bool:
+        return self.data_points is not None and self.data_points.active
+
     def add_point(self, xy) -> Curve | None:
-        """Add a control point at ``xy`` (core ``add_point``) and select it."""
+        """Add a control point at ``xy`` (core ``add_point``), or a data point in the through-points mode, and select it."""
+        if self._through():
+            k = self.data_points.add_point(xy)
+            if k is not None:
+                self.select("data", k)
+            return self.curve if k is not None else None
         new = self.apply(lambda c: c.add_point(xy), "Add point", "Added a control point, n = {curve.n}")
         if new is not None:
             rows = np.flatnonzero(np.all(new.points == np.asarray(xy, dtype=float), axis=1))
@@ -227,6 +247,8 @@ class EditGestures(QtCore.QObject):
             self.show_status("Nothing selected: click a control point or a knot first")
             return None
         kind, i = self.selection
+        if kind == "data":
+            return self.curve if self.data_points.delete_point(i) else None
         if kind == "point":
             return self.apply(
                 lambda c: c.delete_point(i), f"Delete point p{i}", f"Deleted control point p{_subscript(i)}, n = {{curve.n}}"

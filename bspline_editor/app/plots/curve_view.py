@@ -1,6 +1,9 @@
 """The bottom plot, the page's Figure 6.7: the curve, its control polygon, the
 control points (black pentagons, dragged with the left button) and the red
 markers at the knot values ``C(t_d) .. C(t_N)``; equal scale on both axes.
+In the through-points mode the control points and the polygon are drawn light
+grey and cannot be dragged (the curve follows its data points, drawn by
+:mod:`bspline_editor.app.through_points`).
 
 The curve is one line whose spans get samples by their on-screen length
 (:class:`LodSampler`), so it is smooth at any zoom while the number of drawn
@@ -25,6 +28,9 @@ from .polylines import Polylines
 __all__ = ["CurveView", "CURVE_COLOUR"]
 
 CURVE_COLOUR = (0, 70, 200)
+#: Control points and polygon: black and draggable, or light grey while the curve follows data points.
+POINT_LOOK = {True: dict(brush="k", size=13), False: dict(brush=(165, 165, 165), size=11)}
+POLYGON_COLOUR = {True: "k", False: (185, 185, 185)}
 
 
 class CurveView(PlotView):
@@ -44,6 +50,7 @@ class CurveView(PlotView):
         self._connect_drags(self.point_markers)
 
         self.sampler = LodSampler(document.curve, with_points=True)
+        self._follow_mode(document.drawing)
         self._draw_points(document.curve)
         self._set_title(document.curve)
         self.fit()
@@ -64,6 +71,7 @@ class CurveView(PlotView):
 
     # -- document -> plot ---------------------------------------------------
     def _follow(self, change: Change) -> None:
+        self._follow_mode(change.drawing)
         diff, curve = change.diff, change.curve
         if diff.empty:
             return
@@ -77,7 +85,18 @@ class CurveView(PlotView):
         if not self._relayout(force=diff.layout):
             self._draw_curve()
 
+    def _follow_mode(self, drawing) -> None:
+        """Control points draggable (black) unless the drawing is in the through-points mode (grey, fixed)."""
+        editable = drawing is None or drawing.fit is None
+        if editable == self.point_markers.draggable:
+            return
+        self.point_markers.draggable = editable
+        self.point_markers.set_style(**POINT_LOOK[editable])
+        self.point_markers.unsetCursor()
+        self.polygon_item.set_pens([cosmetic_pen(POLYGON_COLOUR[editable])])
+
     def _redraw_all(self) -> None:
+        self._follow_mode(self.document.drawing)
         self.sampler.update(self.curve)
         self._set_title(self.curve)
         self._draw_points(self.curve)

@@ -18,6 +18,7 @@ from ..mathematics.layer import MathLayer
 from ..mathematics.panel import MathPanel
 from ..plots.basis_view import BasisView
 from ..plots.curve_view import CurveView
+from ..through_points import ThroughPointsMode
 from .side_menu import SideMenu
 from .window_state import WindowState, default_settings
 
@@ -30,7 +31,8 @@ class MainWindow(QtWidgets.QMainWindow):
     Attributes for tests, scripts and extensions: ``document``, ``curve``,
     ``basis_view`` / ``curve_view`` (the plot views, with ``plot_widget`` and
     ``add_item``), ``basis_plot`` / ``curve_plot`` (the two ``PlotWidget``),
-    ``side_menu`` (dock with ``add_group``), ``file_menu``, ``edit_menu``,
+    ``side_menu`` (dock with ``add_group``), ``through_points`` (the
+    through-points mode, its group in the side menu), ``file_menu``, ``edit_menu``,
     ``view_menu``; ``math`` (parameter cursor, highlighting, derivatives,
     curvature comb: :class:`MathLayer`) and ``math_panel`` (the matrix form at
     t, in the ``math_dock``; its toggles are ``math_controls``);
@@ -57,6 +59,8 @@ class MainWindow(QtWidgets.QMainWindow):
         self.setCentralWidget(splitter)
         self.side_menu = SideMenu(self.document, self)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.RightDockWidgetArea, self.side_menu)
+        self.through_points = ThroughPointsMode(self)
+        self.side_menu.add_group(self.through_points.panel)
         # the page's matrix form at the parameter cursor, with the overlays that go with it
         self.math_panel = MathPanel(columns=2)
         self.math_dock = QtWidgets.QDockWidget("Matrix form at t", self)
@@ -86,6 +90,7 @@ class MainWindow(QtWidgets.QMainWindow):
         cancel.activated.connect(self.cancel_drag)
         # File and Edit menus, click gestures on the plots, the status bar for their messages
         self.edit_gestures = EditGestures(self)
+        self.edit_gestures.data_points = self.through_points  # clicks on the curve plot go to the data points in the mode
         self.file_actions = FileActions(self, self.settings)
         self.edit_actions = EditActions(self, self.edit_gestures)
         self.statusBar()

@@ -14,7 +14,7 @@ from PySide6 import QtCore, QtWidgets
 
 from ...core import Curve
 from ...document import Change, Document
-from ...editing.structure import degree_range, with_degree, with_kind, with_uniform_knots
+from ...editing.structure import degree_range, drawing_with_degree, drawing_with_kind, drawing_with_uniform_knots
 from .widgets import spin_box
 
 __all__ = ["SideMenu", "format_knots"]
@@ -31,6 +31,15 @@ MOUSE_HELP = (
     "cursor line to move t. Drag the background to pan, turn the wheel to zoom, "
     "right-click for the view menu."
 )
+
+DEGREE_TIPS = {
+    False: "Polynomial degree d; the knots become uniform for the new degree",
+    True: "Polynomial degree d; the curve through the points is interpolated anew",
+}
+CLOSED_TIPS = {
+    False: "Closed curve (periodic knots) or open curve (clamped knots)",
+    True: "Closed or open curve through the points, interpolated anew",
+}
 
 
 def format_knots(knots) -> str:
@@ -59,11 +68,10 @@ class SideMenu(QtWidgets.QDockWidget):
 
         structure = QtWidgets.QGroupBox("Curve")
         form = QtWidgets.QFormLayout(structure)
-        self.degree_spin = spin_box("degreeSpin", 1, 1, "Polynomial degree d; the knots become uniform for the new degree")
+        self.degree_spin = spin_box("degreeSpin", 1, 1, DEGREE_TIPS[False])
         form.addRow("Degree d", self.degree_spin)
         self.closed_toggle = QtWidgets.QCheckBox("Closed")
         self.closed_toggle.setObjectName("closedToggle")
-        self.closed_toggle.setToolTip("Closed curve (periodic knots) or open curve (clamped knots)")
         form.addRow("", self.closed_toggle)
         self.uniform_button = QtWidgets.QPushButton("Uniform knots")
         self.uniform_button.setObjectName("uniformKnotsButton")
@@ -102,6 +110,7 @@ class SideMenu(QtWidgets.QDockWidget):
         self.uniform_button.clicked.connect(self._uniform_clicked)
         self._shown: Curve | None = None
         self._follow(document.curve, force=True)
+        self._follow_mode(document.fit is not None)
         document.subscribe(self._on_change)
 
     # -- public -------------------------------------------------------------
@@ -111,31 +120,44 @@ class SideMenu(QtWidgets.QDockWidget):
 
     # -- widgets -> document ------------------------------------------------
     def _apply(self, make, label: str) -> None:
-        curve = self.document.curve
+        """``make(drawing)`` as one undo step (mode-aware: :mod:`bspline_editor.editing.structure`)."""
+        drawing = self.document.drawing
         try:
-            self.document.apply(make(curve), label)
+            self.document.apply_drawing(make(drawing), label)
         except ValueError as exc:  # never corrupt the document; show the old state again
             QtWidgets.QToolTip.showText(self.mapToGlobal(QtCore.QPoint(0, 0)), str(exc), self)
-            self._follow(curve, force=True)
+            window = self.window()
+            if isinstance(window, QtWidgets.QMainWindow):
+                window.statusBar().showMessage(f"{label}: {exc}", 8000)
+            self._follow(drawing.curve, force=True)
 
     def _degree_changed(self, value: int) -> None:
         if value != self.document.curve.degree:
-            self._apply(lambda c: with_degree(c, value), f"Degree {value}")
+            self._apply(lambda drawing: drawing_with_degree(drawing, value), f"Degree {value}")
 
     def _closed_toggled(self, checked: bool) -> None:
         if checked != self.document.curve.closed:
-            self._apply(lambda c: with_kind(c, checked), "Close curve" if checked else "Open curve")
+            self._apply(lambda drawing: drawing_with_kind(drawing, checked), "Close curve" if checked else "Open curve")
 
     def _uniform_clicked(self) -> None:
-        self._apply(with_uniform_knots, "Uniform knots")
+        self._apply(drawing_with_uniform_knots, "Uniform knots")
 
     # -- document -> widgets ------------------------------------------------
     def _on_change(self, change: Change) -> None:
-        if change.kind == "saved" or change.diff.empty:
+        if change.kind == "saved":
+            return
+        self._follow_mode(change.drawing.fit is not None)
+        if change.diff.empty:
             return
         if change.kind == "preview" and len(change.curve.knots) > LIVE_TEXT_LIMIT:
             return  # a long knot vector's text follows on release (the plot shows the dragged value)
         self._follow(change.curve, layout=change.diff.layout, knots=change.diff.knots_moved)
+
+    def _follow_mode(self, through_points: bool) -> None:
+        """In the through-points mode the knots come from the data: no uniform knots; degree and kind re-interpolate."""
+        self.uniform_button.setEnabled(not through_points)
+        self.degree_spin.setToolTip(DEGREE_TIPS[through_points])
+        self.closed_toggle.setToolTip(CLOSED_TIPS[through_points])
 
     def _follow(self, curve: Curve, force: bool = False, layout: bool = True, knots: bool = True) -> None:
         old, self._shown = self._shown, curve
