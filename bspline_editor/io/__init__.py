@@ -1,5 +1,6 @@
 """Files: the ``.bspline.json`` document format (:mod:`.document`), atomic writing and
-bounded reading (:mod:`.files`), and sampled points as CSV (:mod:`.points_csv`).
+bounded reading (:mod:`.files`), sampled points as CSV (:mod:`.points_csv`), and
+data points from a text file (:mod:`.points_text`).
 
 Every reader refuses a bad file with a :class:`DocumentError` that names the
 problem and where it is; every writer writes a temporary file in the target's
@@ -27,6 +28,7 @@ from .document import (
 from .errors import DocumentError
 from .files import MAX_BYTES
 from .points_csv import export_points_csv, sample_parameters
+from .points_text import load_points_text, parse_points_text
 
 __all__ = [
     "DocumentError",
@@ -45,6 +47,8 @@ __all__ = [
     "load_drawing",
     "loads",
     "loads_drawing",
+    "load_points_text",
+    "parse_points_text",
     "sample_parameters",
     "save",
     "save_drawing",

@@ -1,10 +1,11 @@
-"""The File menu: New, Open..., Open Recent, Save, Save As..., Export image...,
-Export curve points..., Quit; the window title with ``*`` while there are unsaved
+"""The File menu: New, Open..., Open Recent, Import points..., Save, Save As...,
+Export image..., Export curve points..., Quit; the window title with ``*`` while there are unsaved
 changes; the Save / Discard / Cancel question before work would be lost.
 
 Every question to the user goes through a small hook method (``ask_save_changes``,
 ``ask_open_path``, ``ask_save_path``, ``ask_export_image``, ``show_error``), so
-tests and scripts answer them by replacing the method instead of a modal loop.
+tests and scripts answer them by replacing the method instead of a modal loop
+(Import points has its own, on ``points_import``: :mod:`.import_points`).
 Files are read and written by :mod:`bspline_editor.io`, images by
 :mod:`.image_export`; a file that fails to load shows its
 :class:`~bspline_editor.io.DocumentError` and leaves the document as it was.
@@ -23,6 +24,7 @@ from ...editing.limits import load_editable
 from ..window.menus import add_action
 from ..window.window_state import default_settings
 from .image_export import ExportImageDialog, ExportImageRequest, export_image
+from .import_points import PointsImport
 
 __all__ = [
     "FileActions",
@@ -105,6 +107,10 @@ class FileActions(QtCore.QObject):
         self.recent_menu = menu.addMenu("Open &Recent")
         self.recent_menu.setObjectName("recentMenu")
         self.recent_menu.aboutToShow.connect(self._fill_recent_menu)
+        self.points_import = PointsImport(window, self)
+        self.import_points_action = action(
+            "&Import points…", self.points_import.run, [], "Read x, y rows from a text file: a curve through them or near them"
+        )
         menu.addSeparator()
         self.save_action = action("&Save", self.save, _standard_shortcuts(S.Save, "Ctrl+S"), "Save the document")
         self.save_as_action = action(
