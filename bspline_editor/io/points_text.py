@@ -59,7 +59,7 @@ def parse_points_text(text: str, name: str = "points") -> np.ndarray:
     columns, width = (0, 1), 2
     header_allowed = True
     rows: list[tuple[float, float]] = []
-    for number, raw in enumerate(text.splitlines(), start=1):
+    for number, raw in enumerate(text.removeprefix("\ufeff").splitlines(), start=1):
         line = raw.split("#", 1)[0].strip().rstrip(",;").strip()  # a spreadsheet's trailing separator too
         if not line:
             continue

@@ -1,0 +1,135 @@
+"""File > Import points in the real window: a good file interpolated (the through-points mode) or
+approximated to a tolerance (the dialog's errors are the measured ones; the data stay as grey dots
+until hidden), a bad file refused with its line named, and a cancelled import."""
+
+import numpy as np
+import pytest
+from PySide6 import QtGui
+
+from bspline_editor.app.files.import_points import ImportPointsDialog, format_error
+from bspline_editor.core import parameters
+from bspline_editor.editing.imported import ImportChoice
+
+
+@pytest.fixture
+def window(make_window):
+    w = make_window()
+    w.file_actions.ask_save_changes = lambda doing: "discard"
+    w.file_actions.show_error = lambda title, message: pytest.fail(f"{title}: {message}")  # never a modal box
+    return w
+
+
+def uneven_data(m=60):
+    """Points along a bumpy profile, unevenly spaced (chordal and centripetal parameters differ)."""
+    a = np.sort(np.random.default_rng(4).uniform(0.0, 10.0, m))
+    return np.column_stack([a, np.sin(a) + 0.3 * np.sin(3.1 * a)])
+
+
+def write_points(path, points, header="x;y"):
+    lines = ["# imported by the test", header] + [f"{x!r};{y!r}" for x, y in points.tolist()]
+    path.write_text("\n".join(lines) + "\n")
+    return str(path)
+
+
+def importer(window):
+    return window.file_actions.points_import
+
+
+def test_the_menu_has_the_import_action_and_the_view_toggle(window):
+    texts = [a.text() for a in window.file_menu.actions()]
+    assert "&Import points…" in texts
+    toggle = window.findChild(QtGui.QAction, "showImportedPointsAction")
+    assert toggle is not None and toggle in window.view_menu.actions() and not toggle.isEnabled()
+
+
+def test_importing_to_interpolate_gives_the_through_points_mode(window, tmp_path):
+    points = uneven_data()
+    path = write_points(tmp_path / "profile.txt", points)
+    imp = importer(window)
+    imp.ask_points_path = lambda: path
+    imp.ask_import = lambda pts, name: ImportChoice("interpolate", 3, "chordal")
+    window.file_actions.import_points_action.trigger()
+    doc = window.document
+    assert doc.fit is not None and np.array_equal(doc.fit.points, points) and doc.fit.parametrization == "chordal"
+    assert window.curve.n == len(points) and window.curve.degree == 3
+    u = parameters(points, "chordal")
+    assert np.max(np.hypot(*(window.curve.evaluate(u) - points).T)) < 1e-12 * 10
+    assert doc.undo_label() == f"Import {len(points)} points"
+    assert window.through_points.panel.mode_combo.currentIndex() == 1
+    assert not imp.overlay.isVisible()  # the data are the mode's circles
+    assert "Imported 60 points from profile.txt" in window.statusBar().currentMessage()
+
+
+def test_approximating_to_a_tolerance_shows_the_measured_errors(window, tmp_path, qtbot):
+    points = uneven_data(200)
+    path = write_points(tmp_path / "profile.csv", points, header="x,y")
+    imp = importer(window)
+    imp.ask_points_path = lambda: path
+    shown = {}
+
+    def answer(pts, name):
+        dialog = ImportPointsDialog(pts, name, window)
+        qtbot.addWidget(dialog)
+        interpolating = dialog.max_error_label.text()
+        dialog.method_combo.setCurrentIndex(2)  # approximate to a tolerance
+        dialog.tolerance_spin.setValue(0.01)
+        assert dialog.max_error_label.text() != interpolating  # live: the errors follow the options
+        shown.update(max=dialog.max_error_label.text(), rms=dialog.rms_error_label.text(), n=dialog.fit.n_control)
+        assert dialog.ok_button.isEnabled()
+        return dialog.choice()
+
+    imp.ask_import = answer
+    assert imp.run()
+    doc = window.document
+    curve = window.curve
+    assert doc.fit is None and curve.n == shown["n"] < len(points)  # an ordinary curve, fewer control points
+    u = parameters(points, "centripetal")
+    errors = np.hypot(*(curve.evaluate(u) - points).T)
+    assert errors.max() <= 0.01
+    assert shown["max"] == format_error(errors.max()) and shown["rms"] == format_error(np.sqrt(np.mean(errors**2)))
+    # the data stay as grey dots until hidden
+    assert imp.overlay.isVisible() and np.array_equal(imp.overlay.positions(), points)
+    assert imp.show_action.isEnabled() and imp.show_action.isChecked()
+    imp.show_action.trigger()
+    assert not imp.overlay.isVisible()
+    imp.show_action.trigger()
+    assert imp.overlay.isVisible()
+    window.file_actions.new()
+    assert not imp.overlay.isVisible() and not imp.show_action.isEnabled()
+
+
+def test_the_dialog_says_what_cannot_be_fitted(window, qtbot):
+    points = np.array([[0, 0], [1, 1], [1, 1], [2, 0], [3, 1]], dtype=float)
+    dialog = ImportPointsDialog(points, "dup.txt", window)
+    qtbot.addWidget(dialog)
+    assert dialog.fit is None and not dialog.ok_button.isEnabled()
+    assert "data points 1 and 2 are equal" in dialog.message_label.text()
+    dialog.parametrization_combo.setCurrentText("uniform")
+    assert dialog.fit is not None and dialog.ok_button.isEnabled()
+
+
+def test_a_malformed_file_names_its_line_and_changes_nothing(window, tmp_path):
+    path = tmp_path / "bad.txt"
+    path.write_text("x,y\n0,0\n1,1\n2;two\n3,3\n")
+    imp = importer(window)
+    imp.ask_points_path = lambda: str(path)
+    asked = []
+    imp.ask_import = lambda pts, name: asked.append(1)
+    errors = []
+    window.file_actions.show_error = lambda title, message: errors.append((title, message))
+    before = window.document.drawing
+    assert not imp.run()
+    assert errors and errors[0][0] == "Cannot import points" and "line 4" in errors[0][1] and "'two'" in errors[0][1]
+    assert window.document.drawing is before and not window.document.can_undo() and not asked
+
+
+def test_a_cancelled_import_changes_nothing(window, tmp_path):
+    path = write_points(tmp_path / "ok.txt", uneven_data(10))
+    imp = importer(window)
+    before = window.document.drawing
+    imp.ask_points_path = lambda: None
+    assert not imp.run()
+    imp.ask_points_path = lambda: path
+    imp.ask_import = lambda pts, name: None
+    assert not imp.run()
+    assert window.document.drawing is before
