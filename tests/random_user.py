@@ -6,12 +6,16 @@ knots and points (small, onto a neighbour, past the ends, far outside the view,
 Esc mid-drag), clicks, double-clicks, Ctrl+clicks, Delete, the degree typed or
 stepped, closed, uniform knots, insertion, elevation, runs of undo and redo,
 wheel zooms to extremes, pans, splitter moves (collapse included), window
-resizes, the mathematics toggles, image export, save and load.
+resizes, the mathematics toggles, image export, save and load; and the
+through-points mode's rules (``random_through_points.py``): the mode, data-point
+drags, adding and deleting data points, the parametrization, the comparison,
+importing a points file.
 
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
-the views show the document's curve, and that the drawn curve lies on the true
-curve within a pixel wherever it is on screen. At the end
+the views show the document's curve, that the drawn curve lies on the true
+curve within a pixel wherever it is on screen, and, in the through-points mode,
+that the curve passes through its data points. At the end
 :meth:`RandomUser.check_history` undoes all the way back (the first curve, bit
 for bit) and redoes all the way (the last one). A failure names the seed, the
 step and the last steps taken, so that ``BSPLINE_RANDOM_SEED`` replays it.
@@ -35,6 +39,7 @@ from bspline_editor.app import drive
 from bspline_editor.core import Curve
 from bspline_editor.editing.limits import editable_problem
 from plot_checks import drawn_curve_error_px
+from random_through_points import add_through_points_rules, check_through_points
 
 CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
 SHIFT = QtCore.Qt.KeyboardModifier.ShiftModifier
@@ -126,6 +131,7 @@ class RandomUser:
             ("save_and_load", 1),
         ):
             self.rule(name, weight, getattr(self, f"_{name}"))
+        add_through_points_rules(self)
 
     # -- running ----------------------------------------------------------------
     def rule(self, name: str, weight: float, run: Callable[[], str | None]) -> None:
@@ -191,6 +197,7 @@ class RandomUser:
             if view.pixel_size() is not None:
                 assert view.shows(curve), f"{type(view).__name__} does not show the document's curve"
         self.check_drawn_curve()
+        check_through_points(w)
 
     @staticmethod
     def _weights(curve) -> dict:
@@ -204,6 +211,8 @@ class RandomUser:
     def check_history(self) -> None:
         """Undo all the way: the first curve, bit for bit; redo all the way: the last one."""
         doc = self.window.document
+        while doc.redo():  # a run that ended with undos: the last curve is at the end of the redo stack
+            pass
         last = doc.curve
         steps = 0
         while doc.undo():

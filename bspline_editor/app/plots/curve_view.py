@@ -70,8 +70,12 @@ class CurveView(PlotView):
         return self.point_markers.scene_position(index)
 
     # -- document -> plot ---------------------------------------------------
+    def _on_change(self, change: Change) -> None:
+        if change.kind != "saved":
+            self._follow_mode(change.drawing)  # also while the plot has no pixels: drags depend on it
+        super()._on_change(change)
+
     def _follow(self, change: Change) -> None:
-        self._follow_mode(change.drawing)
         diff, curve = change.diff, change.curve
         if diff.empty:
             return
