@@ -19,8 +19,9 @@ repeat and the ratio is taken per repeat, so load from other processes on a shar
 machine hits both alike; the table shows medians. Ratios below 1 mean faster than
 scipy. ``--json`` prints one JSON object whose keys ``cold_vs_scipy``,
 ``warm_vs_scipy`` and ``knot_move_vs_scipy`` are the median ratios for
-``n = 1000``, degree 3, ``10^5`` samples (targets 1.0, 0.1 and 0.05), plus the table.
-scipy is imported here only: the editor itself never imports it.
+``n = 1000``, degree 3, ``10^5`` samples (targets 1.0, 0.1 and 0.05), plus the table,
+and ``interpolate_10k_ms``, the median time of interpolating ``10^4`` data points at
+degree 3 (:mod:`.fitting`). scipy is imported here only: the editor itself never imports it.
 """
 
 from __future__ import annotations
@@ -205,7 +206,10 @@ def run(quick: bool = False, progress=None) -> dict:
     headline = next(r for r in rows if (r["n"], r["degree"], r["samples_requested"]) == key)
     import scipy
 
+    from .fitting import interpolate_10k_ms
+
     result = {
+        "interpolate_10k_ms": round(interpolate_10k_ms(repeats=3 if quick else 7), 3),
         "cold_vs_scipy": round(headline["cold"]["ratio"], 4),
         "warm_vs_scipy": round(headline["warm"]["ratio"], 4),
         "knot_move_vs_scipy": round(headline["knot_move"]["ratio"], 4),
@@ -253,6 +257,7 @@ def format_summary(result: dict) -> str:
         lines.append(f"  {key:<20} {result[key]:>8.4f}   target <= {limit:<5} {verdict}")
     lines.append(f"  {'evaluate_vs_scipy':<20} {result['evaluate_vs_scipy']:>8.4f}")
     lines.append(f"  {'copy_vs_scipy':<20} {result['copy_vs_scipy']:>8.4f}   (memory-bandwidth reference)")
+    lines.append(f"  {'interpolate_10k_ms':<20} {result['interpolate_10k_ms']:>8.3f}   (10^4 data points, degree 3)")
     m = result["machine"]
     lines.append(
         f"python {m['python']}, numpy {m['numpy']}, scipy {m['scipy']}, {m['cpus']} cpus; {result['seconds']} s"

@@ -1,6 +1,7 @@
 """The drag benchmark (issue 3, item 11): the real window offscreen, 200 mouse-move
 steps of a control-point drag and of a knot drag for n = 10, 100 and 1000
-control points, degree 3. A step's cost is everything a user waits for: the
+control points, degree 3, and of a data-point drag in the through-points mode
+on 100 data points (each move re-interpolates all of them). A step's cost is everything a user waits for: the
 mouse event, the model update, the plot update and a forced repaint of both
 plots and of the side menu's knot vector text (one paint per step, as the event
 loop does per frame; Qt's own queued repaint of the same state and deferred
@@ -10,7 +11,8 @@ the move plus one turn of the event loop instead, everything included.
 ``python -m bspline_editor.bench --drag [--json]`` (or ``python -m
 bspline_editor.bench.drag``) prints median and 95th percentile per step; with
 ``--json`` one JSON object with ``point_drag_p95_ms``, ``knot_drag_p95_ms`` (n =
-1000) and ``knot_drag_growth`` (knot drag p95 at n = 1000 over n = 10), and the
+1000), ``knot_drag_growth`` (knot drag p95 at n = 1000 over n = 10) and
+``through_drag_p95_ms`` (the data-point drag, ``through_n`` = 100 data points), and the
 same under ``event_loop``: steps timed as the move plus one turn of the event
 loop, in which Qt paints only what changed and deferred work of other parts of
 the window (e.g. the matrix-form panel) runs.
@@ -36,6 +38,8 @@ __all__ = ["main", "run"]
 SIZES = (10, 100, 1000)
 DEGREE = 3
 STEPS = 200
+#: The through-points drag runs on this many data points (when it is one of the sizes).
+THROUGH_N = 100
 
 
 def _window(n: int):
@@ -117,6 +121,19 @@ def _point_drag(window, event_loop=False):
     return _timed_steps(window, window.curve_plot, start, offsets, event_loop)
 
 
+def _through_drag(window, event_loop=False):
+    """A data-point drag in the through-points mode (switched on before): the same circle of moves."""
+    from ..app.drive import viewport_point
+
+    markers = window.through_points.items.data_markers
+    start = viewport_point(window.curve_plot, markers.scene_position(len(markers) // 2))
+    offsets = [
+        (round(6 + 30 * math.cos(2 * math.pi * i / 40)), round(30 * math.sin(2 * math.pi * i / 40)))
+        for i in range(STEPS)
+    ]
+    return _timed_steps(window, window.curve_plot, start, offsets, event_loop)
+
+
 def _knot_drag(window, event_loop=False):
     from ..app.drive import viewport_point
 
@@ -151,7 +168,9 @@ def _stats(times):
 def run(sizes=SIZES) -> dict:
     """Run both drags for each ``n``, forced and through the event loop.
 
-    Returns ``{n: {"point": (median, p95, changed), "knot": ..., "point_event_loop": ..., "knot_event_loop": ...}}``.
+    Returns ``{n: {"point": (median, p95, changed), "knot": ..., "point_event_loop": ..., "knot_event_loop": ...}}``;
+    for ``n = THROUGH_N`` also ``"through"`` and ``"through_event_loop"``, the data-point drag
+    after the window switched to the through-points mode.
     """
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6 import QtWidgets
@@ -165,6 +184,13 @@ def run(sizes=SIZES) -> dict:
             for suffix, event_loop in (("", False), ("_event_loop", True)):
                 times, changed = drag(window, event_loop)
                 results[n][key + suffix] = (*_stats(times), changed)
+        if n == THROUGH_N:
+            window.curve_view.fit()
+            assert window.through_points.set_mode(True)
+            _settle()
+            for suffix, event_loop in (("", False), ("_event_loop", True)):
+                times, changed = _through_drag(window, event_loop)
+                results[n]["through" + suffix] = (*_stats(times), changed)
         window.close()
         window.deleteLater()
         app.processEvents()
@@ -180,7 +206,13 @@ def main(argv=None) -> int:
     big, small = max(results), min(results)
 
     def section(suffix):
+        through = results.get(THROUGH_N, {}).get("through" + suffix)
         return {
+            **(
+                {"through_drag_p95_ms": round(through[1], 3), "through_drag_median_ms": round(through[0], 3),
+                 "through_steps_changed": through[2]}
+                if through else {}
+            ),  # fmt: skip
             "point_drag_p95_ms": round(results[big]["point" + suffix][1], 3),
             "knot_drag_p95_ms": round(results[big]["knot" + suffix][1], 3),
             "knot_drag_growth": round(results[big]["knot" + suffix][1] / results[small]["knot" + suffix][1], 3),
@@ -197,7 +229,7 @@ def main(argv=None) -> int:
             },
         }
 
-    summary = {**section(""), "steps": STEPS, "degree": DEGREE, "event_loop": section("_event_loop")}
+    summary = {**section(""), "steps": STEPS, "degree": DEGREE, "through_n": THROUGH_N, "event_loop": section("_event_loop")}
     if args.json:
         print(json.dumps(summary))
         return 0
@@ -213,6 +245,11 @@ def main(argv=None) -> int:
         print(f"knot drag growth (p95 at n={big} / n={small}): {part['knot_drag_growth']:.2f}")
         changed = [(n, r["point" + suffix][2], r["knot" + suffix][2]) for n, r in results.items()]
         print("steps that changed the curve (point, knot): " + ", ".join(f"n={n}: {p}, {k}" for n, p, k in changed))
+        if "through_drag_p95_ms" in part:
+            print(
+                f"through-points drag, {THROUGH_N} data points: median {part['through_drag_median_ms']:.2f}, "
+                f"p95 {part['through_drag_p95_ms']:.2f} ({part['through_steps_changed']} steps changed the curve)"
+            )
     return 0
 
 

@@ -1,0 +1,12 @@
+"""Smoke test of the drag benchmark's through-points drag: a few steps, no timing asserted."""
+
+from bspline_editor.bench import drag
+
+
+def test_the_through_points_drag_reinterpolates_at_every_step(qtbot, monkeypatch):
+    monkeypatch.setattr(drag, "STEPS", 6)
+    results = drag.run(sizes=(drag.THROUGH_N,))
+    row = results[drag.THROUGH_N]
+    for key in ("through", "through_event_loop"):
+        median, p95, changed = row[key]
+        assert 0 < median <= p95 and changed == 6  # every move gave a new interpolant
