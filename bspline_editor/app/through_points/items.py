@@ -82,6 +82,8 @@ class ThroughPointsItems:
 
     def show_compare(self, curves: dict[str, Curve]) -> None:
         """Draw ``curves`` (parametrization -> curve) faintly; the other lines empty."""
+        if not curves and not self.compare_lines.isVisible():
+            return  # nothing drawn, nothing to draw
         for k, kind in enumerate(PARAMETRIZATIONS):
             if kind in curves:
                 xy = sampled(curves[kind])

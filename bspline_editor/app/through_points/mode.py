@@ -191,7 +191,7 @@ class ThroughPointsMode(QtCore.QObject):
         if new.fit is None and old is not None and old.fit is not None and change.kind == "edit" and change.label:
             if not self._own_edit:  # a direct edit of the curve: say so after the edit's own message
                 label = change.label
-                QtCore.QTimer.singleShot(0, lambda: self.show_status(f"{label}: {LEFT_MODE}"))
+                QtCore.QTimer.singleShot(0, self, lambda: self.show_status(f"{label}: {LEFT_MODE}"))
         if new.fit is old.fit and change.diff.empty and change.kind != "replace":
             return
         self._show(new)
