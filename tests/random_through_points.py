@@ -109,8 +109,14 @@ class ThroughPointsRules:
         drive.pause(5)
         return f"mode {combo.currentText()}; {self.window.statusBar().currentMessage()[:50]}"
 
+    def _enter_mode(self) -> bool:
+        """Outside the mode, the user mostly switches to it first (other rules leave it often); True if in it."""
+        if not self.active and self.rng.random() < 0.8:
+            self.user._note(self.mode_switch())
+        return self.active
+
     def data_point_drag(self):
-        if not self.active:
+        if not self._enter_mode():
             return "no data points (control-point mode)"
         visible = self._data_on_screen()
         if not visible:
@@ -129,7 +135,7 @@ class ThroughPointsRules:
         return f"q{index} {kind}{' esc' if escape else ''}"
 
     def data_point_delete(self):
-        if not self.active:
+        if not self._enter_mode():
             return "no data points (control-point mode)"
         visible = self._data_on_screen()
         if not visible:
@@ -141,7 +147,7 @@ class ThroughPointsRules:
         return f"q{index}: {self.window.statusBar().currentMessage()[:60]}"
 
     def parametrization_switch(self):
-        if not self.active:
+        if not self._enter_mode():
             return "no data points (control-point mode)"
         self._combo_step(self.window.through_points.panel.parametrization_combo)
         return self.window.document.fit.parametrization if self.active else "left the mode"

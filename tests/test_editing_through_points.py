@@ -142,6 +142,20 @@ def test_an_unstable_interpolant_is_refused():
         rules.refit(Drawing(Curve(q, 6)), q, "chordal", 6)
 
 
+def test_an_interpolant_that_swings_far_out_is_refused():
+    # chordal parameters, a few points far from a tight cluster, degree 7: the curve swings out
+    rng = np.random.default_rng(2)
+    q = rng.normal(size=(30, 2)).cumsum(0)
+    q[[7, 19, 24]] += rng.normal(size=(3, 2)) * 50
+    fit = interpolation(q, 7, "chordal")
+    lo, hi = q.min(axis=0), q.max(axis=0)
+    swing = np.max(np.maximum(lo - fit.curve.points, fit.curve.points - hi)) / np.max(np.ptp(q, axis=0))
+    assert swing > rules.MAX_SWING and fit.max_error < 1e-6  # it interpolates, but wildly
+    with pytest.raises(ValueError, match="swing out .* chordal parameters at degree 7"):
+        rules.refit(Drawing(Curve(q, 7)), q, "chordal", 7)
+    assert rules.refit(Drawing(Curve(q, 7)), q, "centripetal", 3).fit.parametrization == "centripetal"
+
+
 def test_other_interpolants_and_data_parameters():
     drawing = rules.start(Drawing(examples.figure_6_7()), "chordal")
     others = rules.other_interpolants(drawing)

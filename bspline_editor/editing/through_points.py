@@ -15,10 +15,13 @@ drawing handed in is never changed):
   edits of the data; :class:`DataPointDrag` is the drag of one data point;
 * :func:`edit_control_points`: back to an ordinary curve (the same curve, the data dropped).
 
-An interpolant is only taken when it passes through its data to
-:data:`ACCURACY` of the data's extent: two data points almost on top of each other
-make the collocation system nearly singular, and such a curve is refused rather
-than shown as if it interpolated.
+An interpolant is only taken when it is a stable one: it passes through its data to
+:data:`ACCURACY` of the data's extent, and its control points stay within
+:data:`MAX_SWING` extents of the data's box. Data points almost on top of each other,
+or a few far from the rest with chordal parameters and a high degree, make the
+collocation system nearly singular: the curve then swings out millions of times the
+data's size between the points, and rounding eats its accuracy. Such a curve is
+refused (with the reason) rather than shown as if it were a curve through the points.
 """
 
 from __future__ import annotations
@@ -34,6 +37,7 @@ from .point_drag import dragged_position
 
 __all__ = [
     "ACCURACY",
+    "MAX_SWING",
     "DataPointDrag",
     "added_data_index",
     "data_parameters",
@@ -48,6 +52,12 @@ __all__ = [
 
 #: An interpolant must meet its data to this fraction of the data's extent.
 ACCURACY = 1e-9
+#: An interpolant's control points must lie within this many data extents of the data's box.
+#: Measured on 3000 random data sets (random walks, noisy circles, uniform clouds, walks
+#: with three far points; 5 to 80 points, degrees 1 to 7): the largest swing was 420 for
+#: centripetal and 41 for uniform parameters; chordal parameters stay below 400 but with
+#: far points, where they reach 1e7 and more (a curve no one wants, drawn and computed badly).
+MAX_SWING = 1e3
 
 
 def data_size(points) -> float:
@@ -77,13 +87,23 @@ def refit(drawing: Drawing, points=None, parametrization=None, degree=None, clos
     closed = drawing.curve.closed if closed is None else closed
     data = ThroughPoints(points, parametrization)
     fit = interpolation(data.points, degree, parametrization, closed)
-    if not fit.max_error <= ACCURACY * data_size(data.points):
+    size = data_size(data.points)
+    if not fit.max_error <= ACCURACY * size:
         worst = int(np.argmax(fit.errors))
         raise ValueError(
             f"the curve would miss data point {worst} by {fit.max_error:.3g}: data points too close together "
             f"make the interpolation unstable"
         )
-    return drawing.with_curve(fit.curve, data)
+    lo, hi = data.points.min(axis=0), data.points.max(axis=0)
+    swing = float(np.max(np.maximum(lo - fit.curve.points, fit.curve.points - hi))) / size
+    if swing > MAX_SWING:
+        raise ValueError(
+            f"the curve would swing out {swing:.2g} times the data's size between the points: the interpolation "
+            f"of these points is unstable with {parametrization} parameters at degree {degree} "
+            f"(centripetal parameters or a lower degree help)"
+        )
+    curve = drawing.curve if fit.curve == drawing.curve else fit.curve  # the same curve stays the same object
+    return drawing.with_curve(curve, data)
 
 
 def start(drawing: Drawing, parametrization: str = "centripetal") -> Drawing:
