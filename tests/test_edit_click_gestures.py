@@ -296,3 +296,33 @@ def test_nearest_parameter_measures_in_pixels_with_a_scale():
     assert t == pytest.approx(0.5) and dist == pytest.approx(10.0)
     with pytest.raises(ValueError):
         nearest_parameter(curve, (np.nan, 0))
+
+
+def test_a_click_on_a_plot_without_pixels_does_nothing(window, qtbot):
+    """A collapsed plot keeps its last markers (it draws nothing); a click there must not pick a stale one."""
+
+    class Click:  # what pyqtgraph's scene hands over, at the stale dot's place
+        def __init__(self, pos, double=False):
+            self._pos, self._double = pos, double
+
+        def button(self):
+            return LEFT
+
+        def scenePos(self):
+            return self._pos
+
+        def double(self):
+            return self._double
+
+        def modifiers(self):
+            return NONE
+
+    last_dot = window.basis_view.knot_scene_position(len(window.curve.knots) - 1)
+    window.splitter.setSizes([0, window.splitter.height()])
+    qtbot.wait(20)
+    assert window.basis_view.pixel_size() is None
+    window.document.apply(examples.wave(5, 2), "fewer knots")  # the dots are stale now
+    before = window.document.drawing
+    for double in (False, True):
+        window.edit_gestures._basis_clicked(Click(last_dot, double))
+    assert window.edit_gestures.selection is None and window.document.drawing is before

@@ -157,8 +157,8 @@ class EditGestures(QtCore.QObject):
             return
         view_box = self.curve_view.view_box
         scene_pos = ev.scenePos()
-        if not self._inside(view_box, scene_pos):
-            return
+        if self.curve_view.pixel_size() is None or not self._inside(view_box, scene_pos):
+            return  # outside, or a plot without pixels (its markers may be stale)
         xy = view_box.mapSceneToView(scene_pos)
         xy = (float(xy.x()), float(xy.y()))
         if ev.double():
@@ -178,8 +178,8 @@ class EditGestures(QtCore.QObject):
             return
         view_box = self.basis_view.view_box
         scene_pos = ev.scenePos()
-        if not self._inside(view_box, scene_pos):
-            return
+        if self.basis_view.pixel_size() is None or not self._inside(view_box, scene_pos):
+            return  # outside, or a plot without pixels (its knot dots may be stale)
         p = view_box.mapSceneToView(scene_pos)
         if ev.double():
             px, py = view_box.viewPixelSize()
