@@ -98,6 +98,19 @@ def test_approximating_to_a_tolerance_shows_the_measured_errors(window, tmp_path
     assert not imp.overlay.isVisible() and not imp.show_action.isEnabled()
 
 
+def test_an_approximation_imported_in_the_mode_says_what_it_fitted(window, tmp_path, qtbot):
+    window.through_points.set_mode(True)
+    path = write_points(tmp_path / "p.txt", uneven_data(50))
+    imp = importer(window)
+    imp.ask_points_path = lambda: path
+    imp.ask_import = lambda pts, name: ImportChoice("count", 3, n_control=12)
+    assert imp.run()
+    qtbot.wait(10)
+    assert window.document.fit is None and window.curve.n == 12
+    message = window.statusBar().currentMessage()
+    assert message.startswith("Imported 50 points") and "least squares with 12 control points" in message
+
+
 def test_the_dialog_says_what_cannot_be_fitted(window, qtbot):
     points = np.array([[0, 0], [1, 1], [1, 1], [2, 0], [3, 1]], dtype=float)
     dialog = ImportPointsDialog(points, "dup.txt", window)

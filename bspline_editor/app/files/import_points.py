@@ -190,7 +190,8 @@ class PointsImport(QtCore.QObject):
         try:
             fit = import_fit(points, choice)
             drawing = imported_drawing(self.document.drawing, points, choice, fit)
-            self.document.apply_drawing(drawing, f"Import {len(points)} points")
+            with self.window.through_points.leaving_on_purpose():  # new data, not an edit of the old ones
+                self.document.apply_drawing(drawing, f"Import {len(points)} points")
         except ValueError as exc:
             self.file_actions.show_error("Cannot import points", f"{path}: {exc}")
             return False

@@ -25,6 +25,8 @@ status bar says so after the edit's own message.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
+
 from PySide6 import QtCore
 
 from ...document import Change
@@ -54,7 +56,7 @@ class ThroughPointsMode(QtCore.QObject):
         self.panel = ThroughPointsPanel()
         self.items = ThroughPointsItems(window.curve_view, window.basis_view)
         self.gesture: rules.DataPointDrag | None = None
-        self._own_edit = False  # the mode itself is leaving (Edit control points): no "left the mode" note
+        self._quiet = False  # a step that replaces the data on purpose (Edit control points, an import): no note
         p = self.panel
         p.mode_combo.currentIndexChanged.connect(lambda index: self.set_mode(index == 1))
         p.parametrization_combo.currentTextChanged.connect(self.set_parametrization)
@@ -120,15 +122,21 @@ class ThroughPointsMode(QtCore.QObject):
         self.items.show_compare(rules.other_interpolants(drawing) if on and drawing.fit is not None else {})
         self.panel.legend.setVisible(bool(on) and drawing.fit is not None)
 
+    @contextmanager
+    def leaving_on_purpose(self):
+        """Steps made inside leave the mode on purpose (Edit control points, importing points): no "left the mode" note."""
+        quiet, self._quiet = self._quiet, True
+        try:
+            yield
+        finally:
+            self._quiet = quiet
+
     def edit_control_points(self) -> bool:
         """Keep the curve, drop the data: its control points are edited from now on (one undo step)."""
         if not self.active:
             return False
-        self._own_edit = True
-        try:
+        with self.leaving_on_purpose():
             done = self._step(rules.edit_control_points, "Edit control points")
-        finally:
-            self._own_edit = False
         if done:
             self.show_status("Edit control points: the same curve, its control points can be dragged now")
         return done
@@ -189,7 +197,7 @@ class ThroughPointsMode(QtCore.QObject):
             return
         new, old = change.drawing, change.previous_drawing
         if new.fit is None and old is not None and old.fit is not None and change.kind == "edit" and change.label:
-            if not self._own_edit:  # a direct edit of the curve: say so after the edit's own message
+            if not self._quiet:  # a direct edit of the curve: say so after the edit's own message
                 label = change.label
                 QtCore.QTimer.singleShot(0, self, lambda: self.show_status(f"{label}: {LEFT_MODE}"))
         if new.fit is old.fit and change.diff.empty and change.kind != "replace":
