@@ -1,7 +1,8 @@
 """Files: the ``.bspline.json`` document format (:mod:`.document`), atomic writing and
-bounded reading (:mod:`.files`), sampled points as CSV (:mod:`.points_csv`), and the
-exchange with CAD: DXF splines and polylines (:mod:`.dxf`) and SVG paths
-(:mod:`.svg_path`), each export described by an :class:`ExportResult`.
+bounded reading (:mod:`.files`), sampled points as CSV (:mod:`.points_csv`), data
+points from a text file (:mod:`.points_text`), and the exchange with CAD: DXF splines
+and polylines (:mod:`.dxf`) and SVG paths (:mod:`.svg_path`), each export described by
+an :class:`ExportResult`.
 
 Every reader refuses a bad file with a :class:`DocumentError` that names the
 problem and where it is; every writer writes a temporary file in the target's
@@ -32,6 +33,7 @@ from .export_result import ExportResult
 from .files import MAX_BYTES
 from .points_csv import export_points_csv, sample_parameters
 from .svg_path import export_svg
+from .points_text import load_points_text, parse_points_text
 
 __all__ = [
     "DocumentError",
@@ -54,6 +56,8 @@ __all__ = [
     "load_drawing",
     "loads",
     "loads_drawing",
+    "load_points_text",
+    "parse_points_text",
     "sample_parameters",
     "save",
     "save_drawing",

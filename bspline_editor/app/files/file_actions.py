@@ -1,11 +1,12 @@
-"""The File menu: New, Open..., Open Recent, Import DXF..., Save, Save As..., the Export
-submenu (Image..., Curve points (CSV)..., DXF spline..., DXF polyline..., SVG path...),
-Quit; the window title with ``*`` while there are unsaved changes; the Save / Discard /
-Cancel question before work would be lost.
+"""The File menu: New, Open..., Open Recent, Import points..., Import DXF..., Save,
+Save As..., the Export submenu (Image..., Curve points (CSV)..., DXF spline..., DXF
+polyline..., SVG path...), Quit; the window title with ``*`` while there are unsaved
+changes; the Save / Discard / Cancel question before work would be lost.
 
 Every question to the user goes through a small hook method (``ask_save_changes``,
 ``ask_open_path``, ``ask_save_path``, ``ask_export_image``, ``show_error``), so
-tests and scripts answer them by replacing the method instead of a modal loop.
+tests and scripts answer them by replacing the method instead of a modal loop
+(Import points has its own, on ``points_import``: :mod:`.import_points`).
 Files are read and written by :mod:`bspline_editor.io`, images by
 :mod:`.image_export`; the DXF and SVG exports and the DXF import are the mixins
 :class:`.curve_export.CurveExportActions` and :class:`.dxf_import.DxfImportActions`
@@ -28,6 +29,7 @@ from ..window.window_state import default_settings
 from .curve_export import CurveExportActions
 from .dxf_import import DxfImportActions
 from .image_export import ExportImageDialog, ExportImageRequest, export_image
+from .import_points import PointsImport
 
 __all__ = [
     "FileActions",
@@ -111,6 +113,10 @@ class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
         self.recent_menu.setObjectName("recentMenu")
         self.recent_menu.aboutToShow.connect(self._fill_recent_menu)
         self._add_import_action(menu)
+        self.points_import = PointsImport(window, self)
+        self.import_points_action = action(
+            "&Import points…", self.points_import.run, [], "Read x, y rows from a text file: a curve through them or near them"
+        )
         menu.addSeparator()
         self.save_action = action("&Save", self.save, _standard_shortcuts(S.Save, "Ctrl+S"), "Save the document")
         self.save_as_action = action(

@@ -1,6 +1,9 @@
 """The bottom plot, the page's Figure 6.7: the curve, its control polygon, the
 control points (black pentagons, dragged with the left button) and the red
 markers at the knot values ``C(t_d) .. C(t_N)``; equal scale on both axes.
+In the through-points mode the control points and the polygon are drawn light
+grey and cannot be dragged (the curve follows its data points, drawn by
+:mod:`bspline_editor.app.through_points`).
 
 The curve is one line through the samples of a :class:`LodSampler`, laid out by
 the core's plan for the view (:func:`~bspline_editor.core.level_of_detail.curve_plan`):
@@ -27,6 +30,9 @@ from .polylines import ChunkedLine, Polylines
 __all__ = ["CurveView", "CURVE_COLOUR"]
 
 CURVE_COLOUR = (0, 70, 200)
+#: Control points and polygon: black and draggable, or light grey while the curve follows data points.
+POINT_LOOK = {True: dict(brush="k", size=13), False: dict(brush=(165, 165, 165), size=11)}
+POLYGON_COLOUR = {True: "k", False: (185, 185, 185)}
 
 
 class CurveView(PlotView):
@@ -49,6 +55,7 @@ class CurveView(PlotView):
         self._plan_of = None  # (plan, view rect, pixel size) of the last plan, for the next one during a drag
         self._changed = None  # the blocks the last change reached (None: plan all of them)
         self._drawn_planes = None  # the sampler arrays whose samples the curve line shows
+        self._follow_mode(document.drawing)
         self._draw_points(document.curve)
         self._set_title(document.curve)
         self.fit()
@@ -68,6 +75,11 @@ class CurveView(PlotView):
         return self.point_markers.scene_position(index)
 
     # -- document -> plot ---------------------------------------------------
+    def _on_change(self, change: Change) -> None:
+        if change.kind != "saved":
+            self._follow_mode(change.drawing)  # also while the plot has no pixels: drags depend on it
+        super()._on_change(change)
+
     def _follow(self, change: Change) -> None:
         diff, curve = change.diff, change.curve
         if diff.empty:
@@ -84,7 +96,18 @@ class CurveView(PlotView):
             self._draw_curve(lo, hi)
         self._changed = None
 
+    def _follow_mode(self, drawing) -> None:
+        """Control points draggable (black) unless the drawing is in the through-points mode (grey, fixed)."""
+        editable = drawing is None or drawing.fit is None
+        if editable == self.point_markers.draggable:
+            return
+        self.point_markers.draggable = editable
+        self.point_markers.set_style(**POINT_LOOK[editable])
+        self.point_markers.unsetCursor()
+        self.polygon_item.set_pens([cosmetic_pen(POLYGON_COLOUR[editable])])
+
     def _redraw_all(self) -> None:
+        self._follow_mode(self.document.drawing)
         self.sampler.update(self.curve)  # after a time without pixels: the change is worked out here
         self._set_title(self.curve)
         self._draw_points(self.curve)
