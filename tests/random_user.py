@@ -6,12 +6,17 @@ knots and points (small, onto a neighbour, past the ends, far outside the view,
 Esc mid-drag), clicks, double-clicks, Ctrl+clicks, Delete, the degree typed or
 stepped, closed, uniform knots, insertion, elevation, runs of undo and redo,
 wheel zooms to extremes, pans, splitter moves (collapse included), window
-resizes, the mathematics toggles, image export, save and load.
+resizes, the mathematics toggles, image export, save and load, the exports to
+CAD (DXF spline, DXF polyline, SVG path) read back to the curve; and the
+through-points mode's rules (``random_through_points.py``): the mode, data-point
+drags, adding and deleting data points, the parametrization, the comparison,
+importing a points file.
 
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
-the views show the document's curve, and that the drawn curve lies on the true
-curve within a pixel wherever it is on screen. At the end
+the views show the document's curve, that the drawn curve lies on the true
+curve within a pixel wherever it is on screen, and, in the through-points mode,
+that the curve passes through its data points. At the end
 :meth:`RandomUser.check_history` undoes all the way back (the first curve, bit
 for bit) and redoes all the way (the last one). A failure names the seed, the
 step and the last steps taken, so that ``BSPLINE_RANDOM_SEED`` replays it.
@@ -36,6 +41,7 @@ from bspline_editor.app import drive
 from bspline_editor.core import Curve
 from bspline_editor.editing.limits import editable_problem
 from plot_checks import drawn_curve_error_px
+from random_through_points import add_through_points_rules, check_through_points
 
 CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
 SHIFT = QtCore.Qt.KeyboardModifier.ShiftModifier
@@ -125,8 +131,10 @@ class RandomUser:
             ("math_toggle", 3),
             ("export_image", 1),
             ("save_and_load", 1),
+            ("export_cad", 1),
         ):
             self.rule(name, weight, getattr(self, f"_{name}"))
+        add_through_points_rules(self)
 
     # -- running ----------------------------------------------------------------
     def rule(self, name: str, weight: float, run: Callable[[], str | None]) -> None:
@@ -194,6 +202,7 @@ class RandomUser:
             if view.pixel_size() is not None:
                 assert view.shows(curve), f"{type(view).__name__} does not show the document's curve"
         self.check_drawn_curve()
+        check_through_points(w)
 
     @staticmethod
     def _weights(curve) -> dict:
@@ -207,6 +216,8 @@ class RandomUser:
     def check_history(self) -> None:
         """Undo all the way: the first curve, bit for bit; redo all the way: the last one."""
         doc = self.window.document
+        while doc.redo():  # a run that ended with undos: the last curve is at the end of the redo stack
+            pass
         last = doc.curve
         steps = 0
         while doc.undo():
@@ -557,3 +568,39 @@ class RandomUser:
         assert same_bits(w.curve, curve)
         self.base = w.curve  # opening clears the history
         return f"n = {curve.n}, d = {curve.degree}"
+
+    def _export_cad(self):
+        """File ▸ Export ▸ DXF spline, DXF polyline and SVG path, the dialogs answered; each file reads back to the curve."""
+        from exchange_checks import curve_fine, distance_to_polyline, svg_chain, svg_path_data
+
+        w = self.window
+        fa = w.file_actions
+        curve = w.curve
+        size = float(np.hypot(*np.ptp(curve.points, axis=0))) or 1.0
+        name = {"Export DXF spline": "cad.dxf", "Export DXF polyline": "cad-polyline.dxf", "Export SVG path": "cad.svg"}
+        paths = {}
+        fa.ask_save_path = lambda caption, suggested, filters: paths.setdefault(caption, os.path.join(self.folder, name[caption]))
+        fa.ask_polyline_tolerance = lambda suggested: suggested
+        fa.export_dxf_action.trigger()
+        (back,) = io.import_dxf(paths["Export DXF spline"])
+        t = np.linspace(*curve.domain, 257)
+        assert back.domain == curve.domain and np.abs(back.evaluate(t) - curve.evaluate(t)).max() <= 1e-12 * size
+        fa.export_dxf_polyline_action.trigger()
+        result = fa.last_export
+        import ezdxf
+
+        (pl,) = ezdxf.readfile(paths["Export DXF polyline"]).modelspace().query("LWPOLYLINE")
+        vertices = np.array(list(pl.vertices()))
+        if pl.closed:
+            vertices = np.concatenate([vertices, vertices[:1]])
+        assert result.max_deviation <= result.tolerance
+        assert distance_to_polyline(curve.evaluate(np.linspace(*curve.domain, 2001)), vertices).max() <= 1.001 * result.tolerance
+        fa.export_svg_action.trigger()
+        svg = fa.last_export
+        with open(paths["Export SVG path"], encoding="utf-8") as f:
+            chain = svg_chain(svg_path_data(f.read()))
+        ends = np.array([c[-1] for c in chain])
+        slack = 1e-9 * size if svg.exact else 1.1 * svg.tolerance
+        assert distance_to_polyline(ends, curve_fine(curve, slack / 10)).max() <= slack
+        assert "Exported SVG path" in w.statusBar().currentMessage()
+        return f"d = {curve.degree}, n = {curve.n}: polyline {result.count} vertices, svg {svg.count} segments"

@@ -1,12 +1,21 @@
-"""Random valid knot vectors and the scipy oracle shared by the ``test_core_*`` files.
+"""Random valid inputs, scipy oracles and the error-message check shared by the core's test files.
 
-The generators build knot vectors from gaps between consecutive knots: a zero gap
-is a repeated knot, a run of ``z`` zero gaps a knot of multiplicity ``z + 1``
-(kept at most ``degree + 1``). Periodic vectors repeat one period of gaps
-cyclically, so ``t_{j+n} - t_j`` is the period for every ``j``.
+A helper module, not a test file: pytest collects nothing here (the tests of the
+generators themselves are in ``test_core_knot_generators.py``).
 
-The tests at the bottom check the generators themselves: the core must accept
-every vector they make, so a failure elsewhere is never a bad test input.
+* knot vectors from gaps between consecutive knots: a zero gap is a repeated knot,
+  a run of ``z`` zero gaps a knot of multiplicity ``z + 1`` (kept at most
+  ``degree + 1``); periodic vectors repeat one period of gaps cyclically, so
+  ``t_{j+n} - t_j`` is the period for every ``j`` (``random_open_knots``,
+  ``random_periodic_knots``, ``random_curve``);
+* parameters: ``sample_parameters`` (random, every knot and both ends),
+  ``many_parameters`` (random plus the knots of a curve's domain);
+* scipy as the oracle: ``local_scipy_piece`` (one span's polynomial piece),
+  ``scipy_curve`` (a curve's derivatives, the book's span at a right end whose
+  span is empty), ``scipy_agrees_on_span``, and ``derivative_scale``, the natural
+  size of a basis derivative to compare it at;
+* errors: ``raises`` (a ``ValueError`` whose message has every fragment), the
+  page's ``POINTS`` and ``KNOTS`` and ``knots_with``.
 """
 
 from __future__ import annotations
@@ -17,16 +26,22 @@ import numpy as np
 import pytest
 from scipy.interpolate import BSpline
 
-from bspline_editor.core import Curve, multiplicities
+from bspline_editor.core import Curve, clamped_uniform_knots, find_spans
 
 __all__ = [
+    "KNOTS",
+    "POINTS",
+    "derivative_scale",
+    "knots_with",
+    "local_scipy_piece",
+    "many_parameters",
+    "raises",
+    "random_curve",
     "random_open_knots",
     "random_periodic_knots",
-    "random_curve",
-    "derivative_scale",
-    "local_scipy_piece",
-    "scipy_agrees_on_span",
     "sample_parameters",
+    "scipy_agrees_on_span",
+    "scipy_curve",
 ]
 
 
@@ -168,40 +183,41 @@ def sample_parameters(rng: np.random.Generator, knots: np.ndarray, degree: int, 
     return np.concatenate([rng.uniform(lo, hi, count), knots[degree : N + 1], [lo, hi]])
 
 
-# -- the generators make valid input ---------------------------------------------------------
+def scipy_curve(curve: Curve, t: np.ndarray, r: int) -> np.ndarray:
+    """scipy's ``C^(r)(t)`` on the curve's knots and coefficients; at a right end whose span is empty, the book's piece."""
+    knots, d, c = curve.knots, curve.degree, curve.coefficients
+    out = BSpline(knots, c, d, extrapolate=False)(t, nu=r)
+    differ = ~scipy_agrees_on_span(knots, d, t)
+    for m in np.flatnonzero(differ):
+        i = find_spans(knots, d, t[m : m + 1])[0]
+        out[m] = local_scipy_piece(knots, d, i, c)(t[m], nu=r)
+    return out
 
 
-@pytest.mark.parametrize("degree", range(1, 8))
-def test_open_generator_makes_valid_knots(degree):
-    rng = np.random.default_rng(degree)
-    seen_multiple = seen_clamped = seen_unclamped = False
-    for trial in range(60):
-        n = degree + 1 + int(rng.integers(0, 10))
-        knots = random_open_knots(rng, degree, n, repeat_probability=0.4)
-        assert knots.shape == (n + degree + 1,)
-        assert np.all(np.diff(knots) >= 0)
-        assert multiplicities(knots).max() <= degree + 1
-        assert knots[degree] < knots[n]
-        Curve(np.zeros((n, 2)), degree, knots)  # the core accepts it
-        seen_multiple |= bool(np.any(multiplicities(knots[degree : n + 1]) > 1))
-        clamped = knots[0] == knots[degree] and knots[n] == knots[-1]
-        seen_clamped |= clamped
-        seen_unclamped |= not clamped
-    assert seen_multiple and seen_clamped and seen_unclamped
+def many_parameters(rng, curve: Curve, count: int) -> np.ndarray:
+    lo, hi = curve.domain
+    inner = curve.knot_values_in_domain()
+    return np.concatenate([rng.uniform(lo, hi, count - len(inner)), inner])
 
 
-@pytest.mark.parametrize("degree", range(1, 8))
-def test_periodic_generator_makes_valid_knots(degree):
-    rng = np.random.default_rng(10 + degree)
-    seen_multiple = False
-    for trial in range(60):
-        n = degree + 1 + int(rng.integers(0, 10))
-        knots = random_periodic_knots(rng, degree, n, repeat_probability=0.4)
-        assert knots.shape == (n + 2 * degree + 1,)
-        gaps = knots[n:] - knots[:-n]
-        np.testing.assert_allclose(gaps, gaps[0], rtol=1e-12)
-        assert multiplicities(knots).max() <= degree + 1
-        curve = Curve(np.zeros((n, 2)), degree, knots, closed=True)
-        assert curve.period == pytest.approx(gaps[0], rel=1e-12)
-        seen_multiple |= bool(np.any(multiplicities(knots) > 1))
-    assert seen_multiple
+# -- errors ------------------------------------------------------------------------------
+
+
+POINTS = np.column_stack([np.arange(10.0), np.sin(np.arange(10.0))])  # 10 points
+KNOTS = clamped_uniform_knots(10, 2)  # the page's {0,0,0,1,...,7,8,8,8}
+
+
+def knots_with(index, value, base=KNOTS):
+    k = np.array(base, dtype=float)
+    k[index] = value
+    return k
+
+
+def raises(call, *fragments):
+    """``call()`` raises ``ValueError`` whose message contains every fragment (case-insensitive)."""
+    with pytest.raises(ValueError) as info:
+        call()
+    message = str(info.value).lower()
+    for fragment in fragments:
+        assert str(fragment).lower() in message, f"{fragment!r} not in {message!r}"
+    return message
