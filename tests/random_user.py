@@ -10,13 +10,16 @@ resizes, the mathematics toggles, image export, save and load, the exports to
 CAD (DXF spline, DXF polyline, SVG path) read back to the curve; and the
 through-points mode's rules (``random_through_points.py``): the mode, data-point
 drags, adding and deleting data points, the parametrization, the comparison,
-importing a points file.
+importing a points file; and precise input (``random_precise.py``): table cells
+typed (good and bad text), rows selected, snapping toggled and drags with it
+on, Shift-drags, a background image set, moved and cleared.
 
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
 the views show the document's curve, that the drawn curve lies on the true
-curve within a pixel wherever it is on screen, and, in the through-points mode,
-that the curve passes through its data points. At the end
+curve within a pixel wherever it is on screen, in the through-points mode
+that the curve passes through its data points, and that the tables, the grid
+and the tracing image show the document. At the end
 :meth:`RandomUser.check_history` undoes all the way back (the first curve, bit
 for bit) and redoes all the way (the last one). A failure names the seed, the
 step and the last steps taken, so that ``BSPLINE_RANDOM_SEED`` replays it.
@@ -41,6 +44,7 @@ from bspline_editor.app import drive
 from bspline_editor.core import Curve
 from bspline_editor.editing.limits import editable_problem
 from plot_checks import drawn_curve_error_px
+from random_precise import add_precise_rules, check_precise
 from random_through_points import add_through_points_rules, check_through_points
 
 CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
@@ -135,6 +139,7 @@ class RandomUser:
         ):
             self.rule(name, weight, getattr(self, f"_{name}"))
         add_through_points_rules(self)
+        add_precise_rules(self)
 
     # -- running ----------------------------------------------------------------
     def rule(self, name: str, weight: float, run: Callable[[], str | None]) -> None:
@@ -203,6 +208,7 @@ class RandomUser:
                 assert view.shows(curve), f"{type(view).__name__} does not show the document's curve"
         self.check_drawn_curve()
         check_through_points(w)
+        check_precise(w)
 
     @staticmethod
     def _weights(curve) -> dict:

@@ -23,7 +23,7 @@ __all__ = ["GridLines", "MIN_LINE_PX", "grid_values", "line_every"]
 
 #: Drawn lines are at least this many pixels apart.
 MIN_LINE_PX = 6.0
-GRID_COLOUR = (222, 226, 232)
+GRID_COLOUR = (200, 208, 222)
 
 
 def line_every(spacing: float, pixel: float, min_px: float = MIN_LINE_PX) -> int:

@@ -19,6 +19,7 @@ Background image… or Clear background deal with it.
 
 from __future__ import annotations
 
+import os
 from dataclasses import replace
 
 from PySide6 import QtCore, QtWidgets
@@ -249,5 +250,6 @@ class BackgroundGroup(QtWidgets.QGroupBox):
 
     def _set_state(self, state: str, text: str) -> None:
         self.state = state
-        self.path_label.setText(text)
+        path = self._shown_path
+        self.path_label.setText(text.replace(path, os.path.basename(path)) if path else text)  # the full path in the tip
         self.path_label.setToolTip(text)

@@ -46,10 +46,12 @@ class SnapControls(QtWidgets.QGroupBox):
         self.action.setToolTip("Point drags snap to the grid, knot drags to multiples of the knot step")
         self.action.setStatusTip(self.action.toolTip())
         form = QtWidgets.QFormLayout(self)
-        self.toggle_button = QtWidgets.QToolButton()
-        self.toggle_button.setObjectName("snapButton")
-        self.toggle_button.setDefaultAction(self.action)
-        form.addRow("", self.toggle_button)
+        self.check = QtWidgets.QCheckBox("Snap to grid")  # the View menu's action, here too
+        self.check.setObjectName("snapCheck")
+        self.check.setToolTip(self.action.toolTip())
+        self.check.toggled.connect(self.action.setChecked)
+        self.action.toggled.connect(self.check.setChecked)
+        form.addRow("", self.check)
         self.grid_spin = double_spin_box(
             "gridSpin", 1e-6, 1e6, decimals=6, step=0.05, tip="Grid spacing of the curve plot (curve units); point drags snap to it"
         )
