@@ -141,6 +141,14 @@ def test_a_cell_typed_through_the_real_editor(window):
     drive.pause(10)
     assert window.curve is before and "'oops' is not a number" in window.statusBar().currentMessage()
     assert model.data(index, DISPLAY) == "0.125"
+    view.edit(index)
+    drive.pause(10)
+    editor = QtWidgets.QApplication.focusWidget()
+    editor.selectAll()
+    QTest.keyClick(editor, QtCore.Qt.Key.Key_Delete)  # the editor's Delete, not Edit > Delete (the point stays)
+    QTest.keyClick(editor, QtCore.Qt.Key.Key_Return)
+    drive.pause(10)
+    assert window.curve is before and "empty" in window.statusBar().currentMessage()
 
 
 def test_knots_table_on_an_open_curve(window):
