@@ -1,5 +1,5 @@
 """Changes of the curve's structure from the side menu: degree, open/closed,
-uniform knots. Each keeps the control points and builds the uniform knot vector
+uniform knots. Each keeps the control points (with their weights) and builds the uniform knot vector
 of the curve's kind (:func:`~bspline_editor.core.clamped_uniform_knots` for open,
 :func:`~bspline_editor.core.periodic_uniform_knots` for closed curves)."""
 
@@ -27,14 +27,14 @@ def with_degree(curve: Curve, degree: int) -> Curve:
     lo, hi = degree_range(curve)
     if not lo <= degree <= hi:
         raise ValueError(f"degree {degree} is out of range {lo}..{hi} for {curve.n} control points")
-    return Curve(curve.points, int(degree), closed=curve.closed)
+    return Curve(curve.points, int(degree), closed=curve.closed, weights=curve.weights)
 
 
 def with_kind(curve: Curve, closed: bool) -> Curve:
     """The same points and degree, open (``closed=False``) or closed, with uniform knots."""
-    return Curve(curve.points, curve.degree, closed=bool(closed))
+    return Curve(curve.points, curve.degree, closed=bool(closed), weights=curve.weights)
 
 
 def with_uniform_knots(curve: Curve) -> Curve:
     """The same points, degree and kind with the uniform knot vector."""
-    return Curve(curve.points, curve.degree, closed=curve.closed)
+    return Curve(curve.points, curve.degree, closed=curve.closed, weights=curve.weights)

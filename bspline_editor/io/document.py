@@ -9,7 +9,7 @@ Version 1 (a plain B-spline)::
 
 Version 2 adds optional fields, each written only when it has something to say:
 
-* ``"weights"``: ``[w_0, ..., w_{n-1}]``, positive, one per point (a rational curve);
+* ``"weights"``: ``[w_0, ..., w_{n-1}]``, positive, one per point (written unless all are 1);
 * ``"fit"``: ``{"points": [[x, y], ...], "parametrization": "centripetal"}``, the data
   points of the "through points" mode (the curve is still stored, so it comes
   back bit for bit);
@@ -75,8 +75,14 @@ def _finite_list(values, name: str) -> list:
 
 
 def _weights_of(curve: Curve):
-    """The curve's weights if it is rational (a weighted curve), else ``None``."""
-    return curve.weights if getattr(curve, "rational", False) else None
+    """The curve's weights unless they are all 1 (then ``None``: the file stays version 1).
+
+    Equal weights other than 1 (the user gave every point weight 2) draw the
+    polynomial curve, but they are the user's and are written, so that a saved
+    and reopened document is the same document.
+    """
+    weights = getattr(curve, "weights", None)
+    return weights if weights is not None and bool(np.any(weights != 1.0)) else None
 
 
 def curve_to_dict(curve: Curve) -> dict:
