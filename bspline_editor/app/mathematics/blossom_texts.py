@@ -19,30 +19,18 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6 import QtCore, QtWidgets
 
 from ...core import Curve
 from ...core.blossom import BlossomLabels, blossom_arguments, format_blossom
 from ...core.de_boor import DeBoorConstruction
+from ..plots.labels import TEXT_COLOUR as POINT_COLOUR
+from ..plots.labels import points_in_view, use_labels
 from .level_palette import level_colours
 
 __all__ = ["BlossomTexts", "POINT_LABEL_LIMIT"]
 
 #: At most this many control points are labelled at once.
 POINT_LABEL_LIMIT = 40
-POINT_COLOUR = (30, 30, 30)
-LABEL_Z = 45
-
-
-def _text_item(anchor) -> pg.TextItem:
-    item = pg.TextItem("", color=POINT_COLOUR, anchor=anchor, fill=pg.mkBrush(255, 255, 255, 190))
-    item.setZValue(LABEL_Z)
-    item.setAcceptedMouseButtons(QtCore.Qt.MouseButton.NoButton)
-    item.setAcceptHoverEvents(False)
-    # a repaint of an unchanged label is a blit (40 labels: 0.1 ms instead of 0.7 ms a repaint)
-    item.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
-    item.textItem.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
-    return item
 
 
 def point_label(j: int, arguments: np.ndarray) -> str:
@@ -98,19 +86,9 @@ class BlossomTexts:
             self._labelled = np.zeros(0, dtype=np.intp)
             self.set_construction(None)
 
-    def _use(self, pool: list, count: int, anchor=(0.5, 1.15)) -> list:
-        """The first ``count`` labels of ``pool`` (made as needed) shown, the others hidden."""
-        while len(pool) < count:
-            item = _text_item(anchor)
-            self.view_box.addItem(item, ignoreBounds=True)
-            pool.append(item)
-        for item in pool[count:]:
-            if item.isVisible():
-                item.setVisible(False)
-        for item in pool[:count]:
-            if not item.isVisible():
-                item.setVisible(True)
-        return pool[:count]
+    def _use(self, pool: list, count: int) -> list:
+        """The first ``count`` labels of ``pool`` shown, the others hidden (see :func:`.labels.use_labels`)."""
+        return use_labels(self.view_box, pool, count)
 
     # -- the control points ----------------------------------------------------
     def set_curve(self, curve: Curve, diff=None, preview: bool = False) -> None:
@@ -148,14 +126,7 @@ class BlossomTexts:
 
     def _points_to_label(self) -> np.ndarray:
         """The control points in view, at most ``limit`` of them (those nearest the middle of the view)."""
-        p = self._curve.points
-        (x0, x1), (y0, y1) = self.view_box.viewRange()
-        inside = np.flatnonzero((p[:, 0] >= x0) & (p[:, 0] <= x1) & (p[:, 1] >= y0) & (p[:, 1] <= y1))
-        if inside.size > self.limit:
-            cx, cy, sx, sy = 0.5 * (x0 + x1), 0.5 * (y0 + y1), max(x1 - x0, 1e-300), max(y1 - y0, 1e-300)
-            distance = np.hypot((p[inside, 0] - cx) / sx, (p[inside, 1] - cy) / sy)
-            inside = np.sort(inside[np.argpartition(distance, self.limit - 1)[: self.limit]])
-        return inside
+        return points_in_view(self._curve.points, self.view_box.viewRange(), self.limit)
 
     def _relabel_points(self) -> None:
         chosen = self._points_to_label()
