@@ -27,6 +27,9 @@ class BasisDerivativeCurves(Polylines):
     so the curves share the plot with the basis functions. One line per
     colour (a connect array breaks it between functions); pieces of one
     function join at the knots, so a jump of the derivative shows as a vertical step.
+
+    ``rational`` follows the basis plot: ``None`` draws the derivatives of what the
+    curve's kind gives (``R_{d,j}`` for a rational curve), ``False`` those of ``b_{d,j}``.
     """
 
     def __init__(self, colour_of: ColourOf | None = None, derivative: int = 1, samples_per_span: int = 24):
@@ -36,6 +39,7 @@ class BasisDerivativeCurves(Polylines):
         self.samples_per_span = int(samples_per_span)
         self.derivative = self._check_derivative(derivative)
         self.scale = 1.0
+        self.rational: bool | None = None
         self._curve: Curve | None = None
         self.names: list[str] = []  #: the colour of each line
         self.data: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  #: (t, drawn values, functions) of the pieces
@@ -50,16 +54,23 @@ class BasisDerivativeCurves(Polylines):
         self.derivative = self._check_derivative(r)
         self._redraw()
 
+    def set_rational(self, rational: bool | None) -> None:
+        """Derivatives of ``R_{d,j}`` (``None``: the curve's kind) or of ``b_{d,j}`` (``False``)."""
+        self.rational = rational
+        self._redraw()
+
     def set_colour_function(self, colour_of: ColourOf | None) -> None:
         self.colour_of = colour_of or default_colour_of
         self._redraw()
 
     def set_curve(self, curve: Curve, diff: CurveChange | None = None) -> None:
-        """Follow ``curve``; a move of control points only changes nothing here (the basis depends on the knots)."""
+        """Follow ``curve``; a move of control points only changes nothing here (the basis depends on the knots,
+        and ``R_{d,j}`` on the weights)."""
         old, self._curve = self._curve, curve
         if old is not None and self.data is not None:
             diff = diff if diff is not None else CurveChange.between(old, curve)
-            if not diff.knots_moved:
+            reweighted = diff.weights.size and self.rational is not False and (old.rational or curve.rational)
+            if not (diff.knots_moved or reweighted):
                 return
         self._redraw()
 
@@ -72,7 +83,7 @@ class BasisDerivativeCurves(Polylines):
         if curve is None:
             return
         r = self.derivative
-        t, values, functions = basis_pieces(curve, self.samples_per_span, r)
+        t, values, functions = basis_pieces(curve, self.samples_per_span, r, rational=self.rational)
         inner = np.diff(curve.knot_values_in_domain())
         h = float(np.mean(inner[inner > 0]))
         self.scale = h**r

@@ -43,6 +43,9 @@ class LinkedHighlight(QtCore.QObject):
 
     The curve part is the one pen wider than 1 px (2 px): it is short (``d + 1``
     spans), and measured at 0.09 ms per paint against 0.02 ms at 1 px.
+
+    ``rational`` is what the basis plot shows of a rational curve: ``None`` (its
+    kind: ``R_{d,j}``) or ``False`` (the B-splines ``b_{d,j}``).
     """
 
     def __init__(self, colour_of: ColourOf | None = None, samples_per_span: int = 24, fill_alpha: int = 70):
@@ -50,6 +53,7 @@ class LinkedHighlight(QtCore.QObject):
         self.colour_of = colour_of or default_colour_of
         self.samples_per_span = int(samples_per_span)
         self.fill_alpha = int(fill_alpha)
+        self.rational: bool | None = None
         self._curve: Curve | None = None
         self.index: int | None = None
         self.functions: list[int] = []
@@ -76,6 +80,11 @@ class LinkedHighlight(QtCore.QObject):
 
     def set_colour_function(self, colour_of: ColourOf | None) -> None:
         self.colour_of = colour_of or default_colour_of
+        self._redraw()
+
+    def set_rational(self, rational: bool | None) -> None:
+        """Fill under ``R_{d,j}`` (``None``: the curve's kind) or ``b_{d,j}`` (``False``) and redraw."""
+        self.rational = rational
         self._redraw()
 
     def set_curve(self, curve: Curve) -> None:
@@ -129,7 +138,7 @@ class LinkedHighlight(QtCore.QObject):
                 fill.setData([], [])
                 fill.setVisible(False)
                 continue
-            t, values, xy = support_samples(curve, self.functions[k], self.samples_per_span)
+            t, values, xy = support_samples(curve, self.functions[k], self.samples_per_span, rational=self.rational)
             fill.setData(x=t, y=values, pen=cosmetic_pen(colour), brush=pg.mkBrush(fill_colour), fillLevel=0.0)
             fill.setVisible(t.size > 0)
             if t.size:
@@ -211,7 +220,7 @@ class HoverLink(QtCore.QObject):
             return
         p = box.mapSceneToView(scene_pos)
         tolerance = self.radius_px * box.viewPixelSize()[1]
-        j = basis_function_under(self.curve, p.x(), p.y(), tolerance)
+        j = basis_function_under(self.curve, p.x(), p.y(), tolerance, rational=self.highlight.rational)
         self._set(None if j is None else j % self.curve.n)
 
     def _curve_moved(self, scene_pos) -> None:

@@ -270,6 +270,16 @@ class MathLayer(QtCore.QObject):
         self.basis_derivatives.setVisible(bool(r))
         self.togglesChanged.emit()
 
+    def set_rational_basis(self, shown: bool) -> None:
+        """The highlight and the basis derivatives follow ``R_{d,j}`` of a rational curve (``shown``) or ``b_{d,j}``."""
+        rational = None if shown else False
+        self.highlight.set_rational(rational)
+        if self.basis_derivative:
+            self.basis_derivatives.set_rational(rational)
+        else:
+            self.basis_derivatives.rational = rational  # drawn so when they are shown
+        self.togglesChanged.emit()
+
     def set_hover_enabled(self, enabled: bool) -> None:
         self.hover.set_enabled(enabled)
         self.togglesChanged.emit()

@@ -6,8 +6,10 @@ shows every number of that formula in one pass: the span, the weights with the
 knots substituted, each matrix next to the running product ``T_1 ... T_k`` (the
 row Algorithm 3 holds after step ``k``: the degree-``k`` basis values), the
 final row ``b_{d,i-d}(t) .. b_{d,i}(t)`` with its sum 1, the control points it
-multiplies and the point ``C(t)``; then (with ``read_from_the_right``, while the
-plot shows de Boor's construction) the same product **read from the right**,
+multiplies and the point ``C(t)`` (for a rational curve the rational step
+``w_j b_{d,j}``, ``W(t)``, ``R_{d,j}`` and ``C(t)``, :mod:`.rational_html`);
+then (with ``read_from_the_right``, while the plot shows de Boor's
+construction) the same product **read from the right**,
 de Boor's levels ``L_1 = T_d [c]``, ``L_2 = T_{d-1} L_1`` .. ``L_d = C(t)``, each
 level's points in that level's colour of the curve plot (:mod:`.level_palette`).
 Every cell of a level's row is a link ``level:k``, so that hovering it can
@@ -262,6 +264,13 @@ def matrix_form_html(
     else:
         wrap = f"{_sub('c', 'j')} = {_sub('p', 'j')}"
     add(POINT_SECTION)
+    if form.rational:  # the weights of the points: w_j b_{d,j}, W(t), R_{d,j} and C(t)
+        from .rational_html import rational_point_html
+
+        add(rational_point_html(form, colours, decimals, wrap))
+        if read_from_the_right and form.right_levels:
+            add(_right_reading(form, decimals))
+        return "".join(out)
     add(
         f'<p style="margin:10px 0 2px 0"><b>Point</b> &nbsp; <i>c</i>(<i>t</i>) = '
         f"&sum;<sub><i>j</i> = {_index(-d)} .. <i>i</i></sub> {_sub('b', 'd,j')}(<i>t</i>) {_sub('c', 'j')}"

@@ -7,6 +7,11 @@ functions), each span gets samples by its width on screen (the core's
 :func:`~bspline_editor.core.level_of_detail.basis_plan` for a :class:`LodSampler`),
 and a knot move recomputes only the spans it reaches and redraws only the
 colours whose functions changed. A move of control points changes nothing here.
+
+For a rational curve the plot draws the rational basis ``R_{d,j} = w_j b_{d,j} / sum_k w_k b_{d,k}``
+(the sampler's ``rational_values``) unless :meth:`BasisView.set_rational_shown`
+asks for the B-splines ``b_{d,j}``; a change of weights redraws the colours of
+the functions it reaches (``R`` on the spans where ``b_{d,i}`` lives).
 """
 
 from __future__ import annotations
@@ -71,6 +76,8 @@ class BasisView(PlotView):
         self.add_item(self.drag_label, ignore_bounds=True)
         self._connect_drags(self.knot_dots)
 
+        self.rational_shown = True  #: draw R_{d,j} for a rational curve (False: the B-splines b_{d,j})
+        self._title = None
         self._show_layout(document.curve)
         self.show_domain()
         self._start_following()
@@ -82,11 +89,34 @@ class BasisView(PlotView):
         self.view_box.setRange(xRange=(float(k[0]), float(k[-1])), yRange=(-0.06, 1.1), padding=0.03)
 
     def shows(self, curve: Curve) -> bool:
-        """The basis functions depend on the degree, the kind and the knots only (not on the points)."""
+        """The basis functions depend on the degree, the kind and the knots (and the weights of R), not on the points."""
         drawn = self.sampler.curve
-        return (drawn.degree, drawn.closed, drawn.n) == (curve.degree, curve.closed, curve.n) and np.array_equal(
+        same = (drawn.degree, drawn.closed, drawn.n) == (curve.degree, curve.closed, curve.n) and np.array_equal(
             drawn.knots, curve.knots
         )
+        if same and (self.draws_rational(drawn) or self.draws_rational(curve)):
+            same = bool(np.array_equal(drawn.weights, curve.weights))
+        return same
+
+    def draws_rational(self, curve: Curve | None = None) -> bool:
+        """Whether the plot draws the rational basis ``R_{d,j}`` of ``curve`` (default: the drawn one)."""
+        curve = self.sampler.curve if curve is None else curve
+        return self.rational_shown and curve.rational
+
+    def set_rational_shown(self, shown: bool) -> None:
+        """Draw the rational basis ``R_{d,j}`` of a rational curve (True, the default) or the B-splines ``b_{d,j}``."""
+        shown = bool(shown)
+        if shown == self.rational_shown:
+            return
+        before = self.draws_rational()
+        self.rational_shown = shown
+        if self.draws_rational() != before and self.pixel_size() is not None:
+            self._relayout(force=True)
+        self._set_title(self.sampler.curve)
+
+    def drawn_values(self):
+        """The basis values the plot draws, ``(M, d+1)`` as the sampler's ``values`` (``rational_values`` for R)."""
+        return self.sampler.rational_values if self.draws_rational() else self.sampler.values
 
     def knot_scene_position(self, index: int) -> QtCore.QPointF:
         """Where knot ``index``'s dot is drawn, in scene coordinates (for tests and scripts)."""
@@ -99,11 +129,14 @@ class BasisView(PlotView):
             self._show_layout(curve)
             if change.kind != "preview":
                 self.show_domain()
-        elif diff.knots.size:
+        elif diff.knots.size or diff.weights.size:
+            was_rational = self.draws_rational()
             self.sampler.update(curve, diff)
-            if not self._relayout():
-                self._draw_colours(self._colours_of_knots(diff.knots))
-            self._draw_knots(curve)
+            if not self._relayout() and (diff.knots.size or was_rational or self.draws_rational()):
+                self._draw_colours(self._colours_changed(diff, curve, was_rational != self.draws_rational()))
+            if diff.knots.size:
+                self._draw_knots(curve)
+            self._set_title(curve)
         elif self.gesture is not None:
             self._draw_knots(curve)  # the drag label follows the gesture's state
         if self.gesture is not None and not self.gesture.active:
@@ -124,18 +157,25 @@ class BasisView(PlotView):
 
     def _set_title(self, curve: Curve) -> None:
         d, N, n = curve.degree, len(curve.coefficients), curve.n
-        share = f" (b<sub>{d},i+{n}</sub> in the colour of b<sub>{d},i</sub>)" if curve.closed else ""
-        self.plot_widget.getPlotItem().setTitle(
-            f"Basis functions b<sub>{d},i</sub>(t), i = 0..{N - 1}{share}; "
-            f"domain [t<sub>{d}</sub>, t<sub>{N}</sub>] shaded",
-            color="k",
-        )
+        f = "R" if self.draws_rational(curve) else "b"
+        share = f" ({f}<sub>{d},i+{n}</sub> in the colour of {f}<sub>{d},i</sub>)" if curve.closed else ""
+        if f == "R":
+            name = (
+                f"Rational basis functions R<sub>{d},i</sub>(t) = w<sub>i</sub> b<sub>{d},i</sub>(t) / "
+                f"&Sigma; w<sub>k</sub> b<sub>{d},k</sub>(t)"
+            )
+        else:
+            name = f"{'B-spline b' if curve.rational else 'B'}asis functions b<sub>{d},i</sub>(t)"
+        title = f"{name}, i = 0..{N - 1}{share}; domain [t<sub>{d}</sub>, t<sub>{N}</sub>] shaded"
+        if title != self._title:  # a new title lays the plot out again: only when it changes
+            self._title = title
+            self.plot_widget.getPlotItem().setTitle(title, color="k")
 
     # -- level of detail ------------------------------------------------------
     def _plan(self) -> Plan:
         x0, x1, _, _ = self.view_rect()
         px, py = self.pixel_size()
-        return basis_plan(self.sampler.curve, (x0, x1), px, pixel_size_y=py)
+        return basis_plan(self.sampler.curve, (x0, x1), px, pixel_size_y=py, rational=self.draws_rational())
 
     def _laid_out(self) -> None:
         self._build_groups()
@@ -168,17 +208,23 @@ class BasisView(PlotView):
                 connect[piece_end[-1]] = False
             self._groups.append((samples, values, connect))
 
-    def _colours_of_knots(self, moved: np.ndarray):
-        """Colours of the functions that a move of knots ``moved`` changes: ``b_{j-d-1} .. b_j`` for each ``j``."""
-        d = self.sampler.curve.degree
+    def _colours_changed(self, diff, curve: Curve, everything: bool):
+        """Colours of the functions that ``diff`` changes: ``b_{j-d-1} .. b_j`` for each moved knot ``j``; with
+        ``R`` drawn, those nonzero where a reweighted ``b_{d,i}`` is, ``i-d .. i+d``; all when R became b or back."""
+        if everything:
+            return range(len(BASIS_COLOURS))
+        d = curve.degree
         N = len(self.function_colour)
-        functions = (moved[:, None] + np.arange(-d - 1, 1)).ravel()
+        reach = [(diff.knots[:, None] + np.arange(-d - 1, 1)).ravel()]
+        if diff.weights.size and self.draws_rational():
+            reach.append((diff.coefficients(curve)[:, None] + np.arange(-d, d + 1)).ravel())
+        functions = np.concatenate(reach)
         functions = functions[(functions >= 0) & (functions < N)]
         return np.unique(self.function_colour[functions])
 
     def _draw_colours(self, colours) -> None:
         t = self.sampler.t
-        values = self.sampler.values.reshape(-1)
+        values = self.drawn_values().reshape(-1)
         self.curves.antialias = values.size <= 2 * ANTIALIAS_LIMIT  # all colours together
         for c in colours:
             samples, vidx, connect = self._groups[c]

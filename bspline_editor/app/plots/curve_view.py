@@ -46,6 +46,7 @@ class CurveView(PlotView):
         self._connect_drags(self.point_markers)
 
         self.sampler = LodSampler(document.curve, with_points=True)
+        self._title = None
         self._draw_points(document.curve)
         self._set_title(document.curve)
         self.fit()
@@ -70,7 +71,7 @@ class CurveView(PlotView):
         if diff.empty:
             return
         self.sampler.update(curve, diff)
-        if diff.layout:
+        if diff.layout or diff.weights.size:
             self._set_title(curve)
         if diff.points_moved:
             self._draw_points(curve)
@@ -87,11 +88,16 @@ class CurveView(PlotView):
 
     def _set_title(self, curve: Curve) -> None:
         d, n = curve.degree, curve.n
-        if curve.closed:
-            formula = f"C(t) = &Sigma; p<sub>i mod {n}</sub> b<sub>{d},i</sub>(t), i = 0..{n + d - 1}, closed"
+        p, i = (f"p<sub>i mod {n}</sub>", f"i = 0..{n + d - 1}, closed") if curve.closed else ("p<sub>i</sub>", f"i = 0..{n - 1}, open")
+        w = p.replace("p", "w", 1)
+        if curve.rational:
+            formula = f"C(t) = &Sigma; {w} {p} b<sub>{d},i</sub>(t) / &Sigma; {w} b<sub>{d},i</sub>(t), {i}, rational"
         else:
-            formula = f"C(t) = &Sigma; p<sub>i</sub> b<sub>{d},i</sub>(t), i = 0..{n - 1}, open"
-        self.plot_widget.getPlotItem().setTitle(f"{formula}; red: C(t<sub>j</sub>) at the knots", color="k")
+            formula = f"C(t) = &Sigma; {p} b<sub>{d},i</sub>(t), {i}"
+        title = f"{formula}; red: C(t<sub>j</sub>) at the knots"
+        if title != self._title:  # a new title lays the plot out again: only when it changes
+            self._title = title
+            self.plot_widget.getPlotItem().setTitle(title, color="k")
 
     def _draw_points(self, curve: Curve) -> None:
         p = curve.points
