@@ -24,9 +24,11 @@ def spin_box(name: str, minimum: int, maximum: int, tip: str = "") -> QtWidgets.
     return box
 
 
-def double_spin_box(name: str, minimum: float, maximum: float, decimals: int = 4, step: float = 0.1, tip: str = "") -> QtWidgets.QDoubleSpinBox:
-    """A floating-point spin box named ``name``, ``decimals`` digits after the point."""
-    box = QtWidgets.QDoubleSpinBox()
+def double_spin_box(
+    name: str, minimum: float, maximum: float, decimals: int = 4, step: float = 0.1, tip: str = "", kind=QtWidgets.QDoubleSpinBox
+) -> QtWidgets.QDoubleSpinBox:
+    """A floating-point spin box named ``name``, ``decimals`` digits after the point (``kind``: a subclass to make)."""
+    box = kind()
     box.setObjectName(name)
     box.setDecimals(decimals)
     box.setRange(minimum, maximum)
