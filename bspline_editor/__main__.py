@@ -3,7 +3,9 @@
 ``bspline-editor`` opens the editor on the page's example curve;
 ``bspline-editor --render OUT.png`` saves a screenshot of the window without
 showing it; ``bspline-editor [--render OUT.png] FILE`` opens (renders) the
-document FILE, and a bad FILE prints its error and exits with status 2.
+document FILE, and a bad FILE prints its error and exits with status 2;
+``bspline-editor [--render OUT.png] --example NAME`` opens (renders) one of
+:data:`bspline_editor.examples.EXAMPLES` (``circle``, ``figure-6.7``), untitled.
 Unknown arguments print the usage and exit with status 2.
 
 To add an option, extend :func:`build_parser` and read it in
@@ -42,14 +44,29 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--size", metavar="WxH", type=_size, default=(1400, 900), help="window size in pixels (default 1400x900)"
     )
+    parser.add_argument(
+        "--example", metavar="NAME", help="open an example instead of a file: " + ", ".join(_example_names())
+    )
     return parser
+
+
+def _example_names() -> list[str]:
+    from .examples import EXAMPLES
+
+    return list(EXAMPLES)
 
 
 def make_window(args: argparse.Namespace):
     """The main window for the parsed arguments (a QApplication must exist)."""
     from .app import MainWindow
 
-    window = MainWindow()
+    example = getattr(args, "example", None)
+    if example:
+        from .examples import EXAMPLES
+
+        window = MainWindow(EXAMPLES[example]())
+    else:
+        window = MainWindow()
     window.resize(*args.size)
     if getattr(args, "file", None):
         window.file_actions.load(args.file)
@@ -60,6 +77,14 @@ def main(argv=None) -> int:
     """Run the editor (or render it); returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)  # exits 2 with the usage on bad arguments
+    if args.example is not None:
+        names = _example_names()
+        if args.example not in names:
+            print(f"bspline-editor: unknown example {args.example!r}; the examples are: {', '.join(names)}", file=sys.stderr)
+            return 2
+        if args.file:
+            print("bspline-editor: give a FILE or --example, not both", file=sys.stderr)
+            return 2
     if args.file:
         from . import io
         from .editing.limits import load_editable

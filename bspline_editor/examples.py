@@ -12,7 +12,7 @@ import numpy as np
 
 from .core import Curve, clamped_uniform_knots
 
-__all__ = ["EXAMPLES", "circle", "figure_6_7", "wave"]
+__all__ = ["EXAMPLES", "TITLES", "circle", "figure_6_7", "wave"]
 
 
 def figure_6_7() -> Curve:
@@ -58,4 +58,10 @@ def wave(n: int, degree: int = 3, closed: bool = False) -> Curve:
 EXAMPLES = {
     "figure-6.7": figure_6_7,
     "circle": circle,
+}
+
+#: What the File > Examples menu calls each example.
+TITLES = {
+    "figure-6.7": "The page's curve (Figure 6.7)",
+    "circle": "Circle (rational quadratic, exact)",
 }

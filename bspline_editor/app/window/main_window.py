@@ -13,6 +13,7 @@ from ...document import Document
 from ..edit.click_gestures import EditGestures
 from ..edit.edit_actions import EditActions
 from ..edit.weights import WeightTools
+from ..files.examples_menu import ExamplesMenu
 from ..files.file_actions import FileActions
 from ..mathematics.controls import MathControls
 from ..mathematics.layer import MathLayer
@@ -36,8 +37,8 @@ class MainWindow(QtWidgets.QMainWindow):
     curvature comb: :class:`MathLayer`) and ``math_panel`` (the matrix form at
     t, in the ``math_dock``; its toggles are ``math_controls``);
     ``file_actions``, ``edit_actions`` and ``edit_gestures`` (File / Edit menus
-    and click gestures, each with overridable dialog hooks); ``weights`` (the
-    points' weights: :class:`WeightTools`); ``settings`` and
+    and click gestures, each with overridable dialog hooks); ``examples_menu``
+    (File > Examples); ``weights`` (the points' weights: :class:`WeightTools`); ``settings`` and
     ``window_state`` (the window's geometry and docks, restored at start).
     """
 
@@ -91,6 +92,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.edit_gestures.knotInserted.connect(self.math.show_corner_cutting)  # the old polygon, dashed
         self.file_actions = FileActions(self, self.settings)
         self.edit_actions = EditActions(self, self.edit_gestures)
+        self.examples_menu = ExamplesMenu(self.file_actions)  # File > Examples
         self.weights = WeightTools(self)  # the weights: the side menu's group, Alt + wheel, the labels
         self.statusBar()
         self.window_state = WindowState(self, self.settings)
