@@ -114,3 +114,15 @@ def test_equal_weights_other_than_one_are_written_too(tmp_path):
     plain = tmp_path / "plain.bspline.json"
     io.save(examples.figure_6_7(), plain)
     assert '"version": 1' in plain.read_text() and "weights" not in plain.read_text()
+
+
+def test_a_run_back_at_its_first_weight_shows_the_very_curve_it_started_on():
+    doc = Document(examples.figure_6_7())
+    start = doc.curve
+    run = WeightChange(doc, 2)
+    run.set(1.7)
+    assert doc.curve is not start
+    run.set(1.0)
+    assert doc.curve is start  # not a copy equal to it: the views that follow by identity stay in step
+    run.finish()
+    assert not doc.can_undo()

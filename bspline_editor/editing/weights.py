@@ -89,6 +89,7 @@ class WeightChange(Gesture):
         if isinstance(index, bool) or not isinstance(index, numbers.Integral) or not 0 <= index < curve.n:
             raise ValueError(f"there is no control point {index!r} among the {curve.n} points")
         self.index = int(index)
+        self.start_curve = curve
         self.start_weight = float(curve.weights[self.index])
         super().__init__(document, f"Weight w{self.index}")
 
@@ -101,7 +102,8 @@ class WeightChange(Gesture):
         """Show the curve with the weight ``weight`` (``ValueError`` for a bad weight; the document stays)."""
         if not self.active:
             return
-        self._show(with_point_weight(self.document.curve, self.index, weight))
+        # from the curve the run started on: back at the first weight it is that very curve again
+        self._show(with_point_weight(self.start_curve, self.index, weight))
 
     def scale(self, steps: float) -> float:
         """Multiply the weight by ``STEP_FACTOR ** steps`` (kept in range); returns the new weight."""
