@@ -296,3 +296,19 @@ def test_nearest_parameter_measures_in_pixels_with_a_scale():
     assert t == pytest.approx(0.5) and dist == pytest.approx(10.0)
     with pytest.raises(ValueError):
         nearest_parameter(curve, (np.nan, 0))
+
+
+def test_a_click_on_a_plot_without_pixels_selects_nothing(make_window, qtbot):
+    """A collapsed plot keeps the markers of the curve it last drew; a click there must not pick one of them."""
+    window = make_window(examples.wave(10, 3, closed=True))
+    window.splitter.setSizes([0, window.splitter.height()])
+    qtbot.wait(20)
+    assert window.basis_view.pixel_size() is None
+    from bspline_editor.editing import with_degree
+
+    window.document.apply(with_degree(window.curve, 1), "Degree 1")  # fewer knots than the dots drawn
+    positions = window.basis_view.knot_dots.positions()
+    assert len(positions) > len(window.curve.knots)
+    for x, y in positions[len(window.curve.knots) :]:  # the stale dots: knots the curve no longer has
+        click(qtbot, window.basis_plot, basis_viewport(window, x, y))  # no error in the handler
+        assert window.edit_gestures.selection is None

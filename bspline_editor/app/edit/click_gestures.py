@@ -149,8 +149,8 @@ class EditGestures(QtCore.QObject):
             return
         view_box = self.curve_view.view_box
         scene_pos = ev.scenePos()
-        if not self._inside(view_box, scene_pos):
-            return
+        if not self._inside(view_box, scene_pos) or self.curve_view.pixel_size() is None:
+            return  # (a plot without pixels still shows the markers of an older curve)
         xy = view_box.mapSceneToView(scene_pos)
         xy = (float(xy.x()), float(xy.y()))
         if ev.double():
@@ -169,8 +169,8 @@ class EditGestures(QtCore.QObject):
             return
         view_box = self.basis_view.view_box
         scene_pos = ev.scenePos()
-        if not self._inside(view_box, scene_pos):
-            return
+        if not self._inside(view_box, scene_pos) or self.basis_view.pixel_size() is None:
+            return  # (a plot without pixels still shows the markers of an older curve)
         p = view_box.mapSceneToView(scene_pos)
         if ev.double():
             px, py = view_box.viewPixelSize()
