@@ -6,7 +6,9 @@ knots and points (small, onto a neighbour, past the ends, far outside the view,
 Esc mid-drag), clicks, double-clicks, Ctrl+clicks, Delete, the degree typed or
 stepped, closed, uniform knots, insertion, elevation, runs of undo and redo,
 wheel zooms to extremes, pans, splitter moves (collapse included), window
-resizes, the mathematics toggles, image export, save and load.
+resizes, the mathematics toggles, image export, save and load; weights typed
+into ``weightSpin`` (bad ones too) or stepped by its arrows, Alt + wheel over a
+point (Esc now and then), the weight labels, the basis kind, the circle example.
 
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
@@ -31,10 +33,11 @@ import numpy as np
 from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
-from bspline_editor import io
+from bspline_editor import examples, io
 from bspline_editor.app import drive
 from bspline_editor.core import Curve
 from bspline_editor.editing.limits import editable_problem
+from bspline_editor.editing.weights import MAX_WEIGHT, MIN_WEIGHT
 from plot_checks import drawn_curve_error_px
 
 CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
@@ -127,6 +130,8 @@ class RandomUser:
             ("save_and_load", 1),
         ):
             self.rule(name, weight, getattr(self, f"_{name}"))
+        for name, weight in (("weight_spin", 4), ("alt_wheel", 4), ("weight_labels", 1), ("basis_kind", 1), ("open_circle", 1)):
+            self.rule(name, weight, getattr(self, f"_{name}"))
 
     # -- running ----------------------------------------------------------------
     def rule(self, name: str, weight: float, run: Callable[[], str | None]) -> None:
@@ -190,6 +195,7 @@ class RandomUser:
         assert editable_problem(curve) is None, editable_problem(curve)
         assert w.side_menu.degree_spin.value() == curve.degree
         assert w.side_menu.n_label.text() == str(curve.n)
+        self.check_weight_box()
         for view in (w.basis_view, w.curve_view):
             if view.pixel_size() is not None:
                 assert view.shows(curve), f"{type(view).__name__} does not show the document's curve"
@@ -197,7 +203,18 @@ class RandomUser:
 
     @staticmethod
     def _weights(curve) -> dict:
-        return {"weights": curve.weights} if getattr(curve, "rational", False) else {}
+        return {"weights": curve.weights}  # all ones, equal, or a rational curve's: the curve keeps them all
+
+    def check_weight_box(self) -> None:
+        """``weightSpin`` shows the selected point's weight, and is off while no point is selected."""
+        controls = self.window.weights.controls
+        selection = self.window.edit_gestures.selection
+        if selection is not None and selection[0] == "point":
+            w = float(self.window.curve.weights[selection[1]])
+            assert controls.spin.isEnabled() and controls.index == selection[1]
+            assert controls.spin.value() == round(min(max(w, MIN_WEIGHT), MAX_WEIGHT), controls.spin.decimals())
+        else:
+            assert not controls.spin.isEnabled() and controls.index is None
 
     def check_drawn_curve(self, tolerance_px: float = 1.0) -> None:
         """The drawn polyline lies on the true curve within ``tolerance_px`` where it is on screen."""
@@ -557,3 +574,88 @@ class RandomUser:
         assert same_bits(w.curve, curve)
         self.base = w.curve  # opening clears the history
         return f"n = {curve.n}, d = {curve.degree}"
+
+    # -- rules: weights ---------------------------------------------------------------------------
+    def _select_a_point(self) -> int | None:
+        """Click a control point on screen unless one is selected; its index (None: no point on screen)."""
+        selection = self.window.edit_gestures.selection
+        if selection is not None and selection[0] == "point":
+            return selection[1]
+        index, point = self._pick_visible("point")
+        if index is None:
+            return None
+        drive.click(self.window.curve_plot, point)
+        selection = self.window.edit_gestures.selection
+        return selection[1] if selection is not None and selection[0] == "point" else None
+
+    def _weight_spin(self):
+        w = self.window
+        index = self._select_a_point()
+        if index is None:
+            return "no point to select"
+        box = w.weights.controls.spin
+        box.setFocus()
+        drive.pause(5)
+        if self.rng.random() < 0.5:  # typed and Enter, now and then something that is no weight
+            if self.rng.random() < 0.2:
+                text = str(self.rng.choice(["0", "-1", "5000", "1e-9", "abc", ""]))
+            else:
+                text = f"{10 ** self.rng.uniform(-2.5, 2.5):.4f}"
+            box.selectAll()
+            QTest.keyClicks(box, text)
+            QTest.keyClick(box, Key.Key_Return)
+            drive.pause(5)
+            return f"p{index}: typed {text!r} -> w = {w.curve.weights[index]:.6g}"
+        keys = [Key.Key_Up, Key.Key_Down, Key.Key_PageUp, Key.Key_PageDown]
+        count = int(self.rng.integers(1, 6))
+        for _ in range(count):
+            QTest.keyClick(box, keys[int(self.rng.choice(4, p=[0.4, 0.4, 0.1, 0.1]))])
+            drive.pause(3)
+        if self.rng.random() < 0.7:
+            QTest.keyClick(box, Key.Key_Tab)  # the focus leaves the box: the run of steps ends
+        else:
+            self.qtbot.waitUntil(lambda: w.document.gesture is None)  # or the steps rest
+        drive.pause(5)
+        return f"p{index}: {count} arrow steps -> w = {w.curve.weights[index]:.6g}"
+
+    def _alt_wheel(self):
+        w = self.window
+        index, point = self._pick_visible("point")
+        if index is None:
+            return "no point on screen"
+        before = w.curve
+        notches = 0
+        for _ in range(int(self.rng.integers(1, 5))):
+            step = int(self.rng.choice([-3, -1, 1, 2]))
+            drive.wheel(w.curve_plot, point, step, modifiers=QtCore.Qt.KeyboardModifier.AltModifier)
+            notches += step
+            drive.pause(3)
+        if self.rng.random() < 0.15:
+            QTest.keyClick(w, Key.Key_Escape)  # Esc puts the turn back
+            drive.pause(5)
+            assert w.document.gesture is None and same_bits(w.curve, before), "Esc did not put the weight back"
+            return f"p{index}: {notches:+d} notches, esc"
+        drive.move(w.curve_plot, QtCore.QPoint(point.x() + 60, point.y() + 60))  # off the point: the turn ends
+        drive.pause(5)
+        if w.document.gesture is not None:  # the mouse landed on another point: a press ends the turn anyway
+            self.qtbot.waitUntil(lambda: w.document.gesture is None)
+        return f"p{index}: {notches:+d} notches -> w = {w.curve.weights[index]:.6g}"
+
+    def _weight_labels(self):
+        box = self.window.weights.controls.labels_toggle
+        QTest.mouseClick(box, QtCore.Qt.MouseButton.LeftButton, NONE, QtCore.QPoint(6, box.height() // 2))
+        labels = self.window.weights.labels
+        assert len(labels.labels) <= labels.limit and (box.isChecked() or not labels.labels)
+        return f"labels {box.isChecked()}: {len(labels.labels)} shown"
+
+    def _basis_kind(self):
+        combo = self.window.weights.controls.basis_combo
+        combo.setCurrentIndex(1 - combo.currentIndex())
+        return combo.currentText()
+
+    def _open_circle(self):
+        self.window.examples_menu.actions["circle"].trigger()
+        drive.pause(5)
+        assert same_bits(self.window.curve, examples.circle())
+        self.base = self.window.curve  # a new document: the history starts here
+        return None
