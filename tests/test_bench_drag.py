@@ -35,3 +35,13 @@ def test_bad_options_are_refused():
     for args in (["--construction", "nonsense"], ["--sizes", "ten"], ["--degree", "5", "--sizes", "4"], ["--steps", "0"]):
         result = bench(*args)
         assert result.returncode == 2 and "error" in result.stderr, args
+
+
+def test_the_drags_run_on_a_rational_curve_too_and_compare():
+    result = bench("--json", "--sizes", "10", "--steps", "3", "--rational")
+    assert result.returncode == 0, result.stderr
+    out = json.loads(result.stdout)
+    assert out["rational"]["per_n"]["10"]["point_steps_changed"] == 3 and out["rational"]["event_loop"]["knot_drag_p95_ms"] > 0
+    ratios = out["rational_vs_nonrational"]
+    assert ratios["point_drag_p95"] > 0 and ratios["knot_drag_p95"] > 0 and ratios["event_loop"]["point_drag_p95"] > 0
+    assert "rational" not in json.loads(bench("--json", "--sizes", "10", "--steps", "2").stdout)

@@ -24,6 +24,12 @@ the construction changes at every move; ``--degree D`` (default 3) and
 ``degree``). Compare a run with and without ``--construction`` for the cost
 the constructions add per move.
 
+``--rational`` runs every drag on the same curve with weights as well (random
+weights 0.5 to 2, their labels shown), each size's two windows one after the
+other in one process, and adds ``rational`` (the same figures) and
+``rational_vs_nonrational`` (the p95 ratios at the largest n, forced and
+through the event loop) to the JSON.
+
 Between steps the benchmark waits (untimed) 12 ms, because pyqtgraph drops
 mouse moves closer than 10 ms.
 For the knot drag the basis plot shows about 20 spans around the knot, as a
@@ -49,13 +55,22 @@ STEPS = 200
 CONSTRUCTION_PARTS = ("de_boor", "bezier", "blossom")
 
 
-def _window(n: int, degree: int = DEGREE, construction=()):
-    from PySide6 import QtCore
+def _curve(n: int, degree: int = DEGREE, rational: bool = False):
+    """The benchmark's curve: a wave of ``n`` points, with ``rational`` random weights 0.5 to 2 (seeded)."""
+    import numpy as np
 
     from .. import examples
+
+    curve = examples.wave(n, degree)
+    return curve.with_weights(np.random.default_rng(n).uniform(0.5, 2.0, n)) if rational else curve
+
+
+def _window(n: int, degree: int = DEGREE, construction=(), rational: bool = False):
+    from PySide6 import QtCore
+
     from ..app import MainWindow
 
-    window = MainWindow(examples.wave(n, degree))
+    window = MainWindow(_curve(n, degree, rational))
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.resize(1400, 900)
     window.show()
@@ -173,28 +188,31 @@ def _stats(times):
     return float(np.median(ms)), float(np.percentile(ms, 95))
 
 
-def run(sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS) -> dict:
+def run(sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS, rational=False) -> dict:
     """Run both drags for each ``n``, forced and through the event loop (``construction``: parts shown, see
-    :data:`CONSTRUCTION_PARTS`).
+    :data:`CONSTRUCTION_PARTS`; ``rational``: on the curve with weights, or ``"both"``: on both, one after the other).
 
-    Returns ``{n: {"point": (median, p95, changed), "knot": ..., "point_event_loop": ..., "knot_event_loop": ...}}``.
+    Returns ``{n: {"point": (median, p95, changed), "knot": ..., "point_event_loop": ..., "knot_event_loop": ...}}``,
+    for ``"both"`` ``{False: that, True: that}``.
     """
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6 import QtWidgets
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
-    results = {}
+    kinds = (False, True) if rational == "both" else (bool(rational),)
+    results = {kind: {} for kind in kinds}
     for n in sizes:
-        window = _window(n, degree, construction)
-        results[n] = {}
-        for key, drag in (("point", _point_drag), ("knot", _knot_drag)):
-            for suffix, event_loop in (("", False), ("_event_loop", True)):
-                times, changed = drag(window, event_loop, steps)
-                results[n][key + suffix] = (*_stats(times), changed)
-        window.close()
-        window.deleteLater()
-        app.processEvents()
-    return results
+        for kind in kinds:  # the two curves of one size one after the other: the same load on the machine
+            window = _window(n, degree, construction, kind)
+            row = results[kind][n] = {}
+            for key, drag in (("point", _point_drag), ("knot", _knot_drag)):
+                for suffix, event_loop in (("", False), ("_event_loop", True)):
+                    times, changed = drag(window, event_loop, steps)
+                    row[key + suffix] = (*_stats(times), changed)
+            window.close()
+            window.deleteLater()
+            app.processEvents()
+    return results if rational == "both" else results[kinds[0]]
 
 
 def main(argv=None) -> int:
@@ -208,6 +226,9 @@ def main(argv=None) -> int:
     parser.add_argument("--degree", type=int, default=DEGREE, help=f"degree of the curves (default {DEGREE})")
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="numbers of control points, comma-separated")
     parser.add_argument("--steps", type=int, default=STEPS, help=f"mouse-move steps per drag (default {STEPS})")
+    parser.add_argument(
+        "--rational", action="store_true", help="also drag a rational curve (random weights) and compare the p95s"
+    )
     args = parser.parse_args(argv)
     parts = _construction_parts(parser, args.construction)
     try:
@@ -219,10 +240,11 @@ def main(argv=None) -> int:
     if args.steps < 1:
         parser.error(f"--steps must be at least 1, got {args.steps}")
     degree, steps = args.degree, args.steps
-    results = run(sizes, degree, parts, steps)
+    both = run(sizes, degree, parts, steps, "both") if args.rational else {False: run(sizes, degree, parts, steps)}
+    results = both[False]
     big, small = max(results), min(results)
 
-    def section(suffix):
+    def section(suffix, results=results):
         return {
             "point_drag_p95_ms": round(results[big]["point" + suffix][1], 3),
             "knot_drag_p95_ms": round(results[big]["knot" + suffix][1], 3),
@@ -241,6 +263,10 @@ def main(argv=None) -> int:
         }
 
     summary = {**section(""), "steps": steps, "degree": degree, "construction": list(parts), "event_loop": section("_event_loop")}
+    if args.rational:
+        weighted = both[True]
+        summary["rational"] = {**section("", weighted), "event_loop": section("_event_loop", weighted)}
+        summary["rational_vs_nonrational"] = _ratios(results[big], weighted[big])
     if args.json:
         print(json.dumps(summary))
         return 0
@@ -257,7 +283,25 @@ def main(argv=None) -> int:
         print(f"knot drag growth (p95 at n={big} / n={small}): {part['knot_drag_growth']:.2f}")
         changed = [(n, r["point" + suffix][2], r["knot" + suffix][2]) for n, r in results.items()]
         print("steps that changed the curve (point, knot): " + ", ".join(f"n={n}: {p}, {k}" for n, p, k in changed))
+    if args.rational:
+        print(f"\nthe same drags on the curve with weights (n={big}: p95 ms, and its ratio to the curve without)")
+        ratios = summary["rational_vs_nonrational"]
+        for suffix, part, title in (("", ratios, "forced repaint"), ("_event_loop", ratios["event_loop"], "event loop")):
+            r = both[True][big]
+            print(f"  {title:>14}: point {r['point' + suffix][1]:.2f} ({part['point_drag_p95']:.2f}x), "
+                  f"knot {r['knot' + suffix][1]:.2f} ({part['knot_drag_p95']:.2f}x)")  # fmt: skip
     return 0
+
+
+def _ratios(plain: dict, weighted: dict) -> dict:
+    """The p95 of each drag on the rational curve over that on the curve without weights."""
+
+    def ratio(key):
+        return round(weighted[key][1] / plain[key][1], 3)
+
+    out = {"point_drag_p95": ratio("point"), "knot_drag_p95": ratio("knot")}
+    out["event_loop"] = {"point_drag_p95": ratio("point_event_loop"), "knot_drag_p95": ratio("knot_event_loop")}
+    return out
 
 
 def _construction_parts(parser, text: str) -> tuple[str, ...]:
