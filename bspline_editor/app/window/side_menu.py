@@ -28,8 +28,8 @@ MOUSE_HELP = (
     "pentagon (control point) anywhere; Esc during a drag puts it back. Click a point "
     "or knot to select it, Delete removes it. Double-click the t axis or the curve to "
     "insert a knot (the shape stays); Ctrl+click empty space to add a point. Drag the "
-    "cursor line to move t. Drag the background to pan, turn the wheel to zoom, "
-    "right-click for the view menu."
+    "cursor line to move t. Drag the background to pan, turn the wheel to zoom (Alt + wheel "
+    "over a point: its weight), right-click for the view menu."
 )
 
 
