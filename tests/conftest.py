@@ -39,9 +39,10 @@ def own_user_settings(tmp_path_factory):
 
 @pytest.fixture
 def make_window(qtbot):
-    """``make_window(curve=None, size=(1200, 800))``: the real editor window, shown (offscreen) and settled."""
+    """``make_window(curve=None, size=(1200, 800), active=False)``: the real editor window, shown (offscreen) and
+    settled; ``active``: the active window too (key presses go where a user's would, shortcuts work)."""
 
-    def make(curve=None, size=(1200, 800)):
+    def make(curve=None, size=(1200, 800), active=False):
         from bspline_editor.app import MainWindow
 
         w = MainWindow(curve)
@@ -50,6 +51,9 @@ def make_window(qtbot):
         w.show()
         qtbot.waitExposed(w)
         qtbot.wait(20)  # let the first layout (docks, plot ranges) settle, as a user's first look would
+        if active:
+            w.activateWindow()
+            qtbot.waitActive(w)
         return w
 
     return make

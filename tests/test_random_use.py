@@ -16,11 +16,8 @@ DEFAULT_SEED = 20261214
 
 
 @pytest.fixture
-def window(make_window, qtbot):
-    w = make_window()
-    w.activateWindow()
-    qtbot.waitActive(w)
-    return w
+def window(make_window):
+    return make_window(active=True)
 
 
 def test_random_use_keeps_every_document_valid(window, qtbot, tmp_path):

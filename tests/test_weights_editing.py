@@ -17,11 +17,8 @@ ALT = QtCore.Qt.KeyboardModifier.AltModifier
 
 
 @pytest.fixture
-def window(make_window, qtbot):
-    w = make_window()
-    w.activateWindow()
-    qtbot.waitActive(w)
-    return w
+def window(make_window):
+    return make_window(active=True)
 
 
 def point_on_screen(window, index):

@@ -23,11 +23,9 @@ WEIGHTS = np.array([1.0, 2.5, 0.4, 1.7, 3.0, 0.8, 1.25, 0.6, 2.0, 1.1])
 
 
 @pytest.fixture
-def window(make_window, qtbot):
-    w = make_window(examples.figure_6_7().with_weights(WEIGHTS))
-    w.activateWindow()
-    qtbot.waitActive(w)
-    drive.pause(30)
+def window(make_window):
+    w = make_window(examples.figure_6_7().with_weights(WEIGHTS), active=True)
+    drive.pause(30)  # the docks' first layout settles (the plots may still change their size)
     return w
 
 

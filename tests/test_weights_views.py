@@ -191,14 +191,14 @@ def test_the_panel_shows_the_rational_step_with_its_numbers(make_window):
     form = panel.form
     assert form.rational and form.span_index == 4
     text = panel.plain_text()
-    assert "Point (rational)" in text and "W(t) = " + f"{form.weight_sum:.4f}" in text
+    assert "Point (rational)" in text and "W(t) =\n" + f"{form.weight_sum:.4f}" in text
     for m in range(form.degree + 1):
         for value in (form.basis_values[m], form.control_weights[m], form.weighted[m], form.rational_values[m]):
             assert f"{value:.4f}" in text
     expected = window.curve.evaluate([1.15])[0]
     np.testing.assert_allclose(form.point, expected, rtol=0, atol=1e-14)
     assert np.hypot(*form.point) == pytest.approx(1.0, abs=1e-14)  # on the circle
-    assert f"({form.point[0]:.4f},".replace("-", "\u2212") in text
+    assert f"C(t) =\n({form.point[0]:.4f}, {form.point[1]:.4f})".replace("-", "\u2212") in text
     assert form.rational_values.sum() == pytest.approx(1.0, abs=1e-15)
     assert form == form and matrix_form_at(window.curve, 1.15).weight_sum == form.weight_sum
     window.edit_gestures.select("point", 3)

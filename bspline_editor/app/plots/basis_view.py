@@ -77,7 +77,6 @@ class BasisView(PlotView):
         self._connect_drags(self.knot_dots)
 
         self.rational_shown = True  #: draw R_{d,j} for a rational curve (False: the B-splines b_{d,j})
-        self._title = None
         self._show_layout(document.curve)
         self.show_domain()
         self._start_following()
@@ -166,10 +165,7 @@ class BasisView(PlotView):
             )
         else:
             name = f"{'B-spline b' if curve.rational else 'B'}asis functions b<sub>{d},i</sub>(t)"
-        title = f"{name}, i = 0..{N - 1}{share}; domain [t<sub>{d}</sub>, t<sub>{N}</sub>] shaded"
-        if title != self._title:  # a new title lays the plot out again: only when it changes
-            self._title = title
-            self.plot_widget.getPlotItem().setTitle(title, color="k")
+        self.show_title(f"{name}, i = 0..{N - 1}{share}; domain [t<sub>{d}</sub>, t<sub>{N}</sub>] shaded")
 
     # -- level of detail ------------------------------------------------------
     def _plan(self) -> Plan:

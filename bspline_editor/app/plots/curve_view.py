@@ -46,7 +46,6 @@ class CurveView(PlotView):
         self._connect_drags(self.point_markers)
 
         self.sampler = LodSampler(document.curve, with_points=True)
-        self._title = None
         self._draw_points(document.curve)
         self._set_title(document.curve)
         self.fit()
@@ -94,10 +93,7 @@ class CurveView(PlotView):
             formula = f"C(t) = &Sigma; {w} {p} b<sub>{d},i</sub>(t) / &Sigma; {w} b<sub>{d},i</sub>(t), {i}, rational"
         else:
             formula = f"C(t) = &Sigma; {p} b<sub>{d},i</sub>(t), {i}"
-        title = f"{formula}; red: C(t<sub>j</sub>) at the knots"
-        if title != self._title:  # a new title lays the plot out again: only when it changes
-            self._title = title
-            self.plot_widget.getPlotItem().setTitle(title, color="k")
+        self.show_title(f"{formula}; red: C(t<sub>j</sub>) at the knots")
 
     def _draw_points(self, curve: Curve) -> None:
         p = curve.points

@@ -46,6 +46,7 @@ class PlotView(QtCore.QObject):
         self.view_box = self.plot_widget.getPlotItem().getViewBox()
         self.gesture = None
         self.sampler = None
+        self._title = None
         self._stale = False  # a change arrived while the plot had no pixels
 
     def _start_following(self) -> None:
@@ -62,6 +63,12 @@ class PlotView(QtCore.QObject):
     @property
     def curve(self):
         return self.document.curve
+
+    def show_title(self, title: str) -> None:
+        """Put ``title`` (rich text) over the plot, if it is new: a new title lays the plot out again."""
+        if title != self._title:
+            self._title = title
+            self.plot_widget.getPlotItem().setTitle(title, color="k")
 
     def pixel_size(self) -> tuple[float, float] | None:
         """Data units per pixel ``(px, py)``, or ``None`` while the plot has no pixels."""
