@@ -13,37 +13,25 @@ import sys
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from PySide6 import QtCore, QtWidgets  # noqa: E402
+from PySide6 import QtCore  # noqa: E402
 
-from bspline_editor.app import MainWindow  # noqa: E402
-from bspline_editor.app.files.render import render_window  # noqa: E402
+from bspline_editor.app.files.render import render_script  # noqa: E402
 
 SIZE = (1500, 1000)
 
 
-def main(out: str) -> int:
-    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
-    window = MainWindow()
+def prepare(window, app) -> None:
     window.examples_menu.open("circle")
-    window.resize(*SIZE)
-    window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
-    window.show()  # offscreen: lay the window out before sizing the plots
     window.resizeDocks([window.math_dock], [270], QtCore.Qt.Orientation.Vertical)
     window.splitter.setSizes([250, 480])
     app.processEvents()
     window.edit_gestures.select("point", 1)  # the corner (1, 1)
-    spin = window.weights.controls.spin
-    spin.setValue(3.0)  # as typed: one undo step, "Weight w1"
+    window.weights.controls.spin.setValue(3.0)  # as typed: one undo step, "Weight w1"
     window.math.set_t(0.62)  # in the first quarter, where w1 pulls
     window.curve_view.view_box.setRange(xRange=(-1.25, 1.25), yRange=(-1.15, 1.15), padding=0)
     window.side_menu.scroll_area.ensureWidgetVisible(window.weights.controls)
-    window.math_panel.flush()
-    app.processEvents()
-    render_window(out, SIZE, window)
-    print(f"wrote {out}")
-    return 0
 
 
 if __name__ == "__main__":
     here = os.path.dirname(os.path.abspath(__file__))
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "circle.png")))
+    sys.exit(render_script(sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "circle.png"), SIZE, prepare))

@@ -12,35 +12,24 @@ import sys
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from PySide6 import QtCore, QtWidgets  # noqa: E402
+from PySide6 import QtCore  # noqa: E402
 
-from bspline_editor.app import MainWindow  # noqa: E402
-from bspline_editor.app.files.render import render_window  # noqa: E402
+from bspline_editor.app.files.render import render_script  # noqa: E402
 
 SIZE = (1500, 1150)
 
 
-def main(out: str) -> int:
-    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
-    window = MainWindow()
-    window.resize(*SIZE)
+def prepare(window, app) -> None:
     controls = window.math_controls
     controls.de_boor_box.setChecked(True)
     controls.blossom_box.setChecked(True)
     window.math.set_t(3.2)  # span 5: t_5 = 3 <= t < t_6 = 4
-    window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
-    window.show()  # offscreen: lay the window out before sizing the plots
     window.resizeDocks([window.math_dock], [300], QtCore.Qt.Orientation.Vertical)
     window.splitter.setSizes([230, 600])  # a tall curve plot: the construction large
     app.processEvents()
     window.curve_view.view_box.setRange(xRange=(2.0, 6.0), yRange=(-0.95, 2.8), padding=0)  # around span 5
-    window.math_panel.flush()
-    app.processEvents()
-    render_window(out, SIZE, window)
-    print(f"wrote {out}")
-    return 0
 
 
 if __name__ == "__main__":
     here = os.path.dirname(os.path.abspath(__file__))
-    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "construction.png")))
+    sys.exit(render_script(sys.argv[1] if len(sys.argv) > 1 else os.path.join(here, "construction.png"), SIZE, prepare))

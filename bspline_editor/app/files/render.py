@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 
-__all__ = ["render_window", "check_writable"]
+__all__ = ["render_window", "render_script", "check_writable"]
 
 DEFAULT_SIZE = (1400, 900)
 
@@ -64,3 +64,25 @@ def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
     image = window.grab()
     if not image.save(os.fspath(path), "PNG"):
         raise OSError(f"cannot write {os.fspath(path)!r}: Qt could not save the PNG")
+
+
+def render_script(out: str, size, prepare) -> int:
+    """What the picture scripts of ``resources/`` share: a new :class:`MainWindow`, offscreen, ``size`` pixels;
+    ``prepare(window, app)`` sets it up (the window is laid out already); the matrix panel catches up; the PNG."""
+    import sys
+
+    from PySide6 import QtCore, QtWidgets
+
+    from ..window.main_window import MainWindow
+
+    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
+    window = MainWindow()
+    window.resize(*size)
+    window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
+    window.show()  # offscreen: lay the window out before sizing the plots
+    prepare(window, app)
+    window.math_panel.flush()
+    app.processEvents()
+    render_window(out, size, window)
+    print(f"wrote {out}")
+    return 0
