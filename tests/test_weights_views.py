@@ -27,7 +27,8 @@ def click_box(box):
 
 
 def label_texts(window):
-    return sorted(item.textItem.toPlainText() for item in window.weights.labels.texts if item.isVisible())
+    item = window.weights.labels.item
+    return sorted(item.texts) if item.isVisible() else []
 
 
 def drawn_basis(window):
@@ -60,8 +61,8 @@ def test_labels_beside_weighted_points_hidden_by_the_toggle(make_window):
     window.edit_gestures.select("point", 0)
     window.weights.controls.set_weight(2.5)
     assert window.weights.labels.labels[0] == "w=2.5"
-    item = window.weights.labels.texts[0]
-    assert item.pos().x() == pytest.approx(window.curve.points[0, 0]) and item.pos().y() == pytest.approx(0.0)
+    at = window.weights.labels.item.positions()[list(window.weights.labels.labels).index(0)]
+    assert at[0] == window.curve.points[0, 0] and at[1] == 0.0
     toggle = window.findChild(QtWidgets.QCheckBox, "weightLabelsToggle")
     assert toggle.isChecked()
     click_box(toggle)
@@ -72,13 +73,13 @@ def test_labels_beside_weighted_points_hidden_by_the_toggle(make_window):
     assert 0 not in window.weights.labels.labels and len(label_texts(window)) == 4
 
 
-def test_many_weighted_points_only_those_in_view_capped_and_the_items_reused(make_window):
+def test_many_weighted_points_only_those_in_view_capped_in_one_item(make_window):
     n = 1000
     curve = examples.wave(n, 3).with_weights(np.random.default_rng(1).uniform(0.5, 2.0, n))
     window = make_window(curve)
     labels = window.weights.labels
-    assert len(labels.labels) == labels.limit == 40 and len(labels.texts) == 40
-    pool = list(labels.texts)
+    assert len(labels.labels) == labels.limit == 40 and len(labels.item) == 40
+    item = labels.item
     box = window.curve_view.view_box
     box.setRange(xRange=(500, 510), yRange=(-3, 3), padding=0)
     drive.pause(10)
@@ -86,7 +87,7 @@ def test_many_weighted_points_only_those_in_view_capped_and_the_items_reused(mak
     p = window.curve.points
     shown = np.array(sorted(labels.labels))
     assert 0 < len(shown) <= 40 and np.all((p[shown, 0] >= x0) & (p[shown, 0] <= x1))
-    assert all(a is b for a, b in zip(labels.texts, pool)) and len(labels.texts) == 40  # reused, not made anew
+    assert labels.item is item and len(item) == len(shown)  # one item for them all, whatever the view
     for i in shown:
         assert labels.labels[i] == f"w={curve.weights[i]:.4g}"
 
@@ -97,12 +98,13 @@ def test_a_point_drag_moves_its_label(make_window):
     positions = []
 
     def during(i):
-        slot = int(np.flatnonzero(window.weights.labels._labelled == 3)[0])
-        positions.append(window.weights.labels.texts[slot].pos())
+        slot = list(window.weights.labels.labels).index(3)
+        positions.append(window.weights.labels.item.positions()[slot].copy())
 
     drive.drag(window.curve_plot, start, QtCore.QPoint(start.x() + 40, start.y() + 30), steps=4, during=during)
     p3 = window.curve.points[3]
-    assert positions[-1].x() == pytest.approx(p3[0]) and positions[-1].y() == pytest.approx(p3[1])
+    assert positions[-1][0] == p3[0] and positions[-1][1] == p3[1] and len(positions) == 4
+    assert len({tuple(p) for p in positions}) == 4  # the label followed every move
     assert p3[0] > -1.0 and p3[1] < 1.0 and window.weights.labels.labels[3] == "w=0.7071"  # in view: relabelled
 
 
@@ -206,3 +208,21 @@ def test_the_panel_shows_the_rational_step_with_its_numbers(make_window):
     assert panel.form.control_weights[1] == 3.0 and "3.0000" in panel.plain_text()
     window.document.replace(examples.figure_6_7())
     assert "W(t)" not in panel.plain_text() and "Point" in panel.plain_text()
+
+
+def test_labels_in_an_svg_export_are_text(make_window, tmp_path):
+    window = make_window(examples.circle())
+    path = tmp_path / "circle.svg"
+    assert window.file_actions.export_image(str(path), "curve", (600, 500))
+    assert path.read_text().count("w=0.7071") == 4
+
+
+def test_the_label_item_refuses_mismatched_data(qapp):
+    from bspline_editor.app.plots.text_labels import TextLabels
+
+    item = TextLabels()
+    with pytest.raises(ValueError, match="one x and one y per text"):
+        item.set_labels([0.0, 1.0], [0.0], ["a", "b"])
+    item.set_labels([0.0, 1.0], [2.0, 3.0], ["a", "b"])
+    item.move([1], [5.0], [6.0])
+    assert item.positions().tolist() == [[0.0, 2.0], [5.0, 6.0]] and item.texts == ["a", "b"] and len(item) == 2

@@ -2,10 +2,11 @@
 
 A curve may have a thousand points, all weighted: only the points in view are
 labelled, at most :data:`WEIGHT_LABEL_LIMIT` of them (those nearest the middle of
-the view; zoom in to see the others), with ``pg.TextItem``s from a pool that is
-reused (:mod:`.labels`). Per change: during a point drag only the moved points'
-labels move; a change of weights, a finished edit or a change of the view picks
-the labelled points again; a knot move changes nothing here.
+the view, :func:`.labels.points_in_view`; zoom in to see the others), all in one
+:class:`.text_labels.TextLabels` item (no item per label: forty ``pg.TextItem`` items
+cost a drag about 3 ms a step). Per change: during a point drag only the moved
+points' labels move; a change of weights, a finished edit or a change of the view
+picks the labelled points again; a knot move changes nothing here.
 """
 
 from __future__ import annotations
@@ -14,15 +15,15 @@ import numpy as np
 
 from ...core import Curve
 from ...document import Change, Document
-from .labels import points_in_view, use_labels
+from .labels import points_in_view
+from .text_labels import TextLabels
 
 __all__ = ["WeightLabels", "WEIGHT_LABEL_LIMIT", "weight_label"]
 
 #: At most this many points are labelled at once.
 WEIGHT_LABEL_LIMIT = 40
-#: Right of the pentagon and a little below it (fractions of the text's size).
-ANCHOR = (-0.18, -0.05)
 COLOUR = (110, 40, 0)
+LABEL_Z = 45
 
 
 def weight_label(weight: float) -> str:
@@ -34,7 +35,7 @@ class WeightLabels:
     """The weight labels of ``document``'s curve in ``view_box`` (the curve plot's).
 
     After an update :attr:`labels` maps each labelled point ``i`` to its text;
-    :attr:`texts` is the pool of items (the first ``len(labels)`` shown).
+    :attr:`item` (a :class:`TextLabels`, in the view box) draws them, right of the points.
     """
 
     def __init__(self, document: Document, view_box, limit: int = WEIGHT_LABEL_LIMIT):
@@ -42,8 +43,9 @@ class WeightLabels:
         self.limit = int(limit)
         self.shown = True
         self._curve: Curve = document.curve
-        self.texts: list = []
-        self._slot_texts: list = []  # the text each item of the pool shows
+        self.item = TextLabels(COLOUR)
+        self.item.setZValue(LABEL_Z)
+        view_box.addItem(self.item, ignoreBounds=True)
         self.labels: dict[int, str] = {}
         self._labelled = np.zeros(0, dtype=np.intp)  # the points labelled, in the order of texts
         view_box.sigRangeChanged.connect(self._view_changed)
@@ -66,10 +68,10 @@ class WeightLabels:
         if diff.layout or diff.weights.size or (diff.points.size and change.kind != "preview"):
             self._relabel()  # other weights, or a finished edit: points may have come into view or left it
         elif diff.points.size:  # a drag: only the moved points' labels move
-            p = change.curve.points
-            for slot in np.flatnonzero(np.isin(self._labelled, diff.points)):
-                i = int(self._labelled[slot])
-                self.texts[slot].setPos(float(p[i, 0]), float(p[i, 1]))
+            slots = np.flatnonzero(np.isin(self._labelled, diff.points))
+            if slots.size:
+                p = change.curve.points[self._labelled[slots]]
+                self.item.move(slots, p[:, 0], p[:, 1])
 
     def _view_changed(self, *args) -> None:
         if self.shown:
@@ -82,17 +84,8 @@ class WeightLabels:
             weighted = np.flatnonzero(curve.weights != 1.0)
             if weighted.size:
                 chosen = points_in_view(curve.points, self.view_box.viewRange(), self.limit, among=weighted)
-        items = use_labels(self.view_box, self.texts, len(chosen), ANCHOR, COLOUR)
-        del self._slot_texts[len(self.texts) :]
-        self._slot_texts += [None] * (len(self.texts) - len(self._slot_texts))
-        p, w = curve.points, curve.weights
-        labels = {}
-        for slot, (item, i) in enumerate(zip(items, chosen.tolist())):
-            item.setPos(float(p[i, 0]), float(p[i, 1]))
-            text = weight_label(w[i])
-            if self._slot_texts[slot] != text:  # a reused item keeps its text when it can
-                item.setText(text, COLOUR)
-                self._slot_texts[slot] = text
-            labels[i] = text
+        p = curve.points[chosen]
+        texts = [weight_label(w) for w in curve.weights[chosen].tolist()]
+        self.item.set_labels(p[:, 0], p[:, 1], texts)
         self._labelled = chosen
-        self.labels = labels
+        self.labels = dict(zip(chosen.tolist(), texts))
