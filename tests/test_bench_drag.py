@@ -1,5 +1,5 @@
-"""Smoke test of the drag benchmark's options (``--construction``, ``--degree``, ``--sizes``, ``--steps``): it runs
-and reports what it ran in its JSON. No timing is asserted."""
+"""Smoke tests of the drag benchmark: its options (``--construction``, ``--degree``, ``--sizes``, ``--steps``)
+run and are reported in its JSON, and the through-points drag re-interpolates at every step. No timing is asserted."""
 
 from __future__ import annotations
 
@@ -10,6 +10,7 @@ import subprocess
 import sys
 
 import bspline_editor
+from bspline_editor.bench import drag
 
 ROOT = pathlib.Path(bspline_editor.__file__).parent.parent
 
@@ -35,3 +36,11 @@ def test_bad_options_are_refused():
     for args in (["--construction", "nonsense"], ["--sizes", "ten"], ["--degree", "5", "--sizes", "4"], ["--steps", "0"]):
         result = bench(*args)
         assert result.returncode == 2 and "error" in result.stderr, args
+
+
+def test_the_through_points_drag_reinterpolates_at_every_step(qtbot):
+    results = drag.run(sizes=(drag.THROUGH_N,), steps=6)
+    row = results[drag.THROUGH_N]
+    for key in ("through", "through_event_loop"):
+        median, p95, changed = row[key]
+        assert 0 < median <= p95 and changed == 6  # every move gave a new interpolant

@@ -3,9 +3,8 @@
 from bspline_editor.bench import drag
 
 
-def test_the_through_points_drag_reinterpolates_at_every_step(qtbot, monkeypatch):
-    monkeypatch.setattr(drag, "STEPS", 6)
-    results = drag.run(sizes=(drag.THROUGH_N,))
+def test_the_through_points_drag_reinterpolates_at_every_step(qtbot):
+    results = drag.run(sizes=(drag.THROUGH_N,), steps=6)
     row = results[drag.THROUGH_N]
     for key in ("through", "through_event_loop"):
         median, p95, changed = row[key]

@@ -137,7 +137,10 @@ def test_an_unstable_interpolant_is_refused():
         [3.363776843049062, -2.043914839382772], [2.36103915592264, -4.3241734416949615],
         [3.1278570448929037, -5.520001606366051],
     ])  # fmt: skip
-    assert interpolation(q, 6, "chordal").max_error > 1e-3  # the core solves it, but the curve misses its data
+    try:  # the core either finds the system singular, or solves it and the curve misses its data
+        assert interpolation(q, 6, "chordal").max_error > 1e-3
+    except ValueError as exc:
+        assert "singular" in str(exc)
     with pytest.raises(ValueError, match="too close together"):
         rules.refit(Drawing(Curve(q, 6)), q, "chordal", 6)
 

@@ -86,7 +86,15 @@ def refit(drawing: Drawing, points=None, parametrization=None, degree=None, clos
     degree = drawing.curve.degree if degree is None else degree
     closed = drawing.curve.closed if closed is None else closed
     data = ThroughPoints(points, parametrization)
-    fit = interpolation(data.points, degree, parametrization, closed)
+    try:
+        fit = interpolation(data.points, degree, parametrization, closed)
+    except ValueError as exc:
+        if "singular" not in str(exc):
+            raise
+        raise ValueError(
+            f"the interpolation has no stable solution ({exc}): data points too close together "
+            "make it unstable; try centripetal parameters or a lower degree"
+        ) from None
     size = data_size(data.points)
     if not fit.max_error <= ACCURACY * size:
         worst = int(np.argmax(fit.errors))

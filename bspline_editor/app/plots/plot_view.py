@@ -73,8 +73,8 @@ class PlotView(QtCore.QObject):
         return float(px), float(py)
 
     def shows(self, curve) -> bool:
-        """Whether what the plot draws is ``curve`` (for checks; a plot without pixels may lag behind)."""
-        return self.sampler is not None and self.sampler.curve is curve
+        """Whether what the plot draws is ``curve``, to the last bit (for checks; a plot without pixels may lag behind)."""
+        return self.sampler is not None and (self.sampler.curve is curve or self.sampler.curve == curve)
 
     def cancel_drag(self) -> bool:
         """Cancel this view's drag in progress (the curve goes back); True if there was one."""
