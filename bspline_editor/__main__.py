@@ -6,6 +6,8 @@ showing it; ``bspline-editor [--render OUT.png] FILE`` opens (renders) the
 document FILE, and a bad FILE prints its error and exits with status 2;
 ``bspline-editor [--render OUT.png] --example NAME`` opens (renders) one of
 :data:`bspline_editor.examples.EXAMPLES` (``circle``, ``figure-6.7``), untitled.
+``bspline-editor --export OUT [--tolerance T] [FILE | --example NAME]`` writes the curve as DXF,
+SVG, CSV or PNG by OUT's extension and exits (:mod:`.cli_export`).
 Unknown arguments print the usage and exit with status 2.
 
 To add an option, extend :func:`build_parser` and read it in
@@ -17,6 +19,8 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+
+from .cli_export import add_export_arguments, run_export
 
 __all__ = ["build_parser", "make_window", "main"]
 
@@ -47,6 +51,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--example", metavar="NAME", help="open an example instead of a file: " + ", ".join(_example_names())
     )
+    add_export_arguments(parser)
     return parser
 
 
@@ -85,6 +90,10 @@ def main(argv=None) -> int:
         if args.file:
             print("bspline-editor: give a FILE or --example, not both", file=sys.stderr)
             return 2
+    if args.export is not None:
+        return run_export(args, make_window)
+    if args.tolerance is not None:
+        parser.error("--tolerance needs --export")
     if args.file:
         from . import io
         from .editing.limits import load_editable

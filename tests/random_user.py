@@ -6,14 +6,19 @@ knots and points (small, onto a neighbour, past the ends, far outside the view,
 Esc mid-drag), clicks, double-clicks, Ctrl+clicks, Delete, the degree typed or
 stepped, closed, uniform knots, insertion, elevation, runs of undo and redo,
 wheel zooms to extremes, pans, splitter moves (collapse included), window
-resizes, the mathematics toggles, image export, save and load; weights typed
-into ``weightSpin`` (bad ones too) or stepped by its arrows, Alt + wheel over a
-point (Esc now and then), the weight labels, the basis kind, the circle example.
+resizes, the mathematics toggles, image export, save and load, the exports to
+CAD (DXF spline, DXF polyline, SVG path) read back to the curve; and the
+through-points mode's rules (``random_through_points.py``): the mode, data-point
+drags, adding and deleting data points, the parametrization, the comparison,
+importing a points file; and the weights' rules (``random_weights.py``): weights
+typed into ``weightSpin`` (bad ones too) or stepped by its arrows, Alt + wheel over
+a point (Esc now and then), the weight labels, the basis kind, the circle example.
 
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
-the views show the document's curve, and that the drawn curve lies on the true
-curve within a pixel wherever it is on screen. At the end
+the views show the document's curve, that the drawn curve lies on the true
+curve within a pixel wherever it is on screen, and, in the through-points mode,
+that the curve passes through its data points. At the end
 :meth:`RandomUser.check_history` undoes all the way back (the first curve, bit
 for bit) and redoes all the way (the last one). A failure names the seed, the
 step and the last steps taken, so that ``BSPLINE_RANDOM_SEED`` replays it.
@@ -33,12 +38,13 @@ import numpy as np
 from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
-from bspline_editor import examples, io
+from bspline_editor import io
 from bspline_editor.app import drive
 from bspline_editor.core import Curve
 from bspline_editor.editing.limits import editable_problem
-from bspline_editor.editing.weights import MAX_WEIGHT, MIN_WEIGHT
 from plot_checks import drawn_curve_error_px
+from random_through_points import add_through_points_rules, check_through_points
+from random_weights import add_weight_rules, check_weights
 
 CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
 SHIFT = QtCore.Qt.KeyboardModifier.ShiftModifier
@@ -128,10 +134,11 @@ class RandomUser:
             ("math_toggle", 3),
             ("export_image", 1),
             ("save_and_load", 1),
+            ("export_cad", 1),
         ):
             self.rule(name, weight, getattr(self, f"_{name}"))
-        for name, weight in (("weight_spin", 4), ("alt_wheel", 4), ("weight_labels", 1), ("basis_kind", 1), ("open_circle", 1)):
-            self.rule(name, weight, getattr(self, f"_{name}"))
+        add_through_points_rules(self)
+        add_weight_rules(self)
 
     # -- running ----------------------------------------------------------------
     def rule(self, name: str, weight: float, run: Callable[[], str | None]) -> None:
@@ -195,26 +202,16 @@ class RandomUser:
         assert editable_problem(curve) is None, editable_problem(curve)
         assert w.side_menu.degree_spin.value() == curve.degree
         assert w.side_menu.n_label.text() == str(curve.n)
-        self.check_weight_box()
         for view in (w.basis_view, w.curve_view):
             if view.pixel_size() is not None:
                 assert view.shows(curve), f"{type(view).__name__} does not show the document's curve"
         self.check_drawn_curve()
+        check_through_points(w)
+        check_weights(w)
 
     @staticmethod
     def _weights(curve) -> dict:
         return {"weights": curve.weights}  # all ones, equal, or a rational curve's: the curve keeps them all
-
-    def check_weight_box(self) -> None:
-        """``weightSpin`` shows the selected point's weight, and is off while no point is selected."""
-        controls = self.window.weights.controls
-        selection = self.window.edit_gestures.selection
-        if selection is not None and selection[0] == "point":
-            w = float(self.window.curve.weights[selection[1]])
-            assert controls.spin.isEnabled() and controls.index == selection[1]
-            assert controls.spin.value() == round(min(max(w, MIN_WEIGHT), MAX_WEIGHT), controls.spin.decimals())
-        else:
-            assert not controls.spin.isEnabled() and controls.index is None
 
     def check_drawn_curve(self, tolerance_px: float = 1.0) -> None:
         """The drawn polyline lies on the true curve within ``tolerance_px`` where it is on screen."""
@@ -224,6 +221,8 @@ class RandomUser:
     def check_history(self) -> None:
         """Undo all the way: the first curve, bit for bit; redo all the way: the last one."""
         doc = self.window.document
+        while doc.redo():  # a run that ended with undos: the last curve is at the end of the redo stack
+            pass
         last = doc.curve
         steps = 0
         while doc.undo():
@@ -575,87 +574,38 @@ class RandomUser:
         self.base = w.curve  # opening clears the history
         return f"n = {curve.n}, d = {curve.degree}"
 
-    # -- rules: weights ---------------------------------------------------------------------------
-    def _select_a_point(self) -> int | None:
-        """Click a control point on screen unless one is selected; its index (None: no point on screen)."""
-        selection = self.window.edit_gestures.selection
-        if selection is not None and selection[0] == "point":
-            return selection[1]
-        index, point = self._pick_visible("point")
-        if index is None:
-            return None
-        drive.click(self.window.curve_plot, point)
-        selection = self.window.edit_gestures.selection
-        return selection[1] if selection is not None and selection[0] == "point" else None
+    def _export_cad(self):
+        """File ▸ Export ▸ DXF spline, DXF polyline and SVG path, the dialogs answered; each file reads back to the curve."""
+        from exchange_checks import curve_fine, distance_to_polyline, svg_chain, svg_path_data
 
-    def _weight_spin(self):
         w = self.window
-        index = self._select_a_point()
-        if index is None:
-            return "no point to select"
-        box = w.weights.controls.spin
-        box.setFocus()
-        drive.pause(5)
-        if self.rng.random() < 0.5:  # typed and Enter, now and then something that is no weight
-            if self.rng.random() < 0.2:
-                text = str(self.rng.choice(["0", "-1", "5000", "1e-9", "abc", ""]))
-            else:
-                text = f"{10 ** self.rng.uniform(-2.5, 2.5):.4f}"
-            box.selectAll()
-            QTest.keyClicks(box, text)
-            QTest.keyClick(box, Key.Key_Return)
-            drive.pause(5)
-            return f"p{index}: typed {text!r} -> w = {w.curve.weights[index]:.6g}"
-        keys = [Key.Key_Up, Key.Key_Down, Key.Key_PageUp, Key.Key_PageDown]
-        count = int(self.rng.integers(1, 6))
-        for _ in range(count):
-            QTest.keyClick(box, keys[int(self.rng.choice(4, p=[0.4, 0.4, 0.1, 0.1]))])
-            drive.pause(3)
-        if self.rng.random() < 0.7:
-            QTest.keyClick(box, Key.Key_Tab)  # the focus leaves the box: the run of steps ends
-        else:
-            self.qtbot.waitUntil(lambda: w.document.gesture is None)  # or the steps rest
-        drive.pause(5)
-        return f"p{index}: {count} arrow steps -> w = {w.curve.weights[index]:.6g}"
+        fa = w.file_actions
+        curve = w.curve
+        size = float(np.hypot(*np.ptp(curve.points, axis=0))) or 1.0
+        name = {"Export DXF spline": "cad.dxf", "Export DXF polyline": "cad-polyline.dxf", "Export SVG path": "cad.svg"}
+        paths = {}
+        fa.ask_save_path = lambda caption, suggested, filters: paths.setdefault(caption, os.path.join(self.folder, name[caption]))
+        fa.ask_polyline_tolerance = lambda suggested: suggested
+        fa.export_dxf_action.trigger()
+        (back,) = io.import_dxf(paths["Export DXF spline"])
+        t = np.linspace(*curve.domain, 257)
+        assert back.domain == curve.domain and np.abs(back.evaluate(t) - curve.evaluate(t)).max() <= 1e-12 * size
+        fa.export_dxf_polyline_action.trigger()
+        result = fa.last_export
+        import ezdxf
 
-    def _alt_wheel(self):
-        w = self.window
-        index, point = self._pick_visible("point")
-        if index is None:
-            return "no point on screen"
-        before = w.curve
-        notches = 0
-        for _ in range(int(self.rng.integers(1, 5))):
-            step = int(self.rng.choice([-3, -1, 1, 2]))
-            drive.wheel(w.curve_plot, point, step, modifiers=QtCore.Qt.KeyboardModifier.AltModifier)
-            notches += step
-            drive.pause(3)
-        if self.rng.random() < 0.15:
-            QTest.keyClick(w, Key.Key_Escape)  # Esc puts the turn back
-            drive.pause(5)
-            assert w.document.gesture is None and same_bits(w.curve, before), "Esc did not put the weight back"
-            return f"p{index}: {notches:+d} notches, esc"
-        drive.move(w.curve_plot, QtCore.QPoint(point.x() + 60, point.y() + 60))  # off the point: the turn ends
-        drive.pause(5)
-        if w.document.gesture is not None:  # the mouse landed on another point: a press ends the turn anyway
-            self.qtbot.waitUntil(lambda: w.document.gesture is None)
-        return f"p{index}: {notches:+d} notches -> w = {w.curve.weights[index]:.6g}"
-
-    def _weight_labels(self):
-        box = self.window.weights.controls.labels_toggle
-        QTest.mouseClick(box, QtCore.Qt.MouseButton.LeftButton, NONE, QtCore.QPoint(6, box.height() // 2))
-        labels = self.window.weights.labels
-        assert len(labels.labels) <= labels.limit and (box.isChecked() or not labels.labels)
-        return f"labels {box.isChecked()}: {len(labels.labels)} shown"
-
-    def _basis_kind(self):
-        combo = self.window.weights.controls.basis_combo
-        combo.setCurrentIndex(1 - combo.currentIndex())
-        return combo.currentText()
-
-    def _open_circle(self):
-        self.window.examples_menu.actions["circle"].trigger()
-        drive.pause(5)
-        assert same_bits(self.window.curve, examples.circle())
-        self.base = self.window.curve  # a new document: the history starts here
-        return None
+        (pl,) = ezdxf.readfile(paths["Export DXF polyline"]).modelspace().query("LWPOLYLINE")
+        vertices = np.array(list(pl.vertices()))
+        if pl.closed:
+            vertices = np.concatenate([vertices, vertices[:1]])
+        assert result.max_deviation <= result.tolerance
+        assert distance_to_polyline(curve.evaluate(np.linspace(*curve.domain, 2001)), vertices).max() <= 1.001 * result.tolerance
+        fa.export_svg_action.trigger()
+        svg = fa.last_export
+        with open(paths["Export SVG path"], encoding="utf-8") as f:
+            chain = svg_chain(svg_path_data(f.read()))
+        ends = np.array([c[-1] for c in chain])
+        slack = 1e-9 * size if svg.exact else 1.1 * svg.tolerance
+        assert distance_to_polyline(ends, curve_fine(curve, slack / 10)).max() <= slack
+        assert "Exported SVG path" in w.statusBar().currentMessage()
+        return f"d = {curve.degree}, n = {curve.n}: polyline {result.count} vertices, svg {svg.count} segments"

@@ -298,17 +298,31 @@ def test_nearest_parameter_measures_in_pixels_with_a_scale():
         nearest_parameter(curve, (np.nan, 0))
 
 
-def test_a_click_on_a_plot_without_pixels_selects_nothing(make_window, qtbot):
-    """A collapsed plot keeps the markers of the curve it last drew; a click there must not pick one of them."""
-    window = make_window(examples.wave(10, 3, closed=True))
+def test_a_click_on_a_plot_without_pixels_does_nothing(window, qtbot):
+    """A collapsed plot keeps its last markers (it draws nothing); a click there must not pick a stale one."""
+
+    class Click:  # what pyqtgraph's scene hands over, at the stale dot's place
+        def __init__(self, pos, double=False):
+            self._pos, self._double = pos, double
+
+        def button(self):
+            return LEFT
+
+        def scenePos(self):
+            return self._pos
+
+        def double(self):
+            return self._double
+
+        def modifiers(self):
+            return NONE
+
+    last_dot = window.basis_view.knot_scene_position(len(window.curve.knots) - 1)
     window.splitter.setSizes([0, window.splitter.height()])
     qtbot.wait(20)
     assert window.basis_view.pixel_size() is None
-    from bspline_editor.editing import with_degree
-
-    window.document.apply(with_degree(window.curve, 1), "Degree 1")  # fewer knots than the dots drawn
-    positions = window.basis_view.knot_dots.positions()
-    assert len(positions) > len(window.curve.knots)
-    for x, y in positions[len(window.curve.knots) :]:  # the stale dots: knots the curve no longer has
-        click(qtbot, window.basis_plot, basis_viewport(window, x, y))  # no error in the handler
-        assert window.edit_gestures.selection is None
+    window.document.apply(examples.wave(5, 2), "fewer knots")  # the dots are stale now
+    before = window.document.drawing
+    for double in (False, True):
+        window.edit_gestures._basis_clicked(Click(last_dot, double))
+    assert window.edit_gestures.selection is None and window.document.drawing is before

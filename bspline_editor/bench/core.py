@@ -25,8 +25,9 @@ machine hits both alike; the table shows medians. Ratios below 1 mean faster tha
 scipy. ``--json`` prints one JSON object whose keys ``cold_vs_scipy``,
 ``warm_vs_scipy``, ``knot_move_vs_scipy``, ``evaluate_vs_scipy`` and
 ``evaluate_random_vs_scipy`` are the median ratios for ``n = 1000``, degree 3,
-``10^5`` samples (:data:`TARGETS` and :data:`EVALUATE_TARGETS`), plus the table.
-scipy is imported here only: the editor itself never imports it.
+``10^5`` samples (:data:`TARGETS` and :data:`EVALUATE_TARGETS`), plus the table,
+and ``interpolate_10k_ms``, the median time of interpolating ``10^4`` data points at
+degree 3 (:mod:`.fitting`). scipy is imported here only: the editor itself never imports it.
 """
 
 from __future__ import annotations
@@ -270,7 +271,10 @@ def run(quick: bool = False, progress=None) -> dict:
     import scipy
 
     rational = bench_rational(HEADLINE["n"], HEADLINE["degree"], HEADLINE["samples"], QUICK_REPEATS if quick else 9)
+    from .fitting import interpolate_10k_ms
+
     result = {
+        "interpolate_10k_ms": round(interpolate_10k_ms(repeats=3 if quick else 7), 3),
         "cold_vs_scipy": round(headline["cold"]["ratio"], 4),
         "warm_vs_scipy": round(headline["warm"]["ratio"], 4),
         "knot_move_vs_scipy": round(headline["knot_move"]["ratio"], 4),
@@ -327,6 +331,7 @@ def format_summary(result: dict) -> str:
     lines.append(f"  {'copy_vs_scipy':<26} {result['copy_vs_scipy']:>8.4f}   (memory-bandwidth reference)")
     for key, ratio in result["rational_vs_nonrational"]["ratios"].items():
         lines.append(f"  {'rational/polynomial ' + key:<26} {ratio:>8.4f}   target <= 1.3")
+    lines.append(f"  {'interpolate_10k_ms':<26} {result['interpolate_10k_ms']:>8.3f}   (10^4 data points, degree 3)")
     m = result["machine"]
     lines.append(
         f"python {m['python']}, numpy {m['numpy']}, scipy {m['scipy']}, {m['cpus']} cpus; {result['seconds']} s"

@@ -12,11 +12,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from .checks import check_integer, check_number, reduced_parameters
-from .knots import multiplicity
+from .checks import check_integer, check_number, domain_parameter
+from .knots import find_spans, multiplicity
 from .periodic import copies, cut_period, track_insert, unroll
 
-__all__ = ["boehm", "boehm_many", "insert_knot", "refine"]
+__all__ = ["boehm", "boehm_many", "boehm_ratios", "insert_knot", "insert_once", "insertion_value", "refine"]
+
+
+def boehm_ratios(U: np.ndarray, d: int, t: float, k: int) -> np.ndarray:
+    """Boehm's ``a_i = (t - t_i) / (t_{i+d} - t_i)``, ``i = k-d+1 .. k``, for ``t`` in span ``k`` (0 where
+    ``t_{i+d} = t_i``); :mod:`.corner_cutting` draws the new points on the legs at these ratios."""
+    i = np.arange(k - d + 1, k + 1)
+    width = U[i + d] - U[i]
+    return np.where(width > 0, (t - U[i]) / np.where(width > 0, width, 1.0), 0.0)
 
 
 def boehm(U: np.ndarray, C: np.ndarray, d: int, t: float, k: int):
@@ -26,8 +34,7 @@ def boehm(U: np.ndarray, C: np.ndarray, d: int, t: float, k: int):
     expression over the ``d`` changed rows.
     """
     i = np.arange(k - d + 1, k + 1)
-    width = U[i + d] - U[i]
-    a = np.where(width > 0, (t - U[i]) / np.where(width > 0, width, 1.0), 0.0)[:, None]
+    a = boehm_ratios(U, d, t, k)[:, None]
     blended = (1.0 - a) * C[i - 1] + a * C[i]
     C2 = np.concatenate([C[: k - d + 1], blended, C[k:]])
     U2 = np.concatenate([U[: k + 1], [t], U[k + 1 :]])
@@ -77,12 +84,21 @@ def insert_knot(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, 
     any ``t`` counts as its copy in the domain (the right end as the left end).
     """
     times = check_integer("times", times, 1)
+    value = insertion_value(knots, rows, degree, closed, check_number("knot value", t), times)
+    for _ in range(times):
+        knots, rows = insert_once(knots, rows, degree, closed, value)
+    return knots, rows
+
+
+def insertion_value(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, value: float, times: int = 1):
+    """The number ``value`` checked as a knot to insert ``times`` times (see :func:`insert_knot`) and brought
+    into the domain: a closed curve's copy in ``[t_d, t_{n+d})``; ``ValueError`` outside an open curve's domain
+    or where the multiplicity would exceed the degree."""
     d, n = degree, len(rows)
     N = n + d if closed else n
     lo, hi = float(knots[d]), float(knots[N])
-    value = check_number("knot value", t)
     if closed:
-        value = float(reduced_parameters([value], lo, hi, hi - lo)[0])
+        value = domain_parameter(value, lo, hi, hi - lo)
         if value == hi:
             value = lo
     if not lo <= value <= hi:
@@ -100,16 +116,17 @@ def insert_knot(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, 
             f"cannot insert knot t = {value} {times} time(s): its multiplicity {m} would become {m + times}, "
             f"above the degree {d} ({where}, a degree-{d} curve allows at most {d} equal knots there)"
         )
-    for _ in range(times):
-        knots, rows = _insert_closed(knots, rows, d, value) if closed else _insert_open(knots, rows, d, value)
-    return knots, rows
+    return value
+
+
+def insert_once(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, value: float):
+    """``(knots, rows)`` with the checked ``value`` (:func:`insertion_value`) inserted once, and on a closed
+    curve its periodic copies, the result numbered as a closed curve's arrays are."""
+    return _insert_closed(knots, rows, degree, value) if closed else _insert_open(knots, rows, degree, value)
 
 
 def _insert_open(U: np.ndarray, C: np.ndarray, d: int, t: float):
-    N = len(C)
-    k = int(np.searchsorted(U, t, "right")) - 1
-    k = min(k, int(np.searchsorted(U, U[N], "left")) - 1)  # the right end is in the last span
-    return boehm(U, C, d, t, k)
+    return boehm(U, C, d, t, int(find_spans(U, d, t)))  # the right end is in the last span
 
 
 def _insert_closed(knots: np.ndarray, rows: np.ndarray, d: int, t: float):

@@ -6,8 +6,10 @@ first (an event filter): with Alt held over a control point they become steps of
 its weight (:class:`.weight_steps.WeightSteps`: the notches of one turn are one
 undo step, live; moving the mouse off the point or out of the plot ends the
 turn). A fine-grained wheel (a touchpad, 1/8 notch an event) scales by the
-matching fraction of a step. Some platforms turn Alt + wheel into a horizontal
-wheel; that delta counts the same.
+matching fraction of a step. Control points that cannot be dragged (the
+through-points mode: the curve interpolates its data) take no weight either.
+Some platforms turn Alt + wheel into a horizontal wheel; that delta counts the
+same.
 """
 
 from __future__ import annotations
@@ -53,8 +55,10 @@ class WeightWheel(QtCore.QObject):
         kind = event.type()
         if kind == _E.Wheel and event.modifiers() & _ALT:
             index = self._point_under(event.position())
-            if index is None:
-                return False  # off the points: the view zooms as usual
+            if index is None or not self.curve_view.point_markers.draggable:
+                # off the points, or they are fixed (the through-points mode):
+                # the view zooms as usual
+                return False
             delta = event.angleDelta()
             amount = delta.y() or delta.x()  # Alt turns the wheel horizontal on some platforms
             if amount:
