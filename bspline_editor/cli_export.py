@@ -80,7 +80,10 @@ def run_export(args: argparse.Namespace, make_window) -> int:
     from .editing.limits import load_editable
 
     try:
-        curve = load_editable(args.file).curve if args.file else examples.figure_6_7()
+        if args.file:
+            curve = load_editable(args.file).curve
+        else:
+            curve = examples.EXAMPLES[getattr(args, "example", None) or "figure-6.7"]()
         check_writable(out)
     except io.DocumentError as exc:
         return _fail(str(exc))

@@ -10,9 +10,12 @@ resizes, the mathematics toggles, image export, save and load, the exports to
 CAD (DXF spline, DXF polyline, SVG path) read back to the curve; and the
 through-points mode's rules (``random_through_points.py``): the mode, data-point
 drags, adding and deleting data points, the parametrization, the comparison,
-importing a points file; and precise input (``random_precise.py``): table cells
+importing a points file; precise input (``random_precise.py``): table cells
 typed (good and bad text), rows selected, snapping toggled and drags with it
-on, Shift-drags, a background image set, moved and cleared.
+on, Shift-drags, a background image set, moved and cleared; and the weights'
+rules (``random_weights.py``): weights typed into ``weightSpin`` (bad ones too)
+or stepped by its arrows, Alt + wheel over a point (Esc now and then), the
+weight labels, the basis kind, the circle example.
 
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
@@ -46,6 +49,7 @@ from bspline_editor.editing.limits import editable_problem
 from plot_checks import drawn_curve_error_px
 from random_precise import add_precise_rules, check_precise
 from random_through_points import add_through_points_rules, check_through_points
+from random_weights import add_weight_rules, check_weights
 
 CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
 SHIFT = QtCore.Qt.KeyboardModifier.ShiftModifier
@@ -140,6 +144,7 @@ class RandomUser:
             self.rule(name, weight, getattr(self, f"_{name}"))
         add_through_points_rules(self)
         add_precise_rules(self)
+        add_weight_rules(self)
 
     # -- running ----------------------------------------------------------------
     def rule(self, name: str, weight: float, run: Callable[[], str | None]) -> None:
@@ -209,10 +214,11 @@ class RandomUser:
         self.check_drawn_curve()
         check_through_points(w)
         check_precise(w)
+        check_weights(w)
 
     @staticmethod
     def _weights(curve) -> dict:
-        return {"weights": curve.weights} if getattr(curve, "rational", False) else {}
+        return {"weights": curve.weights}  # all ones, equal, or a rational curve's: the curve keeps them all
 
     def check_drawn_curve(self, tolerance_px: float = 1.0) -> None:
         """The drawn polyline lies on the true curve within ``tolerance_px`` where it is on screen."""

@@ -1,5 +1,6 @@
-"""Smoke test of the drag benchmark's options (``--construction``, ``--table``, ``--degree``, ``--sizes``, ``--steps``): it runs
-and reports what it ran in its JSON. No timing is asserted."""
+"""Smoke tests of the drag benchmark: its options (``--construction``, ``--table``, ``--rational``, ``--degree``,
+``--sizes``, ``--steps``) run and are reported in its JSON, and the through-points drag re-interpolates at every step.
+No timing is asserted."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import subprocess
 import sys
 
 import bspline_editor
+from bspline_editor.bench import drag
 
 ROOT = pathlib.Path(bspline_editor.__file__).parent.parent
 
@@ -42,3 +44,21 @@ def test_the_drags_run_with_the_table_shown():
     assert result.returncode == 0, result.stderr
     out = json.loads(result.stdout)
     assert out["table"] is True and out["per_n"]["10"]["point_steps_changed"] == 3
+
+
+def test_the_through_points_drag_reinterpolates_at_every_step(qtbot):
+    results = drag.run(sizes=(drag.THROUGH_N,), steps=6)
+    row = results[drag.THROUGH_N]
+    for key in ("through", "through_event_loop"):
+        median, p95, changed = row[key]
+        assert 0 < median <= p95 and changed == 6  # every move gave a new interpolant
+
+
+def test_the_drags_run_on_a_rational_curve_too_and_compare():
+    result = bench("--json", "--sizes", "10", "--steps", "3", "--rational")
+    assert result.returncode == 0, result.stderr
+    out = json.loads(result.stdout)
+    assert out["rational"]["per_n"]["10"]["point_steps_changed"] == 3 and out["rational"]["event_loop"]["knot_drag_p95_ms"] > 0
+    ratios = out["rational_vs_nonrational"]
+    assert ratios["point_drag_p95"] > 0 and ratios["knot_drag_p95"] > 0 and ratios["event_loop"]["point_drag_p95"] > 0
+    assert "rational" not in json.loads(bench("--json", "--sizes", "10", "--steps", "2").stdout)

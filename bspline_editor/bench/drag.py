@@ -31,6 +31,12 @@ dragged point's (or knot's) row in view, so that its row repaints at every
 move; the forced repaint then includes the table. Compare a run with and
 without ``--table`` for the cost the table adds per move.
 
+``--rational`` runs the point and knot drags on the same curve with weights as
+well (random weights 0.5 to 2, their labels shown), each size's two windows one
+after the other in one process, and adds ``rational`` (the same figures) and
+``rational_vs_nonrational`` (the p95 ratios at the largest n, forced and
+through the event loop) to the JSON.
+
 Between steps the benchmark waits (untimed) 12 ms, because pyqtgraph drops
 mouse moves closer than 10 ms.
 For the knot drag the basis plot shows about 20 spans around the knot, as a
@@ -58,13 +64,22 @@ CONSTRUCTION_PARTS = ("de_boor", "bezier", "blossom")
 THROUGH_N = 100
 
 
-def _window(n: int, degree: int = DEGREE, construction=(), table: bool = False):
-    from PySide6 import QtCore
+def _curve(n: int, degree: int = DEGREE, rational: bool = False):
+    """The benchmark's curve: a wave of ``n`` points, with ``rational`` random weights 0.5 to 2 (seeded)."""
+    import numpy as np
 
     from .. import examples
+
+    curve = examples.wave(n, degree)
+    return curve.with_weights(np.random.default_rng(n).uniform(0.5, 2.0, n)) if rational else curve
+
+
+def _window(n: int, degree: int = DEGREE, construction=(), rational: bool = False, table: bool = False):
+    from PySide6 import QtCore
+
     from ..app import MainWindow
 
-    window = MainWindow(examples.wave(n, degree))
+    window = MainWindow(_curve(n, degree, rational))
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.resize(1400, 900)
     window.show()
@@ -229,27 +244,32 @@ def _stats(times):
     return float(np.median(ms)), float(np.percentile(ms, 95))
 
 
-def run(sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS, table: bool = False) -> dict:
+def run(
+    sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS, rational=False, table: bool = False
+) -> dict:
     """Run both drags for each ``n``, forced and through the event loop (``construction``: parts shown, see
-    :data:`CONSTRUCTION_PARTS`; ``table``: the table dock shown).
+    :data:`CONSTRUCTION_PARTS`; ``rational``: on the curve with weights, or ``"both"``: on both, one after the
+    other; ``table``: the table dock shown).
 
     Returns ``{n: {"point": (median, p95, changed), "knot": ..., "point_event_loop": ..., "knot_event_loop": ...}}``;
-    for ``n = THROUGH_N`` also ``"through"`` and ``"through_event_loop"``, the data-point drag
-    after the window switched to the through-points mode.
+    for ``n = THROUGH_N`` (without weights) also ``"through"`` and ``"through_event_loop"``, the data-point drag
+    after the window switched to the through-points mode. For ``"both"``: ``{False: that, True: that}``.
     """
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6 import QtWidgets
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
-    results = {}
-    for n in sizes:
-        window = _window(n, degree, construction, table)
+    kinds = (False, True) if rational == "both" else (bool(rational),)
+    both = {kind: {} for kind in kinds}
+    for n, kind in ((n, kind) for n in sizes for kind in kinds):  # one size's two curves in a row: the same load
+        results = both[kind]
+        window = _window(n, degree, construction, kind, table)
         results[n] = {}
         for key, drag in (("point", _point_drag), ("knot", _knot_drag)):
             for suffix, event_loop in (("", False), ("_event_loop", True)):
                 times, changed = drag(window, event_loop, steps)
                 results[n][key + suffix] = (*_stats(times), changed)
-        if n == THROUGH_N:
+        if n == THROUGH_N and not kind:
             window.curve_view.fit()
             assert window.through_points.set_mode(True)
             _settle()
@@ -259,7 +279,7 @@ def run(sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS, 
         window.close()
         window.deleteLater()
         app.processEvents()
-    return results
+    return both if rational == "both" else both[kinds[0]]
 
 
 def main(argv=None) -> int:
@@ -274,6 +294,9 @@ def main(argv=None) -> int:
     parser.add_argument("--degree", type=int, default=DEGREE, help=f"degree of the curves (default {DEGREE})")
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="numbers of control points, comma-separated")
     parser.add_argument("--steps", type=int, default=STEPS, help=f"mouse-move steps per drag (default {STEPS})")
+    parser.add_argument(
+        "--rational", action="store_true", help="also drag a rational curve (random weights) and compare the p95s"
+    )
     args = parser.parse_args(argv)
     parts = _construction_parts(parser, args.construction)
     try:
@@ -285,10 +308,12 @@ def main(argv=None) -> int:
     if args.steps < 1:
         parser.error(f"--steps must be at least 1, got {args.steps}")
     degree, steps = args.degree, args.steps
-    results = run(sizes, degree, parts, steps, args.table)
+    both = run(sizes, degree, parts, steps, "both" if args.rational else False, args.table)
+    both = both if args.rational else {False: both}
+    results = both[False]
     big, small = max(results), min(results)
 
-    def section(suffix):
+    def section(suffix, results=results):
         through = results.get(THROUGH_N, {}).get("through" + suffix)
         return {
             **(
@@ -317,6 +342,10 @@ def main(argv=None) -> int:
         "table": args.table,
         "event_loop": section("_event_loop"),
     }  # fmt: skip
+    if args.rational:
+        weighted = both[True]
+        summary["rational"] = {**section("", weighted), "event_loop": section("_event_loop", weighted)}
+        summary["rational_vs_nonrational"] = _ratios(results[big], weighted[big])
     if args.json:
         print(json.dumps(summary))
         return 0
@@ -339,7 +368,25 @@ def main(argv=None) -> int:
                 f"through-points drag, {THROUGH_N} data points: median {part['through_drag_median_ms']:.2f}, "
                 f"p95 {part['through_drag_p95_ms']:.2f} ({part['through_steps_changed']} steps changed the curve)"
             )
+    if args.rational:
+        print(f"\nthe same drags on the curve with weights (n={big}: p95 ms, and its ratio to the curve without)")
+        ratios = summary["rational_vs_nonrational"]
+        for suffix, part, title in (("", ratios, "forced repaint"), ("_event_loop", ratios["event_loop"], "event loop")):
+            r = both[True][big]
+            print(f"  {title:>14}: point {r['point' + suffix][1]:.2f} ({part['point_drag_p95']:.2f}x), "
+                  f"knot {r['knot' + suffix][1]:.2f} ({part['knot_drag_p95']:.2f}x)")  # fmt: skip
     return 0
+
+
+def _ratios(plain: dict, weighted: dict) -> dict:
+    """The p95 of each drag on the rational curve over that on the curve without weights."""
+
+    def ratio(key):
+        return round(weighted[key][1] / plain[key][1], 3)
+
+    out = {"point_drag_p95": ratio("point"), "knot_drag_p95": ratio("knot")}
+    out["event_loop"] = {"point_drag_p95": ratio("point_event_loop"), "knot_drag_p95": ratio("knot_event_loop")}
+    return out
 
 
 def _construction_parts(parser, text: str) -> tuple[str, ...]:

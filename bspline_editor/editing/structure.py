@@ -1,7 +1,8 @@
 """Changes of the curve's structure from the side menu: degree, open/closed,
 uniform knots.
 
-On a curve edited by its control points each keeps the control points and builds
+On a curve edited by its control points each keeps the control points (with
+their weights) and builds
 the uniform knot vector of the curve's kind
 (:func:`~bspline_editor.core.clamped_uniform_knots` for open,
 :func:`~bspline_editor.core.periodic_uniform_knots` for closed curves): the
@@ -53,17 +54,17 @@ def with_degree(curve: Curve, degree: int) -> Curve:
 
     Raises ``ValueError`` unless ``1 <= degree <= n - 1``.
     """
-    return Curve(curve.points, _checked_degree(curve, degree), closed=curve.closed)
+    return Curve(curve.points, _checked_degree(curve, degree), closed=curve.closed, weights=curve.weights)
 
 
 def with_kind(curve: Curve, closed: bool) -> Curve:
     """The same points and degree, open (``closed=False``) or closed, with uniform knots."""
-    return Curve(curve.points, curve.degree, closed=bool(closed))
+    return Curve(curve.points, curve.degree, closed=bool(closed), weights=curve.weights)
 
 
 def with_uniform_knots(curve: Curve) -> Curve:
     """The same points, degree and kind with the uniform knot vector."""
-    return Curve(curve.points, curve.degree, closed=curve.closed)
+    return Curve(curve.points, curve.degree, closed=curve.closed, weights=curve.weights)
 
 
 def drawing_with_degree(drawing: Drawing, degree: int) -> Drawing:

@@ -6,7 +6,7 @@ row and the rule it breaks, and the curve stays as it was:
 * the text must be one finite number (``1.25``, ``-3e-2``; a comma for the
   decimal point, ``1,25``, is read too);
 * a coordinate may not go beyond ``±MAX_COORDINATE`` (:mod:`.limits`);
-* a weight must lie in ``MIN_WEIGHT .. MAX_WEIGHT``;
+* a weight must lie in ``MIN_WEIGHT .. MAX_WEIGHT`` (the range of :mod:`.weights`);
 * a knot must follow the knot-drag rules (:func:`.knot_drag.knot_range`): it
   stays between its neighbours, joins a neighbour only up to multiplicity ``d``,
   and the end knots of an open curve are fixed. On a closed curve its periodic
@@ -25,6 +25,7 @@ import numbers
 from ..core import Curve
 from .knot_drag import drag_knot, knot_range
 from .limits import MAX_COORDINATE
+from .weights import MAX_WEIGHT, MIN_WEIGHT
 
 __all__ = [
     "MAX_WEIGHT",
@@ -37,11 +38,6 @@ __all__ = [
     "typed_knot",
     "typed_point_value",
 ]
-
-#: The weights the editor takes. The weight editing (``editing/weights.py``) keeps the same
-#: range; when it lands, these two names become imports from there.
-MIN_WEIGHT = 1e-3
-MAX_WEIGHT = 1e3
 
 #: The editable columns of a control point's row.
 POINT_COLUMNS = ("x", "y", "w")

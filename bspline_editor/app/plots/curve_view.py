@@ -86,7 +86,7 @@ class CurveView(PlotView):
             return
         lo, hi = self.sampler.update(curve, diff)
         self._changed = None if diff.layout else (lo, hi)
-        if diff.layout:
+        if diff.layout or diff.weights.size:
             self._set_title(curve)
         if diff.points_moved or diff.weights.size:
             self._draw_points(curve)
@@ -115,11 +115,13 @@ class CurveView(PlotView):
 
     def _set_title(self, curve: Curve) -> None:
         d, n = curve.degree, curve.n
-        if curve.closed:
-            formula = f"C(t) = &Sigma; p<sub>i mod {n}</sub> b<sub>{d},i</sub>(t), i = 0..{n + d - 1}, closed"
+        p, i = (f"p<sub>i mod {n}</sub>", f"i = 0..{n + d - 1}, closed") if curve.closed else ("p<sub>i</sub>", f"i = 0..{n - 1}, open")
+        w = p.replace("p", "w", 1)
+        if curve.rational:
+            formula = f"C(t) = &Sigma; {w} {p} b<sub>{d},i</sub>(t) / &Sigma; {w} b<sub>{d},i</sub>(t), {i}, rational"
         else:
-            formula = f"C(t) = &Sigma; p<sub>i</sub> b<sub>{d},i</sub>(t), i = 0..{n - 1}, open"
-        self.plot_widget.getPlotItem().setTitle(f"{formula}; red: C(t<sub>j</sub>) at the knots", color="k")
+            formula = f"C(t) = &Sigma; {p} b<sub>{d},i</sub>(t), {i}"
+        self.show_title(f"{formula}; red: C(t<sub>j</sub>) at the knots")
 
     def _draw_points(self, curve: Curve) -> None:
         p = curve.points

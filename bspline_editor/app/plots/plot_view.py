@@ -51,6 +51,7 @@ class PlotView(QtCore.QObject):
         self.snapping = None  # what the drags snap to (editing.snapping.Snapping), or None
         self._drag_items = []
         self.sampler = None
+        self._title = None
         self._stale = False  # a change arrived while the plot had no pixels
 
     def _start_following(self) -> None:
@@ -68,6 +69,12 @@ class PlotView(QtCore.QObject):
     def curve(self):
         return self.document.curve
 
+    def show_title(self, title: str) -> None:
+        """Put ``title`` (rich text) over the plot, if it is new: a new title lays the plot out again."""
+        if title != self._title:
+            self._title = title
+            self.plot_widget.getPlotItem().setTitle(title, color="k")
+
     def pixel_size(self) -> tuple[float, float] | None:
         """Data units per pixel ``(px, py)``, or ``None`` while the plot has no pixels."""
         if self.view_box.width() < 1 or self.view_box.height() < 1:
@@ -78,8 +85,8 @@ class PlotView(QtCore.QObject):
         return float(px), float(py)
 
     def shows(self, curve) -> bool:
-        """Whether what the plot draws is ``curve`` (for checks; a plot without pixels may lag behind)."""
-        return self.sampler is not None and self.sampler.curve is curve
+        """Whether what the plot draws is ``curve``, to the last bit (for checks; a plot without pixels may lag behind)."""
+        return self.sampler is not None and (self.sampler.curve is curve or self.sampler.curve == curve)
 
     def cancel_drag(self) -> bool:
         """Cancel this view's drag in progress (the curve goes back); True if there was one."""

@@ -12,6 +12,8 @@ from ...core import Curve
 from ...document import Document
 from ..edit.click_gestures import EditGestures
 from ..edit.edit_actions import EditActions
+from ..edit.weights import WeightTools
+from ..files.examples_menu import ExamplesMenu
 from ..files.file_actions import FileActions
 from ..mathematics.controls import MathControls
 from ..mathematics.layer import MathLayer
@@ -40,10 +42,12 @@ class MainWindow(QtWidgets.QMainWindow):
     curvature comb: :class:`MathLayer`) and ``math_panel`` (the matrix form at
     t, in the ``math_dock``; its toggles are ``math_controls``);
     ``file_actions``, ``edit_actions`` and ``edit_gestures`` (File / Edit menus
-    and click gestures, each with overridable dialog hooks); ``table_dock``
-    (the points and knots tables, hidden at first); ``snap_controls`` (View >
-    Snap to grid, the grid and the snapping group of the side menu);
-    ``background_group`` (the tracing image and its group in the side menu); ``settings`` and
+    and click gestures, each with overridable dialog hooks); ``examples_menu``
+    (File > Examples); ``weights`` (the points' weights: :class:`WeightTools`);
+    ``table_dock`` (the points and knots tables, hidden at first);
+    ``snap_controls`` (View > Snap to grid, the grid and the snapping group of
+    the side menu); ``background_group`` (the tracing image and its group in
+    the side menu); ``settings`` and
     ``window_state`` (the window's geometry and docks, restored at start).
     """
 
@@ -100,6 +104,8 @@ class MainWindow(QtWidgets.QMainWindow):
         self.edit_gestures.data_points = self.through_points  # clicks on the curve plot go to the data points in the mode
         self.file_actions = FileActions(self, self.settings)
         self.edit_actions = EditActions(self, self.edit_gestures)
+        self.examples_menu = ExamplesMenu(self.file_actions)  # File > Examples
+        self.weights = WeightTools(self)  # the weights: the side menu's group, Alt + wheel, the labels
         # the points and knots tables (hidden at first; View shows them), sharing the selection
         self.table_dock = TableDock(self, self.edit_gestures)
         self.addDockWidget(QtCore.Qt.DockWidgetArea.LeftDockWidgetArea, self.table_dock)
