@@ -53,6 +53,8 @@ import os
 import sys
 import time
 
+from .table_cells import TableCells
+
 __all__ = ["main", "run"]
 
 SIZES = (10, 100, 1000)
@@ -89,7 +91,7 @@ def _window(n: int, degree: int = DEGREE, construction=(), rational: bool = Fals
             show(True)
     window.table_dock.setVisible(table)
     if table:
-        window._bench_table_rows = _TableRows(window)
+        window._bench_table_rows = TableCells(window)
     _settle()
     return window
 
@@ -106,31 +108,6 @@ def _settle(ms: float = 30.0) -> None:
     from ..app.drive import pause
 
     pause(ms)
-
-
-class _TableRows:
-    """The part of the shown table a step changed: the cells its model reported (what Qt repaints)."""
-
-    def __init__(self, window):
-        from PySide6 import QtGui
-
-        self.window = window
-        self.region = QtGui.QRegion()
-        for model in (window.table_dock.points_model, window.table_dock.knots_model):
-            model.dataChanged.connect(lambda a, b, roles=(), m=model: self._changed(m, a, b))
-
-    def _changed(self, model, top_left, bottom_right) -> None:
-        view = self.window.table_dock.tabs.currentWidget()
-        if view.model() is model:
-            rect = view.visualRect(top_left).united(view.visualRect(bottom_right))
-            self.region = self.region.united(rect.intersected(view.viewport().rect()))
-
-    def repaint(self) -> None:
-        from PySide6 import QtGui
-
-        if not self.region.isEmpty():
-            self.window.table_dock.tabs.currentWidget().viewport().repaint(self.region)
-        self.region = QtGui.QRegion()
 
 
 def _repaint(window) -> None:
@@ -191,11 +168,7 @@ def _point_drag(window, event_loop=False, steps=STEPS):
     _cursor_in_span(window, index + 1)  # p_index is one of c_{i-d} .. c_i: every move changes the construction
     window.table_dock.show_row("point", index)  # (hidden: nothing to see)
     start = viewport_point(window.curve_plot, window.curve_view.point_scene_position(index))
-    offsets = [
-        (round(6 + 30 * math.cos(2 * math.pi * i / 40)), round(30 * math.sin(2 * math.pi * i / 40)))
-        for i in range(steps)
-    ]
-    return _timed_steps(window, window.curve_plot, start, offsets, event_loop)
+    return _timed_steps(window, window.curve_plot, start, _circle(steps), event_loop)
 
 
 def _through_drag(window, event_loop=False, steps=STEPS):
@@ -204,11 +177,7 @@ def _through_drag(window, event_loop=False, steps=STEPS):
 
     markers = window.through_points.items.data_markers
     start = viewport_point(window.curve_plot, markers.scene_position(len(markers) // 2))
-    offsets = [
-        (round(6 + 30 * math.cos(2 * math.pi * i / 40)), round(30 * math.sin(2 * math.pi * i / 40)))
-        for i in range(steps)
-    ]
-    return _timed_steps(window, window.curve_plot, start, offsets, event_loop)
+    return _timed_steps(window, window.curve_plot, start, _circle(steps), event_loop)
 
 
 def _knot_drag(window, event_loop=False, steps=STEPS):
@@ -229,6 +198,12 @@ def _knot_drag(window, event_loop=False, steps=STEPS):
     amplitude = max(4, int(0.35 * spacing_px) // 2 * 2)  # even: the 2-px zigzag never repeats a position
     offsets = [(6 + _triangle(i, amplitude, 2), 0) for i in range(steps)]
     return _timed_steps(window, window.basis_plot, start, offsets, event_loop)
+
+
+def _circle(steps: int) -> list[tuple[int, int]]:
+    """Pixel offsets on a circle of radius 30 around (6, 0), 40 steps a turn."""
+    turn = [2 * math.pi * i / 40 for i in range(steps)]
+    return [(round(6 + 30 * math.cos(a)), round(30 * math.sin(a))) for a in turn]
 
 
 def _triangle(i: int, amplitude: int, step: int) -> int:
