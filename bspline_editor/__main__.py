@@ -46,7 +46,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("file", nargs="?", metavar="FILE", help="a .bspline.json document to open (or render)")
     parser.add_argument(
-        "--size", metavar="WxH", type=_size, default=(1400, 900), help="window size in pixels (default 1400x900)"
+        "--size", metavar="WxH", type=_size, default=None,
+        help="window size in pixels (a picture: default 1400x900; the window: fitted to the screen, as last closed)",
     )
     parser.add_argument(
         "--example", metavar="NAME", help="open an example instead of a file: " + ", ".join(_example_names())
@@ -72,7 +73,8 @@ def make_window(args: argparse.Namespace):
         window = MainWindow(EXAMPLES[example]())
     else:
         window = MainWindow()
-    window.resize(*args.size)
+    if args.size:  # else the window fits the screen and comes back as it was last closed
+        window.resize(*args.size)
     if getattr(args, "file", None):
         window.file_actions.load(args.file)
     return window
@@ -120,10 +122,10 @@ def main(argv=None) -> int:
     app.setApplicationName("bspline-editor")
     window = make_window(args)
     if args.render:
-        from .app.files.render import render_window
+        from .app.files.render import DEFAULT_SIZE, render_window
 
         try:
-            render_window(args.render, args.size, window)
+            render_window(args.render, args.size or DEFAULT_SIZE, window)
         except OSError as exc:
             print(f"bspline-editor: {exc}", file=sys.stderr)
             return 2

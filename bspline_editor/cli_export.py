@@ -109,11 +109,12 @@ def _export_png(args, make_window) -> int:
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6 import QtWidgets
 
-    from .app.files.render import render_window
+    from .app.files.render import DEFAULT_SIZE, render_window
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     app.setApplicationName("bspline-editor")
     window = make_window(args)
-    render_window(args.export, args.size, window)  # OSError: caught by run_export
-    print(f"wrote {args.export}: the window, {args.size[0]}x{args.size[1]} pixels")
+    size = args.size or DEFAULT_SIZE
+    render_window(args.export, size, window)  # OSError: caught by run_export
+    print(f"wrote {args.export}: the window, {size[0]}x{size[1]} pixels")
     return 0

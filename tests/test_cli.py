@@ -61,3 +61,18 @@ def test_parser_is_extensible():
 def test_bad_size_exits_2():
     result = run("--render", "x.png", "--size", "huge")
     assert result.returncode == 2 and "size" in result.stderr
+
+
+def test_the_window_from_the_command_line_fits_the_screen(qapp):
+    """Without --size the window is not forced to 1400x900 (which ran off a 1366x768 screen): it fits the screen."""
+    from bspline_editor.__main__ import make_window
+
+    window = make_window(build_parser().parse_args(["--example", "circle"]))
+    try:
+        available = window.screen().availableGeometry()
+        assert window.width() <= available.width() and window.height() <= available.height()
+        sized = make_window(build_parser().parse_args(["--size", "900x700"]))
+        assert (sized.width(), sized.height()) == (900, 700)
+        sized.close()
+    finally:
+        window.close()
