@@ -23,6 +23,7 @@ import math
 import numbers
 
 from ..core import Curve
+from ..notation import subscript
 from .knot_drag import drag_knot, knot_range
 from .limits import MAX_COORDINATE
 from .weights import MAX_WEIGHT, MIN_WEIGHT
@@ -71,10 +72,6 @@ def parse_number(text) -> float:
     return value
 
 
-def _subscript(i: int) -> str:
-    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
-
-
 def point_label(index: int, column: str) -> str:
     """The undo label of a typed point value: ``"Edit p3 x"``."""
     return f"Edit p{index} {column}"
@@ -90,7 +87,7 @@ def typed_point_value(curve: Curve, index: int, column: str, text) -> Curve:
         raise ValueError(f"a control point has the columns {', '.join(POINT_COLUMNS)}, not {column!r}")
     if isinstance(index, bool) or not isinstance(index, numbers.Integral) or not 0 <= index < curve.n:
         raise TypedValueError(f"there is no control point {index!r} among the {curve.n} points")
-    name = f"p{_subscript(int(index))} {column}"
+    name = f"p{subscript(int(index))} {column}"
     try:
         value = parse_number(text)
     except ValueError as exc:
@@ -121,8 +118,8 @@ def fixed_knot_message(curve: Curve, index: int) -> str:
     """Why knot ``index`` of an open curve cannot be typed: it is an end knot."""
     d = curve.degree
     return (
-        f"t{_subscript(index)} is an end knot of an open curve: t₀..t{_subscript(d)} and "
-        f"t{_subscript(curve.n)}..t{_subscript(curve.n + d)} stay fixed"
+        f"t{subscript(index)} is an end knot of an open curve: t₀..t{subscript(d)} and "
+        f"t{subscript(curve.n)}..t{subscript(curve.n + d)} stay fixed"
     )
 
 
@@ -136,7 +133,7 @@ def typed_knot(curve: Curve, index: int, text) -> Curve:
     if isinstance(index, bool) or not isinstance(index, numbers.Integral) or not 0 <= index < len(k):
         raise TypedValueError(f"there is no knot {index!r} among the {len(k)} knots")
     j = int(index)
-    name = f"t{_subscript(j)}"
+    name = f"t{subscript(j)}"
     try:
         value = parse_number(text)
     except ValueError as exc:
@@ -152,7 +149,7 @@ def typed_knot(curve: Curve, index: int, text) -> Curve:
         raise TypedValueError(
             f"{name} = {value:.6g} is beyond ±{MAX_COORDINATE:.0e}, the largest knot value the editor works with"
         )
-    left, right = f"t{_subscript(j - 1)}", f"t{_subscript(j + 1)}"
+    left, right = f"t{subscript(j - 1)}", f"t{subscript(j + 1)}"
     if value < rules.left or value > rules.right:
         raise TypedValueError(
             f"{name} = {value:.6g}: knots stay in order, {name} must lie between "

@@ -20,6 +20,7 @@ import math
 import numbers
 
 from ..core import Curve
+from ..notation import subscript
 from .gestures import Gesture
 
 __all__ = [
@@ -38,8 +39,6 @@ MIN_WEIGHT = 1e-3
 MAX_WEIGHT = 1e3
 #: One step of the spin box's arrows or of the wheel multiplies (or divides) a weight by this.
 STEP_FACTOR = 1.1
-
-_SUBSCRIPTS = str.maketrans("0123456789", "\u2080\u2081\u2082\u2083\u2084\u2085\u2086\u2087\u2088\u2089")
 
 
 def weight_problem(value) -> str | None:
@@ -78,7 +77,7 @@ def scaled_weight(weight: float, steps: float, factor: float = STEP_FACTOR) -> f
 
 def weight_text(index: int, weight: float) -> str:
     """What the status bar shows: ``w\u2083 = 1.21`` (4 significant digits)."""
-    return f"w{str(int(index)).translate(_SUBSCRIPTS)} = {float(weight):.4g}"
+    return f"w{subscript(index)} = {float(weight):.4g}"
 
 
 class WeightChange(Gesture):

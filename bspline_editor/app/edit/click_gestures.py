@@ -32,6 +32,7 @@ from ...core import Curve
 from ...core.operations import removal_error
 from ...document import Change
 from ...editing.nearest import nearest_parameter
+from ...notation import subscript
 from ..plots.markers import Markers
 
 __all__ = ["EditGestures", "CURVE_PICK_PX", "AXIS_PICK_PX"]
@@ -50,10 +51,6 @@ def _ring(size: float) -> Markers:
     ring.setZValue(30)
     ring.hide()
     return ring
-
-
-def _subscript(i: int) -> str:
-    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
 
 
 class EditGestures(QtCore.QObject):
@@ -118,9 +115,9 @@ class EditGestures(QtCore.QObject):
             if k in ("point", "data"):
                 x, y = curve.points[i] if k == "point" else self.data_points.position(i)
                 what = "control point p" if k == "point" else "data point q"
-                self.show_status(f"Selected {what}{_subscript(i)} = ({x:.4g}, {y:.4g}); Delete removes it")
+                self.show_status(f"Selected {what}{subscript(i)} = ({x:.4g}, {y:.4g}); Delete removes it")
             else:
-                self.show_status(f"Selected knot t{_subscript(i)} = {curve.knots[i]:.6g}; Delete removes it")
+                self.show_status(f"Selected knot t{subscript(i)} = {curve.knots[i]:.6g}; Delete removes it")
         if changed:
             self.selectionChanged.emit()
 
@@ -258,13 +255,13 @@ class EditGestures(QtCore.QObject):
             return self.curve if self.data_points.delete_point(i) else None
         if kind == "point":
             return self.apply(
-                lambda c: c.delete_point(i), f"Delete point p{i}", f"Deleted control point p{_subscript(i)}, n = {{curve.n}}"
+                lambda c: c.delete_point(i), f"Delete point p{i}", f"Deleted control point p{subscript(i)}, n = {{curve.n}}"
             )
         curve = self.curve
         try:
             error = removal_error(curve, i)
         except ValueError as exc:
-            self.show_status(f"Remove knot t{_subscript(i)}: {exc}")
+            self.show_status(f"Remove knot t{subscript(i)}: {exc}")
             return None
         effect = (
             "the curve is unchanged (the knot was redundant)"
@@ -272,7 +269,7 @@ class EditGestures(QtCore.QObject):
             else f"the shape changed near the knot (control-point misfit {error:.3g})"
         )
         return self.apply(
-            lambda c: c.remove_knot(i), f"Remove knot t{i}", f"Removed knot t{_subscript(i)}; {effect}, n = {{curve.n}}"
+            lambda c: c.remove_knot(i), f"Remove knot t{i}", f"Removed knot t{subscript(i)}; {effect}, n = {{curve.n}}"
         )
 
 

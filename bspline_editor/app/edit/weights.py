@@ -27,7 +27,14 @@ import shiboken6
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...document import Change
-from ...editing.weights import MAX_WEIGHT, MIN_WEIGHT, weight_problem, weight_text, with_point_weight
+from ...editing.weights import (
+    MAX_WEIGHT,
+    MIN_WEIGHT,
+    weight_problem,
+    weight_text,
+    with_point_weight,
+)
+from ...notation import subscript
 from ..plots.weight_labels import WeightLabels
 from ..window.widgets import double_spin_box
 from .weight_steps import WeightSteps
@@ -41,11 +48,6 @@ NO_POINT = "no point selected"
 _S = QtWidgets.QAbstractSpinBox.StepEnabledFlag
 _STEP_KEYS = {QtCore.Qt.Key.Key_Up, QtCore.Qt.Key.Key_Down, QtCore.Qt.Key.Key_PageUp, QtCore.Qt.Key.Key_PageDown}
 _HISTORY_KEYS = (QtGui.QKeySequence.StandardKey.Undo, QtGui.QKeySequence.StandardKey.Redo)
-_SUBSCRIPTS = str.maketrans("0123456789", "\u2080\u2081\u2082\u2083\u2084\u2085\u2086\u2087\u2088\u2089")
-
-
-def _sub(i: int) -> str:
-    return str(int(i)).translate(_SUBSCRIPTS)
 
 
 class WeightSpinBox(QtWidgets.QDoubleSpinBox):
@@ -191,10 +193,10 @@ class WeightControls(QtWidgets.QGroupBox):
             if spin.value() != round(w, spin.decimals()):
                 spin.setValue(w)
             spin.setEnabled(True)
-            self._set_text(self.name_label, f"w{_sub(i)} of p{_sub(i)}")
+            self._set_text(self.name_label, f"w{subscript(i)} of p{subscript(i)}")
             self._set_text(
                 self.hint,
-                f"w{_sub(i)} = {w:.10g}: above 1 pulls the curve towards p{_sub(i)}, below 1 pushes it away. "
+                f"w{subscript(i)} = {w:.10g}: above 1 pulls the curve towards p{subscript(i)}, below 1 pushes it away. "
                 "Alt + wheel over a point scales its weight.",
             )
         spin.blockSignals(False)

@@ -23,6 +23,7 @@ import pyqtgraph as pg
 from ...core import Curve
 from ...core.blossom import BlossomLabels, blossom_arguments, format_blossom
 from ...core.de_boor import DeBoorConstruction
+from ...notation import SUBSCRIPTS
 from ..plots.labels import TEXT_COLOUR as POINT_COLOUR
 from ..plots.labels import points_in_view, use_labels
 from .level_palette import level_colours
@@ -38,14 +39,11 @@ def point_label(j: int, arguments: np.ndarray) -> str:
     return f"p_{j} = {format_blossom(arguments)}"
 
 
-_SUBSCRIPTS = str.maketrans("0123456789", "\u2080\u2081\u2082\u2083\u2084\u2085\u2086\u2087\u2088\u2089")
-
-
 def shown_text(label: str) -> str:
     """What a label shows: ``p_3 = f(2, 3)`` as ``p\u2083 = f(2, 3)`` (plain text: 0.06 ms to set, rich text 0.1 ms)."""
     if label.startswith("p_"):
         name, rest = label[2:].split(" ", 1)
-        return f"p{name.translate(_SUBSCRIPTS)} {rest}"
+        return f"p{name.translate(SUBSCRIPTS)} {rest}"
     return label
 
 

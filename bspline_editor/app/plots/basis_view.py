@@ -20,13 +20,20 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6 import QtCore
 
-from ...document import Change, Document
 from ...core import Curve, LodSampler
 from ...core.level_of_detail import Plan, basis_plan
+from ...document import Change, Document
 from ...editing import movable_knot_mask, stack_levels
 from ...editing.gestures import KnotDrag
+from ...notation import subscript
 from .markers import Markers
-from .palette import ANTIALIAS_LIMIT, BASIS_COLOURS, KNOT_RED, cosmetic_pen, function_colours
+from .palette import (
+    ANTIALIAS_LIMIT,
+    BASIS_COLOURS,
+    KNOT_RED,
+    cosmetic_pen,
+    function_colours,
+)
 from .plot_view import PlotView
 from .polylines import Polylines
 
@@ -45,10 +52,6 @@ def _expand_ranges(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
         return np.zeros(0, dtype=np.int64)
     begin = np.cumsum(lengths) - lengths
     return np.repeat(starts - begin, lengths) + np.arange(total)
-
-
-def _subscript(i: int) -> str:
-    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
 
 
 class BasisView(PlotView):
@@ -240,7 +243,7 @@ class BasisView(PlotView):
         if gesture is not None and gesture.active and gesture.index is not None:
             j = gesture.index
             x = float(k[j])
-            self.drag_label.setText(f"t{_subscript(j)} = {x:.4g}")
+            self.drag_label.setText(f"t{subscript(j)} = {x:.4g}")
             self.drag_label.setPos(x, float(levels[j] * STACK_STEP + 0.03))
             if not self.drag_label.isVisible():
                 self.drag_label.show()

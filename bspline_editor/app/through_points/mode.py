@@ -31,6 +31,7 @@ from PySide6 import QtCore
 
 from ...document import Change
 from ...editing import through_points as rules
+from ...notation import subscript
 from .items import ThroughPointsItems
 from .panel import ThroughPointsPanel
 
@@ -40,10 +41,6 @@ LEFT_MODE = (
     "the curve left the through-points mode: its control points are edited now "
     "(Undo brings the data points back)"
 )
-
-
-def _subscript(i: int) -> str:
-    return str(i).translate(str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉"))
 
 
 class ThroughPointsMode(QtCore.QObject):
@@ -162,13 +159,13 @@ class ThroughPointsMode(QtCore.QObject):
         except ValueError as exc:
             self.show_status(f"Add data point: {exc}")
             return None
-        self.show_status(f"Added data point q{_subscript(k)}; {self.count()} data points")
+        self.show_status(f"Added data point q{subscript(k)}; {self.count()} data points")
         return k
 
     def delete_point(self, index: int) -> bool:
         """Remove data point ``index``; refused (with a message) below ``d + 1`` data points."""
         if self._step(lambda d: rules.with_deleted_point(d, index), f"Delete data point q{index}"):
-            self.show_status(f"Deleted data point q{_subscript(index)}; {self.count()} data points")
+            self.show_status(f"Deleted data point q{subscript(index)}; {self.count()} data points")
             return True
         return False
 
