@@ -1,8 +1,14 @@
-"""The book look for a pyqtgraph plot: white background, black axes and labels."""
+"""The book look for a pyqtgraph plot: white background, black axes and labels.
+
+The axes, their labels and the title change only with the view's range or a new
+text, but a drag repaints the whole plot at every move: they keep a device
+cache (a repaint blits them; a new range or text redraws them once).
+"""
 
 from __future__ import annotations
 
 import pyqtgraph as pg
+from PySide6 import QtWidgets
 
 __all__ = ["book_plot"]
 
@@ -23,4 +29,11 @@ def book_plot(title: str = "", x_label: str = "", y_label: str = "") -> pg.PlotW
         item.setLabel("left", y_label, color="k")
     item.setMenuEnabled(True)
     item.hideButtons()
+    cache = QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache
+    for name in ("left", "bottom"):
+        axis = item.getAxis(name)
+        for part in (axis, *axis.childItems()):  # the axis and its label
+            part.setCacheMode(cache)
+    for part in item.titleLabel.childItems():  # the title's text
+        part.setCacheMode(cache)
     return widget
