@@ -85,6 +85,7 @@ class Markers(PaddedBounds):
         self._x = np.zeros(0)
         self._y = np.zeros(0)
         self._pixmaps: dict[float, QtGui.QPixmap] = {}
+        self._fragments = None  # (key, fragments) of the last paint on screen: a repaint of the same state reuses them
         self.set_style(symbol, size, brush, pen)
 
     # -- style --------------------------------------------------------------
@@ -99,6 +100,7 @@ class Markers(PaddedBounds):
         self.pen.setCosmetic(True)
         self._path = symbol_path(self.symbol, self.size)
         self._pixmaps.clear()
+        self._fragments = None
         self.pad_px = self.size / 2.0 + 2.0
         self._stale = True
         self.update()
@@ -132,6 +134,7 @@ class Markers(PaddedBounds):
             self.set_box((float(self._x.min()), float(self._x.max()), float(self._y.min()), float(self._y.max())))
         else:
             self.set_box(None)
+        self._fragments = None
         self.update()
 
     def positions(self) -> np.ndarray:
@@ -150,20 +153,15 @@ class Markers(PaddedBounds):
         if self._x.size == 0:
             return
         tr = painter.transform()
-        dx = tr.m11() * self._x + tr.m21() * self._y + tr.m31()
-        dy = tr.m12() * self._x + tr.m22() * self._y + tr.m32()
         engine = painter.paintEngine()
         vector = engine is not None and engine.type() in _VECTOR_ENGINES
-        if widget is not None and not vector:  # on screen: only the markers in the widget (and a margin)
-            margin = self.size
-            seen = (dx > -margin) & (dx < widget.width() + margin) & (dy > -margin) & (dy < widget.height() + margin)
-            if not seen.all():
-                dx, dy = dx[seen], dy[seen]
-            if dx.size == 0:
-                return
-        else:
-            dx = np.clip(dx, -_DEVICE_LIMIT, _DEVICE_LIMIT)
-            dy = np.clip(dy, -_DEVICE_LIMIT, _DEVICE_LIMIT)
+        if widget is not None and not vector:
+            self._paint_fragments(painter, tr, widget)
+            return
+        dx = tr.m11() * self._x + tr.m21() * self._y + tr.m31()
+        dy = tr.m12() * self._x + tr.m22() * self._y + tr.m32()
+        dx = np.clip(dx, -_DEVICE_LIMIT, _DEVICE_LIMIT)
+        dy = np.clip(dy, -_DEVICE_LIMIT, _DEVICE_LIMIT)
         painter.save()
         painter.resetTransform()
         if vector:
@@ -173,18 +171,46 @@ class Markers(PaddedBounds):
             for x, y in zip(dx.tolist(), dy.tolist()):
                 painter.drawPath(self._path.translated(x, y))
         else:
-            dpr = float(widget.devicePixelRatioF()) if widget is not None else 1.0
-            pixmap = self._pixmap(dpr)
-            side = float(pixmap.width())
-            n = dx.size
-            fragments = np.empty((n, 10))  # QPainter::PixmapFragment: x, y, sx, sy, sw, sh, scaleX, scaleY, rotation, opacity
-            fragments[:, 0] = dx
-            fragments[:, 1] = dy
-            fragments[:, 2:6] = (0.0, 0.0, side, side)
-            fragments[:, 6:10] = (1.0 / dpr, 1.0 / dpr, 0.0, 1.0)
-            first = shiboken6.wrapInstance(fragments.ctypes.data, QtGui.QPainter.PixmapFragment)
-            painter.drawPixmapFragments(first, n, pixmap)
+            self._draw_fragments(painter, self._fragment_array(dx, dy, 1.0), 1.0)
         painter.restore()
+
+    def _paint_fragments(self, painter, tr, widget) -> None:
+        """On screen: only the markers in the widget (and a margin); the same markers, transform and widget
+        size as the last paint reuse its fragments (e.g. the control points while a knot is dragged)."""
+        dpr = float(widget.devicePixelRatioF())
+        key = (tr.m11(), tr.m12(), tr.m21(), tr.m22(), tr.m31(), tr.m32(), widget.width(), widget.height(), dpr)
+        cached = self._fragments
+        if cached is not None and cached[0] == key:
+            fragments = cached[1]
+        else:
+            dx = tr.m11() * self._x + tr.m21() * self._y + tr.m31()
+            dy = tr.m12() * self._x + tr.m22() * self._y + tr.m32()
+            margin = self.size
+            seen = (dx > -margin) & (dx < widget.width() + margin) & (dy > -margin) & (dy < widget.height() + margin)
+            if not seen.all():
+                dx, dy = dx[seen], dy[seen]
+            fragments = self._fragment_array(dx, dy, dpr)
+            self._fragments = (key, fragments)
+        if len(fragments) == 0:
+            return
+        painter.save()
+        painter.resetTransform()
+        self._draw_fragments(painter, fragments, dpr)
+        painter.restore()
+
+    def _fragment_array(self, dx, dy, dpr: float) -> np.ndarray:
+        """``QPainter::PixmapFragment``s: x, y, sx, sy, sw, sh, scaleX, scaleY, rotation, opacity."""
+        side = float(self._pixmap(dpr).width())
+        fragments = np.empty((dx.size, 10))
+        fragments[:, 0] = dx
+        fragments[:, 1] = dy
+        fragments[:, 2:6] = (0.0, 0.0, side, side)
+        fragments[:, 6:10] = (1.0 / dpr, 1.0 / dpr, 0.0, 1.0)
+        return fragments
+
+    def _draw_fragments(self, painter, fragments: np.ndarray, dpr: float) -> None:
+        first = shiboken6.wrapInstance(fragments.ctypes.data, QtGui.QPainter.PixmapFragment)
+        painter.drawPixmapFragments(first, len(fragments), self._pixmap(dpr))
 
     def shape(self) -> QtGui.QPainterPath:
         if self.draggable:
