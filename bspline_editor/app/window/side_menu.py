@@ -15,6 +15,7 @@ from PySide6 import QtCore, QtWidgets
 from ...core import Curve
 from ...document import Change, Document
 from ...editing.structure import degree_range, drawing_with_degree, drawing_with_kind, drawing_with_uniform_knots
+from .cached_text import CachedPlainText
 from .widgets import spin_box
 
 __all__ = ["SideMenu", "format_knots"]
@@ -90,7 +91,7 @@ class SideMenu(QtWidgets.QDockWidget):
         facts_form.addRow("n (points)", self.n_label)
         facts_form.addRow("d (degree)", self.d_label)
         facts_form.addRow("domain", self.domain_label)
-        self.knot_text = QtWidgets.QPlainTextEdit()
+        self.knot_text = CachedPlainText()  # a drag repaints it at every move: from a pixmap while it is the same
         self.knot_text.setObjectName("knotVectorText")
         self.knot_text.setReadOnly(True)
         self.knot_text.setMinimumHeight(60)
