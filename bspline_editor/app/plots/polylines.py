@@ -12,6 +12,11 @@ point drag) the device-coordinate cache makes such a repaint one blit.
 
 All pens should be cosmetic and 1 px wide (:func:`.palette.cosmetic_pen`):
 wider pens are many times slower in Qt's raster painter.
+
+A line broken into a few pieces (a colour of the basis plot, a chunk of the
+curve) becomes a path of one polygon per piece (:func:`polyline_path`), about
+five times faster than pyqtgraph's ``arrayToQPath`` with a connect array, which
+packs every point into a big-endian stream that Qt then reads back.
 """
 
 from __future__ import annotations
@@ -22,7 +27,39 @@ from PySide6 import QtGui, QtWidgets
 
 from .bounds import PaddedBounds
 
-__all__ = ["Polylines"]
+__all__ = ["Polylines", "polyline_path"]
+
+#: Up to one piece per this many points a path is built piece by piece (a few
+#: microseconds a piece); more pieces go through pyqtgraph's stream (0.15 us a point).
+POINTS_PER_PIECE = 25
+
+
+def polyline_path(x: np.ndarray, y: np.ndarray, connect: np.ndarray | None = None) -> QtGui.QPainterPath:
+    """The path through ``(x[i], y[i])`` with ``connect[i]`` joining point ``i`` to ``i + 1`` (``None``: all),
+    drawn as ``pg.arrayToQPath(x, y, connect)`` draws it (a lone point draws nothing)."""
+    n = len(x)
+    if connect is None or n < 2:
+        return pg.arrayToQPath(x, y, "all")
+    starts = np.flatnonzero(~connect[:-1]) + 1
+    if len(starts) == 0:
+        return pg.arrayToQPath(x, y, "all")
+    if len(starts) * POINTS_PER_PIECE > n or not (np.isfinite(x).all() and np.isfinite(y).all()):
+        return pg.arrayToQPath(x, y, connect)
+    bounds = np.concatenate(([0], starts, [n]))
+    lengths = np.diff(bounds)
+    path = QtGui.QPainterPath()
+    path.reserve(n)
+    piece = pg.functions.create_qpolygonf(int(lengths.max()))
+    points = pg.functions.ndarray_from_qpolygonf(piece)  # resizing within the capacity keeps the buffer
+    for lo, hi in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
+        m = hi - lo
+        if m < 2:
+            continue
+        piece.resize(m)
+        points[:m, 0] = x[lo:hi]
+        points[:m, 1] = y[lo:hi]
+        path.addPolygon(piece)
+    return path
 
 
 class Polylines(PaddedBounds):
@@ -53,7 +90,7 @@ class Polylines(PaddedBounds):
             self._paths[k] = QtGui.QPainterPath()
             self._bounds[k] = None
             return
-        self._paths[k] = pg.arrayToQPath(x, y, "all" if connect is None else self._connect[k])
+        self._paths[k] = polyline_path(x, y, self._connect[k])
         self._bounds[k] = (float(x.min()), float(x.max()), float(y.min()), float(y.max()))
 
     def set_data(self, x, y, connect=None) -> None:
