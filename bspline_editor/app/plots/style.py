@@ -1,8 +1,10 @@
 """The book look for a pyqtgraph plot: white background, black axes and labels.
 
-The axes, their labels and the title change only with the view's range or a new
-text, but a drag repaints the whole plot at every move: they keep a device
-cache (a repaint blits them; a new range or text redraws them once).
+The axes and their labels change only with the view's range, but a drag
+repaints the whole plot at every move: they keep a device cache (a repaint
+blits them; a new range redraws them once). Not the title: centred, it sits
+at a fraction of a pixel, and a cache (drawn at a whole pixel) would move its
+glyphs.
 """
 
 from __future__ import annotations
@@ -34,6 +36,4 @@ def book_plot(title: str = "", x_label: str = "", y_label: str = "") -> pg.PlotW
         axis = item.getAxis(name)
         for part in (axis, *axis.childItems()):  # the axis and its label
             part.setCacheMode(cache)
-    for part in item.titleLabel.childItems():  # the title's text
-        part.setCacheMode(cache)
     return widget
