@@ -25,6 +25,7 @@ from ...core import Curve, LodSampler
 from ...core.level_of_detail import Plan, basis_plan
 from ...editing import movable_knot_mask, stack_levels
 from ...editing.gestures import KnotDrag
+from .domain_shade import DomainShade
 from .markers import Markers
 from .palette import ANTIALIAS_LIMIT, BASIS_COLOURS, KNOT_RED, cosmetic_pen, function_colours
 from .plot_view import PlotView
@@ -59,9 +60,9 @@ class BasisView(PlotView):
         self.view_box.setMouseEnabled(x=True, y=False)
         self.view_box.disableAutoRange()
 
-        self.domain_region = pg.LinearRegionItem(
+        self.domain_region = DomainShade(
             # an opaque light grey (on white): a translucent fill costs ~0.4 ms of blending per repaint
-            movable=False, brush=pg.mkBrush(241, 241, 241), pen=cosmetic_pen((90, 90, 90), style=QtCore.Qt.PenStyle.DashLine)
+            brush=pg.mkBrush(241, 241, 241), pen=cosmetic_pen((90, 90, 90), style=QtCore.Qt.PenStyle.DashLine)
         )
         self.domain_region.setZValue(-10)
         self.add_item(self.domain_region)
