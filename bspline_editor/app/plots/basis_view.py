@@ -218,7 +218,7 @@ class BasisView(PlotView):
             reach.append((diff.coefficients(curve)[:, None] + np.arange(-d, d + 1)).ravel())
         functions = np.concatenate(reach)
         functions = functions[(functions >= 0) & (functions < N)]
-        return np.unique(self.function_colour[functions])
+        return np.flatnonzero(np.bincount(self.function_colour[functions], minlength=len(BASIS_COLOURS)))  # np.unique, cheaper
 
     def _draw_colours(self, colours) -> None:
         t = self.sampler.t
