@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6 import QtCore
+from PySide6 import QtCore, QtWidgets
 
 from ...document import Change, Document
 from ...core import Curve, LodSampler
@@ -249,6 +249,8 @@ class BasisView(PlotView):
 
     # -- mouse -> gesture -----------------------------------------------------
     def _begin_gesture(self, index: int, x: float, y: float) -> KnotDrag:
+        # every move of a knot redraws the functions: their device cache would be drawn and then blitted
+        self.curves.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.NoCache)
         return KnotDrag(self.document, index, x)
 
     def _move_gesture(self, gesture: KnotDrag, x: float, y: float) -> None:
@@ -260,3 +262,4 @@ class BasisView(PlotView):
 
     def _gesture_ended(self) -> None:
         self.drag_label.hide()
+        self.curves.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
