@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6 import QtCore
+from PySide6 import QtCore, QtWidgets
 
 from ...core import Curve, LodSampler
 from ...core.level_of_detail import Plan, basis_plan
@@ -26,6 +26,7 @@ from ...document import Change, Document
 from ...editing import movable_knot_mask, stack_levels
 from ...editing.gestures import KnotDrag
 from ...notation import subscript
+from .domain_shade import DomainShade
 from .markers import Markers
 from .palette import (
     ANTIALIAS_LIMIT,
@@ -62,9 +63,9 @@ class BasisView(PlotView):
         self.view_box.setMouseEnabled(x=True, y=False)
         self.view_box.disableAutoRange()
 
-        self.domain_region = pg.LinearRegionItem(
+        self.domain_region = DomainShade(
             # an opaque light grey (on white): a translucent fill costs ~0.4 ms of blending per repaint
-            movable=False, brush=pg.mkBrush(241, 241, 241), pen=cosmetic_pen((90, 90, 90), style=QtCore.Qt.PenStyle.DashLine)
+            brush=pg.mkBrush(241, 241, 241), pen=cosmetic_pen((90, 90, 90), style=QtCore.Qt.PenStyle.DashLine)
         )
         self.domain_region.setZValue(-10)
         self.add_item(self.domain_region)
@@ -220,7 +221,7 @@ class BasisView(PlotView):
             reach.append((diff.coefficients(curve)[:, None] + np.arange(-d, d + 1)).ravel())
         functions = np.concatenate(reach)
         functions = functions[(functions >= 0) & (functions < N)]
-        return np.unique(self.function_colour[functions])
+        return np.flatnonzero(np.bincount(self.function_colour[functions], minlength=len(BASIS_COLOURS)))  # np.unique, cheaper
 
     def _draw_colours(self, colours) -> None:
         t = self.sampler.t
@@ -251,6 +252,8 @@ class BasisView(PlotView):
 
     # -- mouse -> gesture -----------------------------------------------------
     def _begin_gesture(self, index: int, x: float, y: float) -> KnotDrag:
+        # every move of a knot redraws the functions: their device cache would be drawn and then blitted
+        self.curves.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.NoCache)
         return KnotDrag(self.document, index, x)
 
     def _move_gesture(self, gesture: KnotDrag, x: float, y: float) -> None:
@@ -262,3 +265,4 @@ class BasisView(PlotView):
 
     def _gesture_ended(self) -> None:
         self.drag_label.hide()
+        self.curves.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
