@@ -117,7 +117,7 @@ def test_knot_drag_updates_live_and_is_one_undo_step(window):
         text = window.side_menu.knot_text.toPlainText()
         assert f"{window.curve.knots[5]:.6g}" in text  # the side menu follows too
         if i > 1:
-            assert f"{window.curve.knots[5]:.4g}" in window.basis_view.drag_label.textItem.toPlainText()
+            assert f"{window.curve.knots[5]:.4g}" in window.basis_view.drag_label.text()
 
     start = knot_point(window, 5)
     drag(window.basis_plot, start, QtCore.QPoint(t_to_viewport_x(window, 3.6), start.y()), steps=6, during=during)

@@ -28,6 +28,7 @@ from ...editing.gestures import KnotDrag
 from ...notation import subscript
 from .domain_shade import DomainShade
 from .markers import Markers
+from .plain_label import PlainLabel
 from .palette import (
     ANTIALIAS_LIMIT,
     BASIS_COLOURS,
@@ -74,10 +75,9 @@ class BasisView(PlotView):
         self.knot_dots = Markers("o", 9, brush=KNOT_RED, draggable=True, horizontal_only=True)
         self.knot_dots.setZValue(10)
         self.add_item(self.knot_dots)
-        self.drag_label = pg.TextItem("", color="k", anchor=(0.5, 1.2), fill=pg.mkBrush(255, 255, 255, 220))
+        self.drag_label = PlainLabel(self.view_box, anchor=(0.5, 1.2))  # t_j = value above the dragged knot
         self.drag_label.setZValue(20)
         self.drag_label.hide()
-        self.add_item(self.drag_label, ignore_bounds=True)
         self._connect_drags(self.knot_dots)
 
         self.rational_shown = True  #: draw R_{d,j} for a rational curve (False: the B-splines b_{d,j})
@@ -245,10 +245,9 @@ class BasisView(PlotView):
             j = gesture.index
             x = float(k[j])
             self.drag_label.setText(f"t{subscript(j)} = {x:.4g}")
-            self.drag_label.setPos(x, float(levels[j] * STACK_STEP + 0.03))
+            self.drag_label.set_data_pos(x, float(levels[j] * STACK_STEP + 0.03))
             if not self.drag_label.isVisible():
                 self.drag_label.show()
-                self.drag_label.updateTransform(force=True)  # skipped while it was hidden
 
     # -- mouse -> gesture -----------------------------------------------------
     def _begin_gesture(self, index: int, x: float, y: float) -> KnotDrag:
