@@ -289,3 +289,24 @@ def test_a_new_layout_resets_the_tables(window):
     assert float(model.data(cell(model, 10, "x"), EDIT)) == 20.0
     assert window.edit_gestures.selection == ("point", 10)
     assert [r.row() for r in window.table_dock.points_table.selectionModel().selectedRows()] == [10]
+
+
+def test_a_hidden_table_works_out_no_rows_and_shows_the_document_when_shown(make_window):
+    """While the dock is hidden a drag costs the tables nothing (no changed rows worked out); shown, they
+    tell their views once and show the document's values."""
+    w = make_window()
+    assert not w.table_dock.isVisible()
+    model = w.table_dock.points_model
+    rows = []
+    model.dataChanged.connect(lambda a, b, roles=(): rows.append((a.row(), b.row())))
+    start = point_on_screen(w, 3)
+    drag(w.curve_plot, start, QtCore.QPoint(start.x() + 60, start.y() + 30), steps=5)
+    assert w.curve.points[3, 0] != 3.0 and not rows
+    assert float(model.data(cell(model, 3, "x"), EDIT)) == w.curve.points[3, 0]  # its data is the document's
+    w.table_dock.show()
+    drive.pause(20)
+    assert rows == [(0, model.rowCount() - 1)]  # one refresh of every row
+    rows.clear()
+    w.table_dock.hide()
+    w.table_dock.show()
+    assert not rows  # nothing changed meanwhile: nothing to tell

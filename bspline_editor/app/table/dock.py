@@ -75,6 +75,7 @@ class TableDock(QtWidgets.QDockWidget):
             view.selectionModel().selectionChanged.connect(lambda *args, v=view: self._rows_selected(v))
         gestures.selectionChanged.connect(self._plots_selected)
         self.document.subscribe(self._on_change)
+        self.visibilityChanged.connect(self._shown)
 
     # -- public ---------------------------------------------------------------
     def table(self, kind: str) -> QtWidgets.QTableView:
@@ -89,10 +90,16 @@ class TableDock(QtWidgets.QDockWidget):
 
     # -- document -> tables ---------------------------------------------------
     def _on_change(self, change: Change) -> None:
-        self.points_model.follow(change)
-        self.knots_model.follow(change)
+        shown = self.isVisible()  # hidden: the rows are told when the dock shows (a drag costs nothing here)
+        self.points_model.follow(change, shown)
+        self.knots_model.follow(change, shown)
         if change.diff.layout:
             self._plots_selected()  # a reset clears the rows' selection: show the plots' again
+
+    def _shown(self, visible: bool) -> None:
+        if visible:
+            self.points_model.refresh()
+            self.knots_model.refresh()
 
     def _show_status(self, message: str) -> None:
         self.window_.statusBar().showMessage(message, 8000)

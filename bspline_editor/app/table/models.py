@@ -134,8 +134,12 @@ class CurveTableModel(QtCore.QAbstractTableModel):
         signal.emit(message)
 
     # -- following the document -----------------------------------------------
-    def follow(self, change: Change) -> None:
-        """Show ``change.curve``: a new layout resets the model, otherwise only the rows the diff names change."""
+    def follow(self, change: Change, shown: bool = True) -> None:
+        """Show ``change.curve``: a new layout resets the model, otherwise only the rows the diff names change.
+
+        While the table is not ``shown`` the model takes the new curve (its data is always the
+        document's) but works out no changed rows: :meth:`refresh` tells the views once, when shown.
+        """
         diff = change.diff
         if change.kind == "saved" or diff.empty:
             self.curve = change.curve
@@ -143,15 +147,27 @@ class CurveTableModel(QtCore.QAbstractTableModel):
         if diff.layout:
             self.beginResetModel()
             self.curve = change.curve
+            self._stale = False
             self.endResetModel()
             return
         self.curve = change.curve
+        if not shown:
+            self._stale = True
+            return
         ranges = self._changed_ranges(change)
         last = len(self.HEADERS) - 1
         if len(ranges) > RANGE_LIMIT:
             ranges = [(0, self.rowCount())]
         for lo, hi in ranges:
             self.dataChanged.emit(self.index(lo, 1), self.index(hi - 1, last), [Role.DisplayRole, Role.EditRole])
+
+    _stale = False  #: rows changed while the table was hidden: the views have not been told
+
+    def refresh(self) -> None:
+        """Tell the views that every row may have changed, if any did while the table was hidden."""
+        if self._stale and self.rowCount():
+            self.dataChanged.emit(self.index(0, 1), self.index(self.rowCount() - 1, len(self.HEADERS) - 1))
+        self._stale = False
 
     # -- for subclasses -------------------------------------------------------
     def _row_count(self, curve: Curve) -> int:
@@ -224,10 +240,10 @@ class KnotsModel(CurveTableModel):
     def _row_count(self, curve: Curve) -> int:
         return len(curve.knots)
 
-    def follow(self, change: Change) -> None:
+    def follow(self, change: Change, shown: bool = True) -> None:
         if change.diff.layout:
             self._movable = movable_knot_mask(change.curve)
-        super().follow(change)
+        super().follow(change, shown)
 
     def _value(self, row: int, col: int):
         k = self.curve.knots
