@@ -7,8 +7,10 @@ Esc mid-drag), clicks, double-clicks, Ctrl+clicks, Delete, the degree typed or
 stepped, closed, uniform knots, insertion, elevation, runs of undo and redo,
 wheel zooms to extremes, pans, splitter moves (collapse included), window
 resizes, the mathematics toggles, image export, save and load, the exports to
-CAD (DXF spline, DXF polyline, SVG path) read back to the curve; and the
-through-points mode's rules (``random_through_points.py``): the mode, data-point
+CAD (DXF spline, DXF polyline, SVG path) read back to the curve; the
+construction's rules (``random_construction.py``): de Boor's construction, the
+Bézier polygons and the blossom labels toggled, the levels shown, Animate t
+started and stopped; the through-points mode's rules (``random_through_points.py``): the mode, data-point
 drags, adding and deleting data points, the parametrization, the comparison,
 importing a points file; precise input (``random_precise.py``): table cells
 typed (good and bad text), rows selected, snapping toggled and drags with it
@@ -20,7 +22,8 @@ weight labels, the basis kind, the circle example.
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
 the views show the document's curve, that the drawn curve lies on the true
-curve within a pixel wherever it is on screen, in the through-points mode
+curve within a pixel wherever it is on screen, that a construction shown is the
+curve's at the cursor and ends at C(t), in the through-points mode
 that the curve passes through its data points, and that the tables, the grid
 and the tracing image show the document. At the end
 :meth:`RandomUser.check_history` undoes all the way back (the first curve, bit
@@ -47,6 +50,7 @@ from bspline_editor.app import drive
 from bspline_editor.core import Curve
 from bspline_editor.editing.limits import editable_problem
 from plot_checks import drawn_curve_error_px
+from random_construction import add_construction_rules, check_construction
 from random_precise import add_precise_rules, check_precise
 from random_through_points import add_through_points_rules, check_through_points
 from random_weights import add_weight_rules, check_weights
@@ -55,6 +59,9 @@ CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
 SHIFT = QtCore.Qt.KeyboardModifier.ShiftModifier
 NONE = QtCore.Qt.KeyboardModifier.NoModifier
 Key = QtCore.Qt.Key
+
+#: What Qt's offscreen platform says of itself (not a fault of ours): not counted as warnings.
+QT_PLATFORM_NOTES = ("This plugin does not support",)
 
 #: Rules that would make the curve grow are skipped beyond these (the run stays fast).
 MAX_POINTS = 160
@@ -107,6 +114,8 @@ class RandomUser:
         self.rng = np.random.default_rng(self.seed)
         self.rules: list[Rule] = []
         self.counts: dict[str, int] = {}
+        self.qt_messages: list[str] = []  # Qt's warnings during a step (see _qt_message)
+        self._previous_handler = None
         self.base = self.window.curve  # the curve after the last replace: where undo leads
         w = self.window
         w.edit_actions.ask_knot_value = lambda lo, hi, suggested: self._knot_answer(lo, hi)
@@ -143,6 +152,7 @@ class RandomUser:
         ):
             self.rule(name, weight, getattr(self, f"_{name}"))
         add_through_points_rules(self)
+        add_construction_rules(self)
         add_precise_rules(self)
         add_weight_rules(self)
 
@@ -160,6 +170,23 @@ class RandomUser:
         """``steps`` random steps, each followed by :meth:`check`; then :meth:`check_history`. Returns the counts."""
         weights = np.array([r.weight for r in self.rules])
         weights = weights / weights.sum()
+        previous = QtCore.qInstallMessageHandler(self._qt_message)
+        self._previous_handler = previous
+        try:
+            self._run(steps, weights)
+        finally:
+            QtCore.qInstallMessageHandler(previous)
+        return dict(self.counts)
+
+    def _qt_message(self, kind, context, message: str) -> None:
+        """Qt's warnings count as failures (a painter not active, a bad geometry), but for the offscreen
+        platform's own notes."""
+        if kind != QtCore.QtMsgType.QtDebugMsg and not message.startswith(QT_PLATFORM_NOTES):
+            self.qt_messages.append(message)
+        if self._previous_handler is not None:
+            self._previous_handler(kind, context, message)
+
+    def _run(self, steps: int, weights: np.ndarray) -> None:
         for i in range(steps):
             if i % 50 == 49:
                 gc.collect()  # between steps, with nothing of Qt on the stack (see conftest)
@@ -168,7 +195,6 @@ class RandomUser:
             self._guarded(i, rule.name, rule.run)
             self.counts[rule.name] = self.counts.get(rule.name, 0) + 1
         self._guarded(steps, "check_history", self.check_history)
-        return dict(self.counts)
 
     def _guarded(self, i: int, name: str, run) -> None:
         try:
@@ -180,6 +206,9 @@ class RandomUser:
             if raised:
                 kind, value, _ = raised[0]
                 raise RunFailure(f"{kind.__name__} in a Qt handler: {value}")
+            if self.qt_messages:
+                messages, self.qt_messages = self.qt_messages, []
+                raise RunFailure(f"Qt warned: {messages[0]!r} ({len(messages)} messages)")
             if name != "check_history":
                 self.check()
         except Exception as exc:
@@ -213,6 +242,7 @@ class RandomUser:
                 assert view.shows(curve), f"{type(view).__name__} does not show the document's curve"
         self.check_drawn_curve()
         check_through_points(w)
+        check_construction(w)
         check_precise(w)
         check_weights(w)
 

@@ -359,6 +359,8 @@ def test_export_svg(window, answers, tmp_path):
     text = path.read_text(encoding="utf-8")
     assert text.lstrip().startswith("<?xml") and "<svg" in text
     assert text.count("<path") + text.count("<polyline") > 10  # vector curves, not one embedded bitmap
+    assert "<image" not in text  # the items kept as device caches on screen (axes, titles, lines) come as vectors
+    assert text.count("<text") > 10  # the axes' numbers and the titles as text
     rendered = QtGui.QImage(str(path))  # Qt reads its own SVG back
     assert not rendered.isNull()
 

@@ -10,6 +10,8 @@ never leaves a partial or empty file behind.
 
 from __future__ import annotations
 
+import contextlib
+
 import os
 import tempfile
 from dataclasses import dataclass
@@ -52,8 +54,24 @@ def natural_size(window, part: str) -> tuple[int, int]:
     return max(w.viewport().width() for w in widgets), sum(w.viewport().height() for w in widgets)
 
 
+@contextlib.contextmanager
+def _uncached(scene: QtWidgets.QGraphicsScene):
+    """The scene's items without their device caches for the while: a cache is a picture of the screen's
+    pixels, which an SVG would get as an image and a PNG of another size from a huge or stale pixmap."""
+    none = QtWidgets.QGraphicsItem.CacheMode.NoCache
+    cached = [(item, item.cacheMode()) for item in scene.items() if item.cacheMode() != none]
+    for item, _ in cached:
+        item.setCacheMode(none)
+    try:
+        yield
+    finally:
+        for item, mode in cached:
+            item.setCacheMode(mode)
+
+
 def _paint_plots(painter: QtGui.QPainter, widgets, width: int, height: int) -> None:
-    """Draw the plots' scenes stacked top to bottom into ``width`` x ``height``, each keeping its aspect."""
+    """Draw the plots' scenes stacked top to bottom into ``width`` x ``height``, each keeping its aspect
+    (every item painted as itself, not from its device cache)."""
     natural_w = max(w.viewport().width() for w in widgets)
     natural_h = sum(w.viewport().height() for w in widgets)
     scale = min(width / natural_w, height / natural_h)
@@ -63,7 +81,8 @@ def _paint_plots(painter: QtGui.QPainter, widgets, width: int, height: int) -> N
         vp = widget.viewport()
         source = widget.mapToScene(vp.rect()).boundingRect()
         target = QtCore.QRectF(x0, y, vp.width() * scale, vp.height() * scale)
-        widget.scene().render(painter, target, source, QtCore.Qt.AspectRatioMode.IgnoreAspectRatio)
+        with _uncached(widget.scene()):
+            widget.scene().render(painter, target, source, QtCore.Qt.AspectRatioMode.IgnoreAspectRatio)
         y += vp.height() * scale
 
 
