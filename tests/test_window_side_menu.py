@@ -99,3 +99,16 @@ def test_extension_points(window):
     assert window.file_menu is not None and window.edit_menu is not None
     assert window.basis_plot is window.basis_view.plot_widget
     assert window.curve_plot is window.curve_view.plot_widget
+
+
+def test_a_long_knot_vector_is_written_in_rows_of_six(window):
+    from bspline_editor import examples
+
+    window.document.replace(examples.wave(40, 3))
+    text = window.side_menu.knot_text.toPlainText()
+    rows = text.split("\n")
+    knots = window.curve.knots
+    assert len(rows) == -(-len(knots) // 6) and text.startswith("{") and text.endswith("}")
+    values = [float(v) for v in text.strip("{}").replace("\n", " ").split(",")]
+    assert np.allclose(values, knots, rtol=1e-5, atol=1e-12)  # every knot, in order, to 6 digits
+    assert window.side_menu.knot_text.document().blockCount() == len(rows)  # a block a row: laid out only in view
