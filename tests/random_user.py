@@ -642,7 +642,13 @@ class RandomUser:
         with open(paths["Export SVG path"], encoding="utf-8") as f:
             chain = svg_chain(svg_path_data(f.read()))
         ends = np.array([c[-1] for c in chain])
-        slack = 1e-9 * size if svg.exact else 1.1 * svg.tolerance
-        assert distance_to_polyline(ends, curve_fine(curve, slack / 10)).max() <= slack
+        if svg.exact:  # a segment a span, from the Bezier pieces: each ends on the curve's point at a knot
+            lo, hi = curve.domain
+            at_knots = curve.evaluate(np.unique(curve.knots[(curve.knots >= lo) & (curve.knots <= hi)]))
+            gaps = np.hypot(*(ends[:, None, :] - at_knots[None, :, :]).transpose(2, 0, 1)).min(axis=1)
+            assert gaps.max() <= 1e-9 * size, f"an exact SVG segment ends {gaps.max():.3g} off the curve's knot points"
+        else:  # cubics within the tolerance: their ends lie on the curve
+            slack = 1.1 * svg.tolerance
+            assert distance_to_polyline(ends, curve_fine(curve, slack / 10)).max() <= slack
         assert "Exported SVG path" in w.statusBar().currentMessage()
         return f"d = {curve.degree}, n = {curve.n}: polyline {result.count} vertices, svg {svg.count} segments"
