@@ -1,8 +1,9 @@
 """A read-only text box that repaints from a pixmap while nothing it shows changed.
 
-The side menu's knot vector is one long paragraph: Qt lays out and walks all
-its lines at every paint (about 0.4 ms for 1000 knots), and a drag repaints it
-at every move although a long vector's text only follows on release.
+The side menu's knot vector is long text (rows of six knots past 16): Qt walks
+its layout at every paint (about 0.4 ms for 1000 knots, measured when it was
+one paragraph), and a drag repaints it at every move although a vector of more
+than 120 knots only follows on release.
 :class:`CachedPlainText` keeps the last paint of its viewport in a pixmap and
 blits it while the text, the scroll position, the size, the selection and the
 look are the same; with the focus (a cursor or a selection being made) it
