@@ -277,6 +277,41 @@ def test_the_sampler_follows_a_rational_curve(closed):
     check()
 
 
+@pytest.mark.parametrize("closed", [False, True])
+def test_the_rational_basis_values_follow_knot_and_weight_changes_locally(closed):
+    """The basis plot's ``R`` after knot moves (some onto a neighbour: empty spans) and weight changes
+    equals a fresh sampler's, and the oracle's, though only the blocks a change reached are recomputed."""
+    from bspline_editor.editing.knot_drag import drag_knot, movable_knot_mask
+
+    rng = np.random.default_rng(5)
+    curve = with_random_weights(rng, random_curve(rng, 3, 16, closed))
+    counts = np.full(curve.span_count, 9)
+    sampler = LodSampler(curve, counts, with_points=False)
+    sampler.rational_values  # computed once; from here on only where changes reach
+    for step in range(24):
+        c = sampler.curve
+        if step % 3 == 2:
+            new = c.with_weight(int(rng.integers(c.n)), float(10 ** rng.uniform(-1, 1)))
+        else:
+            j = int(rng.choice(np.flatnonzero(movable_knot_mask(c))))
+            lo, hi = c.knots[max(j - 1, 0)], c.knots[min(j + 1, len(c.knots) - 1)]
+            target = hi if step % 4 == 0 else lo + (hi - lo) * rng.uniform()  # landing on a neighbour now and then
+            new = drag_knot(c, j, target)
+        sampler.update(new)
+        fresh = LodSampler(new, counts, with_points=False)
+        np.testing.assert_array_equal(sampler.t, fresh.t)
+        np.testing.assert_allclose(sampler.rational_values, fresh.rational_values, rtol=0, atol=1e-14)
+        inner = ~np.isin(sampler.t, new.knots)
+        t = sampler.t[inner]
+        spans, R = rational_basis(new.knots, new.degree, new.coefficient_weights, t, derivatives=1)
+        own = spans - new.degree == sampler.block[inner]  # an empty span's block holds its own columns
+        # a knot stopped a safe gap short of its neighbour leaves a span of a few 1e-9: there the oracle,
+        # which sees t rounded to a double, is off by up to eps |t| |R'|
+        rounding = 8 * np.finfo(float).eps * np.abs(t)[:, None] * np.abs(R[1])
+        error = np.abs(sampler.rational_values[inner] - R[0])
+        assert np.all((error <= 1e-12 + rounding)[own])
+
+
 def test_the_circle_is_drawn_within_half_a_pixel():
     circle = examples.circle(3.0)
     for rect, pixel in [((-3.5, 3.5, -3.5, 3.5), (0.007, 0.007)), ((2.9, 3.1, -0.1, 0.1), (2e-4, 2e-4)),

@@ -32,10 +32,15 @@ move; the forced repaint then includes the table. Compare a run with and
 without ``--table`` for the cost the table adds per move.
 
 ``--rational`` runs the point and knot drags on the same curve with weights as
-well (random weights 0.5 to 2, their labels shown), each size's two windows one
-after the other in one process, and adds ``rational`` (the same figures) and
+well (random weights 0.5 to 2, their labels shown), in the same rounds, and adds ``rational`` (the same figures) and
 ``rational_vs_nonrational`` (the p95 ratios at the largest n, forced and
 through the event loop) to the JSON.
+
+Every window is made first; then each runs its drags once per round, the
+windows taking turns, ``--rounds`` times (default 3), and a figure's median and
+p95 are over the steps of all rounds. The machine's speed changes over minutes;
+taking turns makes the sizes and the two curves see it alike, so a ratio
+(growth, rational over non-rational) compares the code, not the minute.
 
 Between steps the benchmark waits (untimed) 12 ms, because pyqtgraph drops
 mouse moves closer than 10 ms.
@@ -64,6 +69,8 @@ STEPS = 200
 CONSTRUCTION_PARTS = ("de_boor", "bezier", "blossom")
 #: The through-points drag runs on this many data points (when it is one of the sizes).
 THROUGH_N = 100
+#: Each window runs its drags this many times, the windows taking turns.
+ROUNDS = 3
 
 
 def _curve(n: int, degree: int = DEGREE, rational: bool = False):
@@ -220,40 +227,50 @@ def _stats(times):
 
 
 def run(
-    sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS, rational=False, table: bool = False
+    sizes=SIZES, degree: int = DEGREE, construction=(), steps: int = STEPS, rational=False, table: bool = False,
+    rounds: int = ROUNDS,
 ) -> dict:
     """Run both drags for each ``n``, forced and through the event loop (``construction``: parts shown, see
-    :data:`CONSTRUCTION_PARTS`; ``rational``: on the curve with weights, or ``"both"``: on both, one after the
-    other; ``table``: the table dock shown).
+    :data:`CONSTRUCTION_PARTS`; ``rational``: on the curve with weights, or ``"both"``: on both; ``table``: the
+    table dock shown).
+
+    Every window is made first; then ``rounds`` times each window runs each of its drags once, the sizes
+    (and the two curves of a size) taking turns, so that every figure samples the machine's changing
+    speed alike; a figure's median and p95 are over the steps of all rounds.
 
     Returns ``{n: {"point": (median, p95, changed), "knot": ..., "point_event_loop": ..., "knot_event_loop": ...}}``;
     for ``n = THROUGH_N`` (without weights) also ``"through"`` and ``"through_event_loop"``, the data-point drag
-    after the window switched to the through-points mode. For ``"both"``: ``{False: that, True: that}``.
+    in a window of its own in the through-points mode. For ``"both"``: ``{False: that, True: that}``.
     """
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6 import QtWidgets
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     kinds = (False, True) if rational == "both" else (bool(rational),)
-    both = {kind: {} for kind in kinds}
-    for n, kind in ((n, kind) for n in sizes for kind in kinds):  # one size's two curves in a row: the same load
-        results = both[kind]
-        window = _window(n, degree, construction, kind, table)
-        results[n] = {}
-        for key, drag in (("point", _point_drag), ("knot", _knot_drag)):
-            for suffix, event_loop in (("", False), ("_event_loop", True)):
-                times, changed = drag(window, event_loop, steps)
-                results[n][key + suffix] = (*_stats(times), changed)
-        if n == THROUGH_N and not kind:
-            window.curve_view.fit()
-            assert window.through_points.set_mode(True)
-            _settle()
-            for suffix, event_loop in (("", False), ("_event_loop", True)):
-                times, changed = _through_drag(window, event_loop, steps)
-                results[n]["through" + suffix] = (*_stats(times), changed)
+    drags = (("point", _point_drag), ("knot", _knot_drag))
+    windows = {(n, kind): (_window(n, degree, construction, kind, table), drags) for n in sizes for kind in kinds}
+    if THROUGH_N in sizes and False in kinds:
+        window = _window(THROUGH_N, degree, construction, False, table)
+        window.curve_view.fit()
+        assert window.through_points.set_mode(True)
+        _settle()
+        windows[(THROUGH_N, "through")] = (window, (("through", _through_drag),))
+    pooled = {}  # (n, kind, key) -> (step times, steps that changed the curve)
+    for _ in range(rounds):
+        for (n, kind), (window, its_drags) in windows.items():
+            for key, drag in its_drags:
+                for suffix, event_loop in (("", False), ("_event_loop", True)):
+                    times, changed = drag(window, event_loop, steps)
+                    slot = (n, kind is True, key + suffix)  # the through window's figures go with the plain curve's
+                    before = pooled.get(slot, ([], 0))
+                    pooled[slot] = (before[0] + times, before[1] + changed)
+    for window, _ in windows.values():
         window.close()
         window.deleteLater()
-        app.processEvents()
+    app.processEvents()
+    both = {kind: {} for kind in kinds}
+    for (n, kind, key), (times, changed) in pooled.items():
+        both[kind].setdefault(n, {})[key] = (*_stats(times), changed)
     return both if rational == "both" else both[kinds[0]]
 
 
@@ -270,6 +287,9 @@ def main(argv=None) -> int:
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="numbers of control points, comma-separated")
     parser.add_argument("--steps", type=int, default=STEPS, help=f"mouse-move steps per drag (default {STEPS})")
     parser.add_argument(
+        "--rounds", type=int, default=ROUNDS, help=f"times each drag runs, the windows taking turns (default {ROUNDS})"
+    )
+    parser.add_argument(
         "--rational", action="store_true", help="also drag a rational curve (random weights) and compare the p95s"
     )
     args = parser.parse_args(argv)
@@ -282,8 +302,10 @@ def main(argv=None) -> int:
         parser.error(f"need degree >= 1 and more than degree control points, got degree {args.degree}, sizes {sizes}")
     if args.steps < 1:
         parser.error(f"--steps must be at least 1, got {args.steps}")
+    if args.rounds < 1:
+        parser.error(f"--rounds must be at least 1, got {args.rounds}")
     degree, steps = args.degree, args.steps
-    both = run(sizes, degree, parts, steps, "both" if args.rational else False, args.table)
+    both = run(sizes, degree, parts, steps, "both" if args.rational else False, args.table, args.rounds)
     both = both if args.rational else {False: both}
     results = both[False]
     big, small = max(results), min(results)
@@ -313,7 +335,7 @@ def main(argv=None) -> int:
         }
 
     summary = {
-        **section(""), "steps": steps, "degree": degree, "construction": list(parts), "through_n": THROUGH_N,
+        **section(""), "steps": steps, "rounds": args.rounds, "degree": degree, "construction": list(parts), "through_n": THROUGH_N,
         "table": args.table,
         "event_loop": section("_event_loop"),
     }  # fmt: skip

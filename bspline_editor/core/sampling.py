@@ -110,7 +110,7 @@ class LodSampler:
         self.t = np.empty(M)
         self._allocate_planes()
         self._values = self._rational_values = None
-        self._values_dirty = []
+        self._values_dirty, self._rational_dirty = [], []  # block ranges to recompute when next asked for
         self._parameters(0, S)
         if self.with_points:
             self._points(0, S, weights=True)
@@ -152,16 +152,26 @@ class LodSampler:
 
     @property
     def rational_values(self) -> np.ndarray:
-        """``(M, d+1)`` rational basis values ``R_{d,b+k} = w_{b+k} b_{d,b+k} / sum_j w_{b+j} b_{d,b+j}``."""
+        """``(M, d+1)`` rational basis values ``R_{d,b+k} = w_{b+k} b_{d,b+k} / sum_j w_{b+j} b_{d,b+j}``.
+
+        Computed when first asked for, then only on the blocks a change reached
+        (``R`` does not depend on the weights' common scale).
+        """
         curve = self._curve
         if not curve.rational:
             return self.values
+        values = self.values
         if self._rational_values is None:
-            d = curve.degree
-            w = curve.coefficient_weights * weight_scale(curve.weights)
-            columns = np.repeat(np.arange(self.span_count), self.counts)[:, None] + np.arange(d + 1)
-            weighted = self.values * w[columns]
-            self._rational_values = weighted / weighted.sum(axis=1, keepdims=True)
+            self._rational_values = np.empty_like(values)
+            self._rational_dirty = [(0, self.span_count)]
+        d = curve.degree
+        w = curve.coefficient_weights * weight_scale(curve.weights)
+        for lo, hi in self._rational_dirty:
+            sl = self.block_samples(lo, hi)
+            columns = np.repeat(np.arange(lo, hi), self.counts[lo:hi])[:, None] + np.arange(d + 1)
+            weighted = values[sl] * w[columns]
+            np.divide(weighted, weighted.sum(axis=1, keepdims=True), out=self._rational_values[sl])
+        self._rational_dirty = []
         return self._rational_values
 
     def knot_points(self) -> np.ndarray:
@@ -221,13 +231,12 @@ class LodSampler:
             self._allocate_planes()
             weighted = [(0, S)]
         elif change.weights.size:
-            self._rational_values = None
-            if weight_scale(curve.weights) != weight_scale(old.weights):
-                weighted = [(0, S)]  # every homogeneous row changed its scale
-            else:
-                weighted = _union(ranges, self._coefficient_blocks(curve, change.weights), S)
-        elif ranges:
-            self._rational_values = None
+            reach = _union(ranges, self._coefficient_blocks(curve, change.weights), S)
+            self._mark_rational(reach)
+            # a new common scale changes every homogeneous row, not R
+            weighted = [(0, S)] if weight_scale(curve.weights) != weight_scale(old.weights) else reach
+        else:
+            self._mark_rational(ranges)
         if self.with_points:
             moved = change.coefficients(curve)
             if moved.size > LOCAL_LIMIT:
@@ -249,6 +258,11 @@ class LodSampler:
         return point_blocks(curve.basis_pieces, moved)
 
     # -- internals ------------------------------------------------------------
+    def _mark_rational(self, ranges: list) -> None:
+        """Recompute the rational basis values of block ``ranges`` when next asked for."""
+        if ranges and self._rational_values is not None:
+            self._rational_dirty = _union(self._rational_dirty, ranges, self.span_count)
+
     def _parameters(self, lo: int, hi: int) -> None:
         basis = self._curve.basis_pieces
         d = self._curve.degree
