@@ -17,6 +17,7 @@ from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
 from bspline_editor.app import drive
+from random_rules import Rules
 
 Key = QtCore.Qt.Key
 NONE = QtCore.Qt.KeyboardModifier.NoModifier
@@ -41,18 +42,14 @@ def check_construction(window) -> None:
     )
 
 
-def add_construction_rules(user) -> None:
-    """Register the construction's rules on ``user`` (a :class:`RandomUser`)."""
-    rules = ConstructionRules(user)
-    for name, weight in (("construction_toggle", 2), ("de_boor_level", 1), ("animate_t", 1)):
-        user.rule(name, weight, getattr(rules, name))
+class ConstructionRules(Rules):
+    """The construction's toggles, its levels and Animate t."""
 
-
-class ConstructionRules:
-    def __init__(self, user):
-        self.user = user
-        self.window = user.window
-        self.rng = user.rng
+    RULES = (
+        ("construction_toggle", 2),
+        ("de_boor_level", 1),
+        ("animate_t", 1),
+    )
 
     def _click(self, box) -> None:
         QTest.mouseClick(box, QtCore.Qt.MouseButton.LeftButton, NONE, QtCore.QPoint(6, box.height() // 2))

@@ -23,6 +23,7 @@ from PySide6.QtTest import QTest
 
 from bspline_editor.app import drive
 from bspline_editor.editing.knot_drag import knot_range
+from random_rules import Rules
 from bspline_editor.editing.limits import MAX_COORDINATE
 
 Key = QtCore.Qt.Key
@@ -64,10 +65,16 @@ def check_precise(window) -> None:
         assert group.item.opacity() == background.opacity
 
 
-def add_precise_rules(user) -> None:
-    """Register the rules on ``user`` (a :class:`RandomUser`)."""
-    rules = PreciseRules(user)
-    for name, weight in (
+def _on_step(value: float, step: float) -> bool:
+    """``value`` is a multiple of ``step`` to rounding (of a large value, a few of its last bits)."""
+    tolerance = max(1e-6, 8 * float(np.spacing(abs(value))) / step)
+    return abs(value / step - round(value / step)) < tolerance
+
+
+class PreciseRules(Rules):
+    """The table, snapping and the tracing image."""
+
+    RULES = (
         ("table_edit", 6),
         ("table_select", 3),
         ("snap_toggle", 2),
@@ -76,21 +83,10 @@ def add_precise_rules(user) -> None:
         ("background_set", 1),
         ("background_adjust", 2),
         ("background_clear", 1),
-    ):
-        user.rule(name, weight, getattr(rules, name))
+    )
 
-
-def _on_step(value: float, step: float) -> bool:
-    """``value`` is a multiple of ``step`` to rounding (of a large value, a few of its last bits)."""
-    tolerance = max(1e-6, 8 * float(np.spacing(abs(value))) / step)
-    return abs(value / step - round(value / step)) < tolerance
-
-
-class PreciseRules:
     def __init__(self, user):
-        self.user = user
-        self.window = user.window
-        self.rng = user.rng
+        super().__init__(user)
         self.image = os.path.join(user.folder, "trace.png")
         self.not_image = os.path.join(user.folder, "notes.png")
         picture = QtGui.QImage(30, 18, QtGui.QImage.Format.Format_RGB32)
@@ -226,7 +222,7 @@ class PreciseRules:
         w = self.window
         if w.document.fit is not None:
             return None, "no control points to drag in the through-points mode", []
-        index, start = self.user._pick_visible("point")
+        index, start = self.user.pick_visible("point")
         if index is None:
             return None, "no point on screen", []
         before = w.curve
@@ -240,7 +236,7 @@ class PreciseRules:
         if not snap.on:
             snap.action.trigger()
         if self.rng.random() < 0.4:
-            self.user._knot_drag()
+            self.user.gestures.knot_drag()
             return f"knot drag on step {snap.knot_step_spin.value():g}"
         index, before, moved = self._point_drag(120)
         if index is None:

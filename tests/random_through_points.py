@@ -22,6 +22,7 @@ from PySide6.QtTest import QTest
 from bspline_editor.app import drive
 from bspline_editor.core import parameters
 from bspline_editor.drawing import PARAMETRIZATIONS
+from random_rules import Rules
 from bspline_editor.editing.imported import ImportChoice
 
 Key = QtCore.Qt.Key
@@ -54,10 +55,10 @@ def check_through_points(window) -> None:
     assert mode.panel.parametrization_combo.currentText() == fit.parametrization
 
 
-def add_through_points_rules(user) -> None:
-    """Register the mode's rules on ``user`` (a :class:`RandomUser`)."""
-    rules = ThroughPointsRules(user)
-    for name, weight in (
+class ThroughPointsRules(Rules):
+    """The through-points mode: its data points, parametrization, comparison and import."""
+
+    RULES = (
         ("mode_switch", 3),
         ("data_point_drag", 8),
         ("data_point_delete", 2),
@@ -65,15 +66,10 @@ def add_through_points_rules(user) -> None:
         ("compare_toggle", 1),
         ("edit_control_points", 1),
         ("import_points", 1),
-    ):
-        user.rule(name, weight, getattr(rules, name))
+    )
 
-
-class ThroughPointsRules:
     def __init__(self, user):
-        self.user = user
-        self.window = user.window
-        self.rng = user.rng
+        super().__init__(user)
         self.imports = 0
         w = self.window
         self.importer = w.file_actions.points_import
@@ -97,12 +93,12 @@ class ThroughPointsRules:
         if w.curve_view.pixel_size() is None:
             return []
         points = [drive.viewport_point(w.curve_plot, markers.scene_position(i)) for i in range(len(markers))]
-        return [(i, p) for i, p in enumerate(points) if self.user._in_viewport(w.curve_plot, p)]
+        return [(i, p) for i, p in enumerate(points) if self.user.in_viewport(w.curve_plot, p)]
 
     # -- rules --------------------------------------------------------------------------------
     def mode_switch(self):
         combo = self.window.through_points.panel.mode_combo
-        if combo.currentIndex() == 0 and self.user._too_big():
+        if combo.currentIndex() == 0 and self.user.too_big():
             return "too big"
         combo.setFocus()
         QTest.keyClick(combo, Key.Key_Down if combo.currentIndex() == 0 else Key.Key_Up)
@@ -112,7 +108,7 @@ class ThroughPointsRules:
     def _enter_mode(self) -> bool:
         """Outside the mode, the user mostly switches to it first (other rules leave it often); True if in it."""
         if not self.active and self.rng.random() < 0.8:
-            self.user._note(self.mode_switch())
+            self.user.note(self.mode_switch())
         return self.active
 
     def data_point_drag(self):
@@ -120,16 +116,16 @@ class ThroughPointsRules:
             return "no data points (control-point mode)"
         visible = self._data_on_screen()
         if not visible:
-            self.user._fit_keys()
+            self.user.fit_view()
             visible = self._data_on_screen()
             if not visible:
                 return "no data point on screen"
         index, start = visible[int(self.rng.integers(len(visible)))]
         neighbour = dict(visible).get(index + 1)
-        end, kind = self.user._drag_end(start, neighbour, horizontal=False)
+        end, kind = self.user.drag_end(start, neighbour, horizontal=False)
         escape = int(self.rng.integers(1, 5)) if self.rng.random() < 0.15 else None
         before = self.window.document.drawing
-        escaped = self.user._drag(self.window.curve_plot, start, end, escape)
+        escaped = self.user.drag(self.window.curve_plot, start, end, escape)
         if escaped:
             assert self.window.document.drawing is before, "Esc did not put the data point back"
         return f"q{index} {kind}{' esc' if escape else ''}"

@@ -30,14 +30,18 @@ and the tracing image show the document. At the end
 for bit) and redoes all the way (the last one). A failure names the seed, the
 step and the last steps taken, so that ``BSPLINE_RANDOM_SEED`` replays it.
 
-Later features add their rules with :meth:`RandomUser.rule`.
+The rules live in families by what they touch, each a :class:`random_rules.Rules`
+with its table of names and weights: the mouse on the plots
+(``random_gestures.py``), the structure and the history (``random_structure.py``),
+the view (``random_view.py``), files (``random_files.py``), and the four above.
+:class:`RandomUser` runs them, checks the invariants and offers the helpers they
+share (``pick_visible``, ``drag``, ``drag_end``, ``fit_view``, ...). A later
+feature adds a family at the end of the list in :meth:`RandomUser.__post_init__`.
 """
 
 from __future__ import annotations
 
 import gc
-import math
-import os
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -45,42 +49,25 @@ import numpy as np
 from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
-from bspline_editor import io
 from bspline_editor.app import drive
 from bspline_editor.core import Curve
 from bspline_editor.editing.limits import editable_problem
 from plot_checks import drawn_curve_error_px
-from random_construction import add_construction_rules, check_construction
-from random_precise import add_precise_rules, check_precise
-from random_through_points import add_through_points_rules, check_through_points
-from random_weights import add_weight_rules, check_weights
+from random_construction import ConstructionRules, check_construction
+from random_files import FileRules
+from random_gestures import GestureRules
+from random_precise import PreciseRules, check_precise
+from random_rules import MAX_DEGREE, MAX_POINTS, NONE, Key, same_bits
+from random_structure import StructureRules
+from random_through_points import ThroughPointsRules, check_through_points
+from random_view import ViewRules
+from random_weights import WeightRules, check_weights
 
-CTRL = QtCore.Qt.KeyboardModifier.ControlModifier
-SHIFT = QtCore.Qt.KeyboardModifier.ShiftModifier
-NONE = QtCore.Qt.KeyboardModifier.NoModifier
-Key = QtCore.Qt.Key
+__all__ = ["MAX_DEGREE", "MAX_POINTS", "RandomUser", "RunFailure", "same_bits"]
+
 
 #: What Qt's offscreen platform says of itself (not a fault of ours): not counted as warnings.
 QT_PLATFORM_NOTES = ("This plugin does not support",)
-
-#: Rules that would make the curve grow are skipped beyond these (the run stays fast).
-MAX_POINTS = 160
-MAX_DEGREE = 7
-
-
-def same_bits(a: Curve, b: Curve) -> bool:
-    """Equal to the last bit: degree, kind, points and knots (and weights where curves have them)."""
-    parts = ("points", "knots", "weights")
-    return (
-        a.degree == b.degree
-        and a.closed == b.closed
-        and all(
-            np.asarray(getattr(a, p)).tobytes() == np.asarray(getattr(b, p)).tobytes()
-            for p in parts
-            if hasattr(a, p) and hasattr(b, p)
-        )
-    )
-
 
 @dataclass
 class Rule:
@@ -120,41 +107,11 @@ class RandomUser:
         w = self.window
         w.edit_actions.ask_knot_value = lambda lo, hi, suggested: self._knot_answer(lo, hi)
         w.file_actions.ask_save_changes = lambda doing: "discard"
-        w.file_actions.show_error = lambda title, message: self._note(f"error shown: {title}: {message[:80]}")
-        for name, weight in (
-            ("point_drag", 10),
-            ("knot_drag", 10),
-            ("cursor_drag", 2),
-            ("click_select", 4),
-            ("click_empty", 2),
-            ("double_click_axis", 3),
-            ("double_click_knot", 1),
-            ("double_click_curve", 3),
-            ("ctrl_click_add", 3),
-            ("delete_selected", 3),
-            ("degree_typed", 2),
-            ("degree_arrows", 2),
-            ("closed_toggle", 2),
-            ("uniform_knots", 1),
-            ("insert_knot_keys", 2),
-            ("elevate_keys", 1),
-            ("undo_run", 5),
-            ("redo_run", 3),
-            ("wheel_zoom", 4),
-            ("pan", 3),
-            ("fit_keys", 2),
-            ("splitter", 2),
-            ("resize", 1),
-            ("math_toggle", 3),
-            ("export_image", 1),
-            ("save_and_load", 1),
-            ("export_cad", 1),
-        ):
-            self.rule(name, weight, getattr(self, f"_{name}"))
-        add_through_points_rules(self)
-        add_construction_rules(self)
-        add_precise_rules(self)
-        add_weight_rules(self)
+        w.file_actions.show_error = lambda title, message: self.note(f"error shown: {title}: {message[:80]}")
+        # the order of the families fixes the sequence a seed replays: append, never reorder
+        self.gestures = GestureRules.register(self)
+        for family in (StructureRules, ViewRules, FileRules, ThroughPointsRules, ConstructionRules, PreciseRules, WeightRules):
+            family.register(self)
 
     # -- running ----------------------------------------------------------------
     def rule(self, name: str, weight: float, run: Callable[[], str | None]) -> None:
@@ -222,7 +179,7 @@ class RandomUser:
             f"last steps:\n{tail}"
         )
 
-    def _note(self, text: str) -> None:
+    def note(self, text: str) -> None:
         if self.log:
             self.log[-1].detail = (self.log[-1].detail + "; " + text).strip("; ")
 
@@ -269,57 +226,63 @@ class RandomUser:
             steps -= 1
         assert steps == 0 and same_bits(doc.curve, last), "redo all the way does not give the last curve"
 
-    # -- helpers ----------------------------------------------------------------------
-    def _pick(self, n: int) -> int:
+    # -- helpers, for the rule families ------------------------------------------------
+    def fit_view(self) -> None:
+        """View > Fit both plots (Ctrl+0, and the basis plot's menu entry, which has no shortcut)."""
+        self.key(Key.Key_0, QtCore.Qt.KeyboardModifier.ControlModifier)
+        self.window.view_menu.actions()[1].trigger()
+        drive.pause(5)
+
+    def pick(self, n: int) -> int:
         return int(self.rng.integers(n))
 
-    def _in_viewport(self, plot, point: QtCore.QPoint | None) -> bool:
+    def in_viewport(self, plot, point: QtCore.QPoint | None) -> bool:
         if point is None:
             return False
         rect = plot.viewport().rect()
         return rect.adjusted(4, 4, -4, -4).contains(point)
 
-    def _point_on_screen(self, index: int) -> QtCore.QPoint | None:
+    def point_on_screen(self, index: int) -> QtCore.QPoint | None:
         view = self.window.curve_view
         if view.pixel_size() is None or index >= len(view.point_markers):
             return None  # a collapsed plot: nothing to grab
         return drive.viewport_point(self.window.curve_plot, view.point_scene_position(index))
 
-    def _knot_on_screen(self, index: int) -> QtCore.QPoint | None:
+    def knot_on_screen(self, index: int) -> QtCore.QPoint | None:
         view = self.window.basis_view
         if view.pixel_size() is None or index >= len(view.knot_dots):
             return None
         return drive.viewport_point(self.window.basis_plot, view.knot_scene_position(index))
 
-    def _visible(self, positions, plot) -> np.ndarray:
+    def visible(self, positions, plot) -> np.ndarray:
         """Indices of ``positions`` (viewport points or None) that a user can reach on screen."""
-        return np.array([i for i, p in enumerate(positions) if self._in_viewport(plot, p)], dtype=int)
+        return np.array([i for i, p in enumerate(positions) if self.in_viewport(plot, p)], dtype=int)
 
-    def _pick_visible(self, kind: str) -> tuple[int | None, QtCore.QPoint | None]:
+    def pick_visible(self, kind: str) -> tuple[int | None, QtCore.QPoint | None]:
         """A control point (``"point"``) or a knot dot (``"knot"``) on screen; if none is, the user fits the view first."""
         w = self.window
         for attempt in range(2):
             if kind == "point":
-                plot, positions = w.curve_plot, [self._point_on_screen(i) for i in range(w.curve.n)]
+                plot, positions = w.curve_plot, [self.point_on_screen(i) for i in range(w.curve.n)]
             else:
-                plot, positions = w.basis_plot, [self._knot_on_screen(i) for i in range(len(w.curve.knots))]
-            visible = self._visible(positions, plot)
+                plot, positions = w.basis_plot, [self.knot_on_screen(i) for i in range(len(w.curve.knots))]
+            visible = self.visible(positions, plot)
             if visible.size:
                 index = int(self.rng.choice(visible))
                 return index, positions[index]
             if attempt == 0:
                 if plot.viewport().height() < 20:
-                    self._note("drag the splitter back first")
-                    self._move_splitter(self.window.splitter.height() // 2)
-                self._note("fit the view first")
-                self._fit_keys()
+                    self.note("drag the splitter back first")
+                    self.move_splitter(self.window.splitter.height() // 2)
+                self.note("fit the view first")
+                self.fit_view()
         return None, None
 
-    def _random_viewport_point(self, plot) -> QtCore.QPoint:
+    def random_viewport_point(self, plot) -> QtCore.QPoint:
         rect = plot.viewport().rect()
         return QtCore.QPoint(int(self.rng.integers(5, max(6, rect.width() - 5))), int(self.rng.integers(5, max(6, rect.height() - 5))))
 
-    def _drag(self, plot, start: QtCore.QPoint, end: QtCore.QPoint, escape_at: int | None = None, steps: int = 5) -> bool:
+    def drag(self, plot, start: QtCore.QPoint, end: QtCore.QPoint, escape_at: int | None = None, steps: int = 5) -> bool:
         """Press, ``steps`` moves, release; Esc after move ``escape_at``. True if Esc met a drag in progress."""
         escaped = False
         drive.press(plot, start)
@@ -336,7 +299,7 @@ class RandomUser:
         drive.pause(12)
         return escaped
 
-    def _key(self, key, modifiers=NONE) -> None:
+    def key(self, key, modifiers=NONE) -> None:
         QTest.keyClick(self.window.curve_plot, key, modifiers)
         drive.pause(5)
 
@@ -345,12 +308,12 @@ class RandomUser:
             return None  # the user cancels the dialog
         return float(lo + (hi - lo) * self.rng.random())
 
-    def _too_big(self) -> bool:
+    def too_big(self) -> bool:
         c = self.window.curve
         return c.n >= MAX_POINTS or len(c.knots) >= MAX_POINTS + 2 * MAX_DEGREE
 
-    # -- rules: drags --------------------------------------------------------------------
-    def _drag_end(self, start: QtCore.QPoint, neighbour: QtCore.QPoint | None, horizontal: bool) -> tuple[QtCore.QPoint, str]:
+    def drag_end(self, start: QtCore.QPoint, neighbour: QtCore.QPoint | None, horizontal: bool) -> tuple[QtCore.QPoint, str]:
+        """Where a drag from ``start`` ends: a small move, onto ``neighbour``, past the ends or far outside the view."""
         kind = self.rng.choice(["small", "neighbour", "past", "far"])
         if kind == "small":
             d = self.rng.integers(-25, 26, size=2)
@@ -364,202 +327,7 @@ class RandomUser:
             d[1] = int(self.rng.integers(-30, 30))  # a knot drag ignores the vertical
         return QtCore.QPoint(start.x() + int(d[0]), start.y() + int(d[1])), str(kind)
 
-    def _point_drag(self):
-        w = self.window
-        index, start = self._pick_visible("point")
-        if index is None:
-            return "no point on screen"
-        other = self._point_on_screen((index + 1) % w.curve.n)
-        end, kind = self._drag_end(start, other, horizontal=False)
-        escape = int(self.rng.integers(1, 5)) if self.rng.random() < 0.15 else None
-        before = w.curve
-        escaped = self._drag(w.curve_plot, start, end, escape)
-        self._note(f"p{index} {kind}{' esc' if escape else ''}{' (before the drag began)' if escape and not escaped else ''}")
-        if escaped:
-            assert w.curve is before, "Esc did not put the point back"
-        return None
-
-    def _knot_drag(self):
-        w = self.window
-        knots = w.curve.knots
-        index, start = self._pick_visible("knot")
-        if index is None:
-            return "no knot on screen"
-        neighbour = self._knot_on_screen(min(len(knots) - 1, index + 1)) if self.rng.random() < 0.5 else self._knot_on_screen(max(0, index - 1))
-        end, kind = self._drag_end(start, neighbour, horizontal=True)
-        escape = int(self.rng.integers(1, 5)) if self.rng.random() < 0.15 else None
-        before = w.curve
-        escaped = self._drag(w.basis_plot, start, end, escape)
-        self._note(f"t{index} {kind}{' esc' if escape else ''}{' (before the drag began)' if escape and not escaped else ''}")
-        if escaped:
-            assert w.curve is before, "Esc did not put the knot back"
-        return None
-
-    def _cursor_drag(self):
-        w = self.window
-        box = w.basis_view.view_box
-        scene = box.mapViewToScene(QtCore.QPointF(w.math.t, 0.6))
-        start = drive.viewport_point(w.basis_plot, scene)
-        if not self._in_viewport(w.basis_plot, start):
-            return "cursor not in view"
-        end = QtCore.QPoint(start.x() + int(self.rng.integers(-300, 300)), start.y())
-        self._drag(w.basis_plot, start, end)
-        return f"t = {w.math.t:.4g}"
-
-    # -- rules: clicks ------------------------------------------------------------------------
-    def _click_select(self):
-        w = self.window
-        if self.rng.random() < 0.5:
-            index, point = self._pick_visible("point")
-            if index is None:
-                return "no point on screen"
-            drive.click(w.curve_plot, point)
-            return f"point {index} -> {w.edit_gestures.selection}"
-        index, point = self._pick_visible("knot")
-        if index is None:
-            return "no knot on screen"
-        drive.click(w.basis_plot, point)
-        return f"knot {index} -> {w.edit_gestures.selection}"
-
-    def _click_empty(self):
-        plot = self.window.curve_plot if self.rng.random() < 0.5 else self.window.basis_plot
-        drive.click(plot, self._random_viewport_point(plot))
-        return f"selection {self.window.edit_gestures.selection}"
-
-    def _double_click_axis(self):
-        if self._too_big():
-            return "too big"
-        w = self.window
-        box = w.basis_view.view_box
-        (t0, t1), _ = box.viewRange()
-        t = t0 + (t1 - t0) * self.rng.random()
-        point = drive.viewport_point(w.basis_plot, box.mapViewToScene(QtCore.QPointF(t, 0.0)))
-        drive.double_click(w.basis_plot, point)
-        return f"t ~ {t:.4g}, n = {w.curve.n}"
-
-    def _double_click_knot(self):
-        if self._too_big():
-            return "too big"
-        w = self.window
-        index, point = self._pick_visible("knot")
-        if index is None:
-            return "no knot on screen"
-        drive.double_click(w.basis_plot, point)
-        return f"knot {index}, n = {w.curve.n}"
-
-    def _double_click_curve(self):
-        if self._too_big():
-            return "too big"
-        w = self.window
-        if w.curve_view.pixel_size() is None:
-            return "no curve plot"
-        sampler = w.curve_view.sampler
-        k = self._pick(len(sampler.t))
-        xy = sampler.xy[k]
-        point = drive.viewport_point(w.curve_plot, w.curve_view.view_box.mapViewToScene(QtCore.QPointF(*xy)))
-        if not self._in_viewport(w.curve_plot, point):
-            return "not in view"
-        near = float(sampler.t[k])
-        drive.double_click(w.curve_plot, point)
-        return f"near t = {near:.4g}, n = {w.curve.n}"
-
-    def _ctrl_click_add(self):
-        if self._too_big():
-            return "too big"
-        plot = self.window.curve_plot
-        drive.click(plot, self._random_viewport_point(plot), modifiers=CTRL)
-        return f"n = {self.window.curve.n}"
-
-    def _delete_selected(self):
-        self._key(Key.Key_Delete)
-        return self.window.statusBar().currentMessage()[:60]
-
-    # -- rules: structure ---------------------------------------------------------------
-    def _degree_typed(self):
-        spin = self.window.side_menu.degree_spin
-        value = int(self.rng.integers(spin.minimum(), min(spin.maximum(), MAX_DEGREE) + 1))
-        spin.setFocus()
-        spin.selectAll()
-        QTest.keyClicks(spin, str(value))
-        QTest.keyClick(spin, Key.Key_Return)
-        drive.pause(5)
-        return f"typed {value} -> d = {self.window.curve.degree}"
-
-    def _degree_arrows(self):
-        spin = self.window.side_menu.degree_spin
-        up = self.rng.random() < 0.5 and spin.value() < MAX_DEGREE
-        spin.setFocus()
-        QTest.keyClick(spin, Key.Key_Up if up else Key.Key_Down)
-        drive.pause(5)
-        return f"d = {self.window.curve.degree}"
-
-    def _closed_toggle(self):
-        box = self.window.side_menu.closed_toggle
-        QTest.mouseClick(box, QtCore.Qt.MouseButton.LeftButton, NONE, QtCore.QPoint(6, box.height() // 2))
-        return f"closed = {self.window.curve.closed}"
-
-    def _uniform_knots(self):
-        QTest.mouseClick(self.window.side_menu.uniform_button, QtCore.Qt.MouseButton.LeftButton)
-        return None
-
-    def _insert_knot_keys(self):
-        if self._too_big():
-            return "too big"
-        self._key(Key.Key_K, CTRL)
-        return f"n = {self.window.curve.n}"
-
-    def _elevate_keys(self):
-        c = self.window.curve
-        if c.degree >= MAX_DEGREE or self._too_big() or c.n > MAX_POINTS // 2:
-            return "skipped"
-        self._key(Key.Key_D, CTRL | SHIFT)
-        return f"d = {self.window.curve.degree}, n = {self.window.curve.n}"
-
-    # -- rules: history ------------------------------------------------------------------
-    def _undo_run(self):
-        k = int(self.rng.integers(1, 6))
-        for _ in range(k):
-            self._key(Key.Key_Z, CTRL)
-        return f"{k} x undo"
-
-    def _redo_run(self):
-        k = int(self.rng.integers(1, 6))
-        for _ in range(k):
-            self._key(Key.Key_Z, CTRL | SHIFT)
-        return f"{k} x redo"
-
-    # -- rules: the view ------------------------------------------------------------------
-    def _wheel_zoom(self):
-        plot = self.window.curve_plot if self.rng.random() < 0.6 else self.window.basis_plot
-        notches = int(self.rng.choice([-1, 1])) * int(self.rng.integers(1, 40))
-        point = self._random_viewport_point(plot)
-        for _ in range(abs(notches) // 4 + 1):
-            drive.wheel(plot, point, int(math.copysign(4, notches)))
-            drive.pause(3)
-        box = plot.getPlotItem().getViewBox()
-        (x0, x1), _ = box.viewRange()
-        return f"{'curve' if plot is self.window.curve_plot else 'basis'} {notches:+d} notches, width {x1 - x0:.3g}"
-
-    def _pan(self):
-        plot = self.window.curve_plot if self.rng.random() < 0.5 else self.window.basis_plot
-        start = self._random_viewport_point(plot)
-        end = QtCore.QPoint(start.x() + int(self.rng.integers(-400, 400)), start.y() + int(self.rng.integers(-300, 300)))
-        self._drag(plot, start, end)
-        return None
-
-    def _fit_keys(self):
-        self._key(Key.Key_0, CTRL)
-        self.window.view_menu.actions()[1].trigger()  # View > Fit basis functions (no shortcut)
-        drive.pause(5)
-        return None
-
-    def _splitter(self):
-        splitter = self.window.splitter
-        total = splitter.height()
-        self._move_splitter(int(self.rng.choice([0, total, int(self.rng.integers(0, max(1, total)))])))
-        return f"sizes {splitter.sizes()}"
-
-    def _move_splitter(self, target: int) -> None:
+    def move_splitter(self, target: int) -> None:
         """Drag the handle between the plots to ``target`` pixels from the splitter's top, with the mouse."""
         splitter = self.window.splitter
         handle = splitter.handle(1)
@@ -572,83 +340,3 @@ class RandomUser:
             drive.pause(10)
         QTest.mouseRelease(handle, QtCore.Qt.MouseButton.LeftButton, NONE, QtCore.QPoint(start.x(), start.y() + delta))
         drive.pause(15)
-
-    def _resize(self):
-        width, height = int(self.rng.integers(500, 1600)), int(self.rng.integers(380, 1000))
-        self.window.resize(width, height)
-        drive.pause(20)
-        return f"{width}x{height}"
-
-    def _math_toggle(self):
-        controls = self.window.math_controls
-        boxes = [controls.cursor_box, controls.tangent_box, controls.second_box, controls.comb_box, controls.hover_box]
-        choice = self._pick(len(boxes) + 1)
-        if choice == len(boxes):
-            controls.derivative_combo.setCurrentIndex(self._pick(3))
-            return f"basis derivative {controls.derivative_combo.currentIndex()}"
-        box = boxes[choice]
-        QTest.mouseClick(box, QtCore.Qt.MouseButton.LeftButton, NONE, QtCore.QPoint(6, box.height() // 2))
-        return f"{box.text()} -> {box.isChecked()}"
-
-    # -- rules: files -------------------------------------------------------------------------
-    def _export_image(self):
-        part = str(self.rng.choice(["both", "basis", "curve"]))
-        ext = ".svg" if self.rng.random() < 0.3 else ".png"
-        path = os.path.join(self.folder, f"export{ext}")
-        ok = self.window.file_actions.export_image(path, part, (240, 180))
-        if ok:
-            assert os.path.getsize(path) > 0
-        return f"{part}{ext}: {'written' if ok else 'refused'}"
-
-    def _save_and_load(self):
-        w = self.window
-        path = os.path.join(self.folder, "random.bspline.json")
-        curve = w.curve
-        assert w.file_actions.save_as(path)
-        assert same_bits(io.load(path), curve)
-        assert w.file_actions.open(path)
-        assert same_bits(w.curve, curve)
-        self.base = w.curve  # opening clears the history
-        return f"n = {curve.n}, d = {curve.degree}"
-
-    def _export_cad(self):
-        """File ▸ Export ▸ DXF spline, DXF polyline and SVG path, the dialogs answered; each file reads back to the curve."""
-        from exchange_checks import curve_fine, distance_to_polyline, svg_chain, svg_path_data
-
-        w = self.window
-        fa = w.file_actions
-        curve = w.curve
-        size = float(np.hypot(*np.ptp(curve.points, axis=0))) or 1.0
-        name = {"Export DXF spline": "cad.dxf", "Export DXF polyline": "cad-polyline.dxf", "Export SVG path": "cad.svg"}
-        paths = {}
-        fa.ask_save_path = lambda caption, suggested, filters: paths.setdefault(caption, os.path.join(self.folder, name[caption]))
-        fa.ask_polyline_tolerance = lambda suggested: suggested
-        fa.export_dxf_action.trigger()
-        (back,) = io.import_dxf(paths["Export DXF spline"])
-        t = np.linspace(*curve.domain, 257)
-        assert back.domain == curve.domain and np.abs(back.evaluate(t) - curve.evaluate(t)).max() <= 1e-12 * size
-        fa.export_dxf_polyline_action.trigger()
-        result = fa.last_export
-        import ezdxf
-
-        (pl,) = ezdxf.readfile(paths["Export DXF polyline"]).modelspace().query("LWPOLYLINE")
-        vertices = np.array(list(pl.vertices()))
-        if pl.closed:
-            vertices = np.concatenate([vertices, vertices[:1]])
-        assert result.max_deviation <= result.tolerance
-        assert distance_to_polyline(curve.evaluate(np.linspace(*curve.domain, 2001)), vertices).max() <= 1.001 * result.tolerance
-        fa.export_svg_action.trigger()
-        svg = fa.last_export
-        with open(paths["Export SVG path"], encoding="utf-8") as f:
-            chain = svg_chain(svg_path_data(f.read()))
-        ends = np.array([c[-1] for c in chain])
-        if svg.exact:  # a segment a span, from the Bezier pieces: each ends on the curve's point at a knot
-            lo, hi = curve.domain
-            at_knots = curve.evaluate(np.unique(curve.knots[(curve.knots >= lo) & (curve.knots <= hi)]))
-            gaps = np.hypot(*(ends[:, None, :] - at_knots[None, :, :]).transpose(2, 0, 1)).min(axis=1)
-            assert gaps.max() <= 1e-9 * size, f"an exact SVG segment ends {gaps.max():.3g} off the curve's knot points"
-        else:  # cubics within the tolerance: their ends lie on the curve
-            slack = 1.1 * svg.tolerance
-            assert distance_to_polyline(ends, curve_fine(curve, slack / 10)).max() <= slack
-        assert "Exported SVG path" in w.statusBar().currentMessage()
-        return f"d = {curve.degree}, n = {curve.n}: polyline {result.count} vertices, svg {svg.count} segments"

@@ -19,6 +19,7 @@ from PySide6.QtTest import QTest
 
 from bspline_editor import examples
 from bspline_editor.app import drive
+from random_rules import Rules
 from bspline_editor.editing.weights import MAX_WEIGHT, MIN_WEIGHT
 
 Key = QtCore.Qt.Key
@@ -42,25 +43,23 @@ def check_weights(window) -> None:
         assert curve.weights[i] != 1.0 and text == f"w={curve.weights[i]:.4g}", f"label of p{i} is {text!r}"
 
 
-def add_weight_rules(user) -> None:
-    """Register the weights' rules on ``user`` (a :class:`RandomUser`)."""
-    rules = WeightRules(user)
-    for name, weight in (("weight_spin", 4), ("alt_wheel", 4), ("weight_labels", 1), ("basis_kind", 1), ("open_circle", 1)):
-        user.rule(name, weight, getattr(rules, name))
+class WeightRules(Rules):
+    """Weights typed, stepped and wheeled; their labels; the basis kind; the circle."""
 
-
-class WeightRules:
-    def __init__(self, user):
-        self.user = user
-        self.window = user.window
-        self.rng = user.rng
+    RULES = (
+        ("weight_spin", 4),
+        ("alt_wheel", 4),
+        ("weight_labels", 1),
+        ("basis_kind", 1),
+        ("open_circle", 1),
+    )
 
     def _select_a_point(self) -> int | None:
         """Click a control point on screen unless one is selected; its index (None: no point on screen)."""
         selection = self.window.edit_gestures.selection
         if selection is not None and selection[0] == "point":
             return selection[1]
-        index, point = self.user._pick_visible("point")
+        index, point = self.user.pick_visible("point")
         if index is None:
             return None
         drive.click(self.window.curve_plot, point)
@@ -99,7 +98,7 @@ class WeightRules:
 
     def alt_wheel(self):
         w = self.window
-        index, point = self.user._pick_visible("point")
+        index, point = self.user.pick_visible("point")
         if index is None:
             return "no point on screen"
         before = w.curve
