@@ -7,7 +7,8 @@ from hypothesis import strategies as st
 
 from bspline_editor import examples
 from bspline_editor.core import Curve
-from bspline_editor.core.clamping import clamp_rows, clamped, is_clamped
+from bspline_editor.core.clamping import clamp_rows, clamped, closed_from_clamped, is_clamped
+from bspline_editor.core.knots import clamped_uniform_knots, multiplicity
 from exchange_checks import random_curve, size_of
 
 
@@ -78,6 +79,47 @@ def test_a_closed_curve_with_a_multiple_seam_knot():
     c = clamped(curve)
     same_curve(curve, c)
     assert c.knots[: d + 1].tolist() == [0.0] * (d + 1)
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), degree=st.integers(1, 7), rational=st.booleans())
+def test_a_clamped_closed_curve_closes_again(seed, degree, rational):
+    curve = random_curve(np.random.default_rng(seed), degree, True, rational)
+    back = closed_from_clamped(clamped(curve))
+    assert back is not None and back.closed and back.n == curve.n and back.degree == degree
+    assert back.rational == curve.rational
+    np.testing.assert_allclose(back.knots, curve.knots, rtol=0, atol=1e-14 * np.abs(curve.knots).max())
+    np.testing.assert_allclose(back.points, curve.points, rtol=0, atol=1e-12 * size_of(curve))
+    np.testing.assert_allclose(back.weights, curve.weights, rtol=1e-12)
+    same_curve(curve, back)
+
+
+def test_the_smoothest_closed_curve_is_found():
+    # the seam knot twice in a closed cubic (C1 there): a simple seam knot does not fit, the double one does
+    d, n = 3, 6
+    period = np.array([0.0, 0.0, 1.0, 2.5, 3.0, 4.0, 5.0])
+    T = period[-1]
+    knots = np.concatenate([period[n - d : n] - T, period, period[1 : d + 1] + T])
+    curve = Curve(np.random.default_rng(1).normal(size=(n, 2)), d, knots, closed=True)
+    back = closed_from_clamped(clamped(curve))
+    assert back.n == n and np.array_equal(back.knots, curve.knots)
+    np.testing.assert_allclose(back.points, curve.points, rtol=0, atol=1e-14)
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3])
+def test_a_corner_where_the_ends_meet_becomes_a_full_seam_knot(degree):
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], dtype=float)
+    open_curve = Curve(square, degree, clamped_uniform_knots(5, degree))
+    back = closed_from_clamped(open_curve)
+    assert back.closed and back.n == 4 and multiplicity(back.knots, back.domain[0]) == degree
+    same_curve(open_curve, back)
+
+
+def test_no_closed_curve_when_the_ends_do_not_meet_or_the_knots_are_not_clamped():
+    points = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
+    assert closed_from_clamped(Curve(points, 2, clamped_uniform_knots(4, 2))) is None
+    assert closed_from_clamped(Curve(np.vstack([points, points[:1]]), 2, np.arange(8.0))) is None  # not clamped
+    assert closed_from_clamped(Curve(points, 2, closed=True)) is None
 
 
 def test_not_a_curve_is_refused():

@@ -93,15 +93,45 @@ def test_a_polynomial_curve_has_no_weights(tmp_path):
     assert len(spline.weights) == 0 and not spline.dxf.flags & RATIONAL
 
 
-def test_a_closed_curve_comes_back_as_its_clamped_form(tmp_path):
-    curve = make("closed", 3, True, 11)
+@pytest.mark.parametrize("rational", [False, True])
+@pytest.mark.parametrize("degree", [1, 2, 3, 5])
+def test_a_closed_curve_comes_back_closed(tmp_path, degree, rational):
+    curve = make("closed", degree, rational, 11 + degree)
     path = tmp_path / "closed.dxf"
     io.export_dxf(curve, path)
+    flags = int(the_spline(path).dxf.flags)
+    assert flags & CLOSED and not flags & PERIODIC  # written clamped, as every reader takes it
     (back,) = io.import_dxf(path)
-    assert not back.closed and back.domain == curve.domain and back.degree == 3
-    assert np.array_equal(back.points[0], back.points[-1])
+    assert back.closed and back.n == curve.n and back.degree == degree and back.domain == curve.domain
+    assert back.rational == curve.rational
+    np.testing.assert_allclose(back.knots, curve.knots, rtol=0, atol=1e-14 * np.abs(curve.knots).max())
     t = np.linspace(*curve.domain, 1001)
     assert np.abs(back.evaluate(t) - curve.evaluate(t)).max() <= 1e-13 * size_of(curve)
+
+
+def _square_spline(flags: int):
+    def build(msp):
+        s = msp.add_spline()
+        s.dxf.degree = 3
+        s.dxf.flags = flags
+        s.control_points = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 0)]
+        s.knots = [0, 0, 0, 0, 1, 2, 2, 2, 2]
+    return build
+
+
+def test_a_closed_spline_with_a_corner_where_its_ends_meet_comes_back_closed(tmp_path):
+    # as FreeCAD writes a closed outline: clamped, flag 1, not smooth at the seam
+    (back,) = io.import_dxf(write_dxf(tmp_path / "corner.dxf", _square_spline(CLOSED)))
+    assert back.closed and back.n == 4 and back.degree == 3 and back.domain == (0.0, 2.0)
+    assert np.count_nonzero(back.knots == 0.0) == 3  # the seam: a triple knot, the corner kept
+    t = np.linspace(0.0, 2.0, 401)
+    as_open = Curve([[0, 0], [1, 0], [1, 1], [0, 1], [0, 0]], 3, [0, 0, 0, 0, 1, 2, 2, 2, 2])
+    assert np.abs(back.evaluate(t) - as_open.evaluate(t)).max() <= 1e-14
+
+
+def test_an_open_spline_whose_ends_meet_stays_open(tmp_path):
+    (back,) = io.import_dxf(write_dxf(tmp_path / "open.dxf", _square_spline(0)))
+    assert not back.closed and back.n == 5
 
 
 def test_knot_tolerance_is_the_resolution_of_the_knots():

@@ -22,6 +22,10 @@ coefficients ``p_{i mod n}`` on the ``n + 2d + 1`` knots) and comes out as an
 open clamped curve whose first and last control points are one point (set equal
 exactly; they agree to rounding). Rational curves are clamped in homogeneous
 coordinates ``(w x, w y, w)`` (P&T §5.2). Pure numpy.
+
+:func:`closed_from_clamped` goes back: the closed curve whose clamped form a
+given open clamped curve is, when its seam is smooth (the "unclamping" of P&T
+§12.3, done here as the inverse of the same insertions).
 """
 
 from __future__ import annotations
@@ -31,8 +35,9 @@ import numpy as np
 from .curve import Curve, check_curve
 from .insertion import boehm
 from .knots import multiplicity
+from .periodic import period_knots
 
-__all__ = ["clamped", "clamp_rows", "is_clamped"]
+__all__ = ["clamped", "clamp_rows", "closed_from_clamped", "is_clamped"]
 
 
 def is_clamped(curve: Curve) -> bool:
@@ -105,3 +110,71 @@ def clamped(curve: Curve) -> Curve:
         if weights is not None:
             weights[-1] = weights[0]
     return Curve(points, d, knots, weights=weights)
+
+
+def closed_from_clamped(curve: Curve, rtol: float = 1e-9) -> Curve | None:
+    """The smoothest closed curve whose :func:`clamped` form is ``curve``, or ``None`` if there is none.
+
+    ``curve`` is an open clamped curve of degree ``d`` with ``N`` control points
+    whose first and last meet (the seam). A closed curve whose seam knot has
+    multiplicity ``m`` (so that it is ``C^(d-m)`` there) has ``n = N - d - 1 + m``
+    points; the knots of its period are ``curve``'s end knot ``a`` ``m`` times,
+    every knot inside, and the end knot ``b``, extended periodically. Clamping is
+    linear in the points (homogeneous rows for a rational curve): the same Boehm
+    insertions (:func:`clamp_rows`) applied to the unit rows give the ``N x n``
+    matrix, and the points are its least-squares solution. The rows no insertion
+    makes are the points themselves and are taken as they are, bit for bit.
+    ``m = 1, 2, ..`` are tried in turn, and the first answer whose clamped form is
+    ``curve`` within ``rtol`` of the curve's size (weights within ``rtol``) is
+    returned. ``m = d`` always fits a curve whose ends meet: a seam with a corner
+    comes back as a ``d``-fold knot.
+    """
+    curve = check_curve(curve)
+    if not is_clamped(curve):
+        return None
+    d, N = curve.degree, curve.n
+    points, w = curve.points, curve.weights
+    size = float(np.ptp(points, axis=0).max()) or 1.0
+    if np.abs(points[0] - points[-1]).max() > rtol * size or abs(w[0] - w[-1]) > rtol * w[0]:
+        return None
+    k = curve.knots
+    rows = np.column_stack([points * w[:, None], w]) if curve.rational else points
+    for m in range(1, d + 1):
+        closed = _closed_with_seam(curve, rows, np.concatenate([[k[d]] * m, k[d + 1 : N], [k[N]]]))
+        if closed is not None:
+            again = clamped(closed)
+            if np.abs(again.points - points).max() <= rtol * size and np.abs(again.weights / w - 1.0).max() <= rtol:
+                return closed
+    return None
+
+
+def _closed_with_seam(curve: Curve, rows: np.ndarray, period: np.ndarray) -> Curve | None:
+    """The closed curve on the knots of one ``period`` that clamps closest to ``curve`` (least squares), if valid."""
+    d, N = curve.degree, curve.n
+    n = len(period) - 1
+    if n < 2:
+        return None
+    U = period_knots(period, d)
+    unit = np.eye(n)[np.arange(n + d) % n]  # the unrolled rows p_{i mod n}, as unit vectors
+    try:
+        V, M, kept = clamp_rows(U, unit, d)
+    except (ValueError, IndexError):
+        return None
+    k = curve.knots
+    if M.shape != (N, n) or V.shape != k.shape or np.abs(V - k).max() > 4 * np.finfo(float).eps * np.abs(k).max():
+        return None
+    solved = np.linalg.lstsq(M, rows, rcond=None)[0]
+    own = kept >= 0  # rows that are a point of the closed curve itself
+    if curve.rational:
+        if not np.all(solved[:, 2] > 0):
+            return None
+        weights = solved[:, 2].copy()
+        points = solved[:, :2] / weights[:, None]
+        weights[kept[own] % n] = curve.weights[own]
+    else:
+        points, weights = solved, None
+    points[kept[own] % n] = curve.points[own]
+    try:
+        return Curve(points, d, U, closed=True, weights=weights)
+    except ValueError:
+        return None

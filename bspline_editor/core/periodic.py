@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["copies", "unroll", "cut_period", "track_insert", "track_remove_knot"]
+__all__ = ["copies", "unroll", "cut_period", "period_knots", "track_insert", "track_remove_knot"]
 
 
 def copies(n: int, degree: int) -> range:
@@ -47,6 +47,15 @@ def unroll(knots: np.ndarray, rows: np.ndarray, degree: int, periods: int | None
     K[o + len(knots) - 1 :] = np.maximum.accumulate(K[o + len(knots) - 1 :])
     C = rows[np.arange(-o, len(K) - d - 1 - o) % n]
     return K, C, o
+
+
+def period_knots(k: np.ndarray, degree: int) -> np.ndarray:
+    """The ``n + 2d + 1`` knots of a closed curve from the ``n + 1`` knots ``t_d .. t_{n+d}`` of one period
+    (``t_{j+n} = t_j + T``, ``T = t_{n+d} - t_d``; ObjectARX's periodic form stores just these)."""
+    k = np.asarray(k, dtype=float)
+    n, d = len(k) - 1, degree
+    T = k[-1] - k[0]
+    return np.concatenate([k[n - d : n] - T, k, k[1 : d + 1] + T])
 
 
 def cut_period(K: np.ndarray, C: np.ndarray, start: int, n: int, degree: int):

@@ -24,7 +24,7 @@ spline is drawn with extra arcs outside its domain. FreeCAD's importers hand the
 knots to OpenCASCADE as a non-periodic curve (the Python one always, the C++ one
 unless the flags are exactly 2), and FreeCAD's writer too sets flag 1 for a curve
 whose ends meet, 2 only for OCC's own periodic form. A clamped spline is the form
-every reader evaluates alike; it only loses the record that the seam is smooth.
+every reader evaluates alike. Read back, it is closed again (below).
 
 The knot tolerance (42) is written as ``10^(e - 16)`` for knots up to ``10^(e+1)``
 in magnitude: about the spacing of doubles there, so a reader that compares or
@@ -36,6 +36,11 @@ are left unset (``$INSUNITS`` 0): coordinates are the curve's own.
 **What is read.** :func:`import_dxf` takes every SPLINE of the model space. Control
 points, knots and weights are taken exactly (no knots: clamped uniform ones; the
 ObjectARX periodic form with ``n + 1`` knots and flag 2 becomes a closed curve). A
+clamped spline with flag 1 (closed) whose ends meet becomes the smoothest closed
+curve whose clamped form it is
+(:func:`bspline_editor.core.clamping.closed_from_clamped`): a curve this module
+wrote comes back with its own points and knots, to rounding; a closed outline with a
+corner where its ends meet gets a ``d``-fold knot there. A
 spline given only by fit points is interpolated by
 :func:`bspline_editor.core.fitting.interpolation` (chordal parameters, closed when
 flag 1 is set); its end tangents are not used.
@@ -52,8 +57,9 @@ import numpy as np
 
 from ..core import Curve, clamped_uniform_knots
 from ..core.approximation import polyline_within
-from ..core.clamping import clamped
+from ..core.clamping import clamped, closed_from_clamped
 from ..core.fitting import interpolation
+from ..core.periodic import period_knots
 from .errors import DocumentError
 from .export_result import ExportResult
 from .files import write_atomic
@@ -194,15 +200,6 @@ def _planar(name: str, label: str, xyz: np.ndarray, what: str) -> np.ndarray:
     return np.ascontiguousarray(xyz[:, :2])
 
 
-def _periodic_knots(k: np.ndarray, d: int) -> np.ndarray:
-    """The ``n + 2d + 1`` knots of a closed curve from the ``n + 1`` of one period (ObjectARX's periodic form)."""
-    n = len(k) - 1
-    T = k[-1] - k[0]
-    before = k[n - d : n] - T
-    after = k[1 : d + 1] + T
-    return np.concatenate([before, k, after])
-
-
 def _from_control_points(name, label, spline, d: int) -> Curve:
     points = _planar(name, label, np.asarray(spline.control_points, dtype=float).reshape(-1, 3), "control points")
     n = len(points)
@@ -217,12 +214,15 @@ def _from_control_points(name, label, spline, d: int) -> Curve:
     if knots.size == 0:
         return Curve(points, d, clamped_uniform_knots(n, d), weights=w)
     if knots.size == n + 1 and flags & PERIODIC:
-        return Curve(points, d, _periodic_knots(knots, d), closed=True, weights=w)
+        return Curve(points, d, period_knots(knots, d), closed=True, weights=w)
     if knots.size != n + d + 1:
         raise DocumentError(
             f"{name}: {label} has {knots.size} knots, but {n} control points of degree {d} need n + d + 1 = {n + d + 1}"
         )
-    return Curve(points, d, knots, weights=w)
+    curve = Curve(points, d, knots, weights=w)
+    if flags & CLOSED:  # closed and clamped, as we write it: closed again if the seam is smooth
+        return closed_from_clamped(curve) or curve
+    return curve
 
 
 def _from_fit_points(name, label, spline, d: int) -> Curve:
