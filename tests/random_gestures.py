@@ -38,12 +38,7 @@ class GestureRules(Rules):
             return "no point on screen"
         other = self.user.point_on_screen((index + 1) % w.curve.n)
         end, kind = self.user.drag_end(start, other, horizontal=False)
-        escape = int(self.rng.integers(1, 5)) if self.rng.random() < 0.15 else None
-        before = w.curve
-        escaped = self.user.drag(w.curve_plot, start, end, escape)
-        self.user.note(f"p{index} {kind}{' esc' if escape else ''}{' (before the drag began)' if escape and not escaped else ''}")
-        if escaped:
-            assert w.curve is before, "Esc did not put the point back"
+        self.user.note(f"p{index} {kind}" + self.user.drag_maybe_escaped(w.curve_plot, start, end, lambda: w.curve, "point"))
         return None
 
     def knot_drag(self):
@@ -54,12 +49,7 @@ class GestureRules(Rules):
             return "no knot on screen"
         neighbour = self.user.knot_on_screen(min(len(knots) - 1, index + 1)) if self.rng.random() < 0.5 else self.user.knot_on_screen(max(0, index - 1))
         end, kind = self.user.drag_end(start, neighbour, horizontal=True)
-        escape = int(self.rng.integers(1, 5)) if self.rng.random() < 0.15 else None
-        before = w.curve
-        escaped = self.user.drag(w.basis_plot, start, end, escape)
-        self.user.note(f"t{index} {kind}{' esc' if escape else ''}{' (before the drag began)' if escape and not escaped else ''}")
-        if escaped:
-            assert w.curve is before, "Esc did not put the knot back"
+        self.user.note(f"t{index} {kind}" + self.user.drag_maybe_escaped(w.basis_plot, start, end, lambda: w.curve, "knot"))
         return None
 
     def cursor_drag(self):

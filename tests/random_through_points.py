@@ -123,12 +123,8 @@ class ThroughPointsRules(Rules):
         index, start = visible[int(self.rng.integers(len(visible)))]
         neighbour = dict(visible).get(index + 1)
         end, kind = self.user.drag_end(start, neighbour, horizontal=False)
-        escape = int(self.rng.integers(1, 5)) if self.rng.random() < 0.15 else None
-        before = self.window.document.drawing
-        escaped = self.user.drag(self.window.curve_plot, start, end, escape)
-        if escaped:
-            assert self.window.document.drawing is before, "Esc did not put the data point back"
-        return f"q{index} {kind}{' esc' if escape else ''}"
+        drawing = lambda: self.window.document.drawing  # noqa: E731
+        return f"q{index} {kind}" + self.user.drag_maybe_escaped(self.window.curve_plot, start, end, drawing, "data point")
 
     def data_point_delete(self):
         if not self._enter_mode():

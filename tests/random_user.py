@@ -299,6 +299,17 @@ class RandomUser:
         drive.pause(12)
         return escaped
 
+    def drag_maybe_escaped(self, plot, start: QtCore.QPoint, end: QtCore.QPoint, state: Callable[[], object], what: str) -> str:
+        """A drag from ``start`` to ``end``, with Esc after a random move one time in seven or so; Esc must leave
+        ``state()`` (the curve, the drawing) as it was. Returns the note's ending: `` esc``, and whether Esc
+        came before the drag began."""
+        escape = int(self.rng.integers(1, 5)) if self.rng.random() < 0.15 else None
+        before = state()
+        escaped = self.drag(plot, start, end, escape)
+        if escaped:
+            assert state() is before, f"Esc did not put the {what} back"
+        return (" esc" if escape else "") + (" (before the drag began)" if escape and not escaped else "")
+
     def key(self, key, modifiers=NONE) -> None:
         QTest.keyClick(self.window.curve_plot, key, modifiers)
         drive.pause(5)

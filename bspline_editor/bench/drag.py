@@ -31,16 +31,13 @@ dragged point's (or knot's) row in view, so that its row repaints at every
 move; the forced repaint then includes the table. Compare a run with and
 without ``--table`` for the cost the table adds per move.
 
-``--rational`` runs the point and knot drags on the same curve with weights as
-well (random weights 0.5 to 2, their labels shown), in the same rounds, and adds ``rational`` (the same figures) and
-``rational_vs_nonrational`` (the p95 ratios at the largest n, forced and
-through the event loop) to the JSON.
+``--rational`` also drags the same curves with weights (random, 0.5 to 2, their
+labels shown) in the same rounds, and adds ``rational`` (the same figures) and
+``rational_vs_nonrational`` (the p95 ratios at the largest n) to the JSON.
 
-Every window is made first; then each runs its drags once per round, the
-windows taking turns, ``--rounds`` times (default 3), and a figure's median and
-p95 are over the steps of all rounds. The machine's speed changes over minutes;
-taking turns makes the sizes and the two curves see it alike, so a ratio
-(growth, rational over non-rational) compares the code, not the minute.
+Every window is made first; then they take turns, ``--rounds`` times (default
+3), and a figure is over the steps of all rounds: the machine's speed drifts
+over minutes, and taking turns makes every size and curve see it alike.
 
 Between steps the benchmark waits (untimed) 12 ms, because pyqtgraph drops
 mouse moves closer than 10 ms.
@@ -335,8 +332,8 @@ def main(argv=None) -> int:
         }
 
     summary = {
-        **section(""), "steps": steps, "rounds": args.rounds, "degree": degree, "construction": list(parts), "through_n": THROUGH_N,
-        "table": args.table,
+        **section(""), "steps": steps, "rounds": args.rounds, "degree": degree, "construction": list(parts),
+        "through_n": THROUGH_N, "table": args.table,
         "event_loop": section("_event_loop"),
     }  # fmt: skip
     if args.rational:

@@ -165,7 +165,7 @@ class LodSampler:
             self._rational_values = np.empty_like(values)
             self._rational_dirty = [(0, self.span_count)]
         d = curve.degree
-        w = curve.coefficient_weights * weight_scale(curve.weights)
+        w = curve.coefficient_weights * weight_scale(curve.weights) if self._rational_dirty else None
         for lo, hi in self._rational_dirty:
             sl = self.block_samples(lo, hi)
             columns = np.repeat(np.arange(lo, hi), self.counts[lo:hi])[:, None] + np.arange(d + 1)
