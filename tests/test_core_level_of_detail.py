@@ -14,6 +14,7 @@ turns warnings into errors.
 from __future__ import annotations
 
 import warnings
+from math import comb
 
 import numpy as np
 import pytest
@@ -22,6 +23,7 @@ from hypothesis import strategies as st
 
 from bspline_editor import examples
 from bspline_editor.core import Curve, LodSampler
+from bspline_editor.core.chords import chord_deviation
 from bspline_editor.core.level_of_detail import (
     MOST,
     apply_plan,
@@ -273,3 +275,50 @@ def test_basis_plot_polylines_stay_within_half_a_pixel(zoom):
             pts = np.stack([xt, true / LD(py)], axis=-1)
             worst = max(worst, float(segment_distance(pts, a[:, None, :], c[:, None, :]).max()))
     assert worst <= 0.5, worst
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), degree=st.integers(2, 5), rational=st.booleans())
+def test_chord_deviation_bounds_the_piece(seed, degree, rational):
+    """The convex hull bound: no point of a (rational) Bezier piece is farther from its chord than it says."""
+    rng = np.random.default_rng(seed)
+    X = rng.normal(scale=rng.uniform(0.1, 5.0), size=(20, degree + 1, 2))
+    X[:3, -1] = X[:3, 0]  # chords of zero length
+    w = rng.uniform(0.01, 100.0, size=(20, degree + 1)) if rational else np.ones((20, degree + 1))
+    v = np.linspace(0.0, 1.0, 201)
+    B = np.array([comb(degree, j) * v**j * (1 - v) ** (degree - j) for j in range(degree + 1)]).T  # (201, m+1)
+    weighted = B[None] * w[:, None, :]
+    points = np.einsum("kvj,kjd->kvd", weighted, X) / weighted.sum(axis=2)[..., None]
+    distance = segment_distance(points, X[:, None, 0], X[:, None, -1]).max(axis=1)
+    bound = chord_deviation(X)
+    assert np.all(distance <= bound * (1 + 1e-12) + 1e-12)
+    assert np.all(bound <= distance + np.abs(X).max() * 4.0)  # not vacuous: a few sizes at most
+
+
+def test_a_rational_curve_of_tiny_pieces_gets_one_chord_a_piece():
+    """1000 points with weights 0.5 .. 2, the whole curve on screen: spans of a pixel or two. The second
+    derivative bound grows with the spread of the weights and asked for 5 samples a span; the hull bound
+    says one chord is within the tolerance, and the drawing stays within half a pixel."""
+    plain = examples.wave(1000, 3)
+    rng = np.random.default_rng(7)
+    curve = Curve(plain.points, 3, plain.knots, weights=rng.uniform(0.5, 2.0, plain.n))
+    x0, y0 = curve.points.min(axis=0)
+    x1, y1 = curve.points.max(axis=0)
+    px = max((x1 - x0) / WIDTH, (y1 - y0) / HEIGHT)
+    rect, pixel = (x0, x0 + WIDTH * px, y0, y0 + HEIGHT * px), (px, px)
+    plan = curve_plan(curve, rect, pixel)
+    assert plan.counts[plan.visible].mean() < 2.5
+    X = curve_pixels(curve, rect, pixel)
+    length = np.hypot(*np.diff(X, axis=1).transpose(2, 0, 1)).sum(axis=1)
+    one = plan.visible & (plan.counts == 2) & (length > 1.0)
+    assert one.sum() > 100  # pieces drawn as one chord that the derivative bound alone would have split
+    sampler = laid_out(curve, rect, pixel)
+    errors = chord_errors(curve, sampler, rect, pixel)
+    assert errors.size and errors.max() <= 0.5 + rounding_px(curve, pixel)
+
+
+def curve_pixels(curve: Curve, rect, pixel) -> np.ndarray:
+    """The projected Bezier control points of every span, in pixels of the view."""
+    Q = curve.pieces.bezier(0)
+    P = Q[..., :2] / Q[..., 2:] if Q.shape[-1] == 3 else Q
+    return (P - np.array([rect[0], rect[2]])) / np.array(pixel)

@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
-from PySide6 import QtCore, QtGui
+from PySide6 import QtCore, QtGui, QtWidgets
 
 from bspline_editor import examples
 from bspline_editor.app import MainWindow
-from bspline_editor.app.drive import drag, viewport_point
+from bspline_editor.app.drive import drag, move, pause, press, release, viewport_point
 
 
 @pytest.fixture
@@ -238,3 +238,62 @@ def test_escape_cancels_a_drag(window, qtbot, which):
     assert not window.document.can_undo()
     assert not window.basis_view.drag_label.isVisible()
     assert widget.getPlotItem().getViewBox().viewRange() == view_range  # and the view did not pan
+
+
+def _picture(plot) -> np.ndarray:
+    """The plot's viewport as painted now, ``(h, w, 4)`` bytes."""
+    plot.viewport().repaint()
+    image = plot.viewport().grab().toImage().convertToFormat(QtGui.QImage.Format.Format_ARGB32)
+    h, w = image.height(), image.width()
+    rows = np.frombuffer(image.constBits(), dtype=np.uint8, count=h * image.bytesPerLine()).reshape(h, -1)
+    return rows[:, : 4 * w].reshape(h, w, 4).astype(int)
+
+
+def _drawn_the_same_without_cache(plot, items) -> bool:
+    """The cached items paint what they paint directly, to the rounding of blending their antialiased
+    edges twice (at most 2 of 255 in a channel)."""
+    from_cache = _picture(plot)
+    modes = [item.cacheMode() for item in items]
+    for item in items:
+        item.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.NoCache)
+    direct = _picture(plot)
+    for item, mode in zip(items, modes):
+        item.setCacheMode(mode)
+    return np.abs(direct - from_cache).max() <= 2
+
+
+def test_what_a_drag_leaves_still_is_drawn_from_its_cache_as_it_is(window):
+    """A knot drag leaves the points where they are: the pentagons and the polygon are blitted from their
+    device cache, and the picture is the one they draw themselves. A point drag leaves the knots and the
+    basis functions: those are cached, the points drawn directly. A new view draws everything directly."""
+    cached = QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache
+    view = window.curve_view
+    items = (view.point_markers, view.polygon_item)
+    basis_items = (window.basis_view.curves, window.basis_view.knot_dots)
+    start = knot_point(window, 5)
+    press(window.basis_plot, start)
+    for dx in (4, 10, 20, 30):
+        pause(15)
+        move(window.basis_plot, QtCore.QPoint(start.x() + dx, start.y()))
+    assert window.curve.knots[5] != 3.0  # the knot moved, the points did not
+    assert all(item.cacheMode() == cached for item in items)
+    assert not any(item.cacheMode() == cached for item in basis_items)  # the knot and its functions move
+    assert _drawn_the_same_without_cache(window.curve_plot, items)
+    release(window.basis_plot, QtCore.QPoint(start.x() + 30, start.y()))
+    p = point_point(window, 3)
+    press(window.curve_plot, p)
+    moved = 0
+    for dy in (4, 10, 20, 30):
+        pause(15)
+        before = window.curve
+        move(window.curve_plot, QtCore.QPoint(p.x(), p.y() + dy))
+        if window.curve is not before:  # they change at every move: drawn directly
+            moved += 1
+            assert all(item.cacheMode() != cached for item in items)
+            assert all(item.cacheMode() == cached for item in basis_items)
+    assert _drawn_the_same_without_cache(window.basis_plot, basis_items)
+    release(window.curve_plot, QtCore.QPoint(p.x(), p.y() + 30))
+    assert moved >= 2
+    window.basis_view.view_box.scaleBy((0.5, 1.0))
+    assert not any(item.cacheMode() == cached for item in basis_items)
+    assert not np.array_equal(window.curve.points[3], examples.figure_6_7().points[3])

@@ -6,6 +6,9 @@ arc it stands for. :func:`second_derivative_bound` bounds ``|C''|`` from the
 piece's control points alone (for a polynomial piece the Bezier second
 differences, for a rational one the quotient rule on the homogeneous
 differences), so :func:`sample_counts` can pick ``P`` before anything is sampled.
+A piece short enough on screen for one chord is also tested by the convex hull
+property (:func:`chord_deviation`): that bound is much tighter for a rational
+piece, whose derivative bound grows with the spread of its weights.
 Coordinates are expected in pixels (clipped by the caller), so nothing here
 overflows. Reductions over the few control points of each piece are loops of
 whole-array operations: numpy's own reduction over a short middle axis is many
@@ -16,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["counts_for", "norms", "over_points", "sample_counts", "second_derivative_bound"]
+__all__ = ["chord_deviation", "counts_for", "norms", "over_points", "sample_counts", "second_derivative_bound"]
 
 
 def second_derivative_bound(X: np.ndarray, w: np.ndarray | None) -> np.ndarray:
@@ -67,11 +70,44 @@ def norms(v: np.ndarray) -> np.ndarray:
     return np.abs(v[..., 0])
 
 
+def chord_deviation(X: np.ndarray) -> np.ndarray:
+    """How far pieces with control points ``X`` ``(K, m+1, 2)`` can be from their chords ``X_0 X_m``.
+
+    A Bezier piece lies in the convex hull of its control points, a rational one
+    with positive weights in that of its projected control points (the convex hull
+    property: Piegl & Tiller, *The NURBS Book*, chapter 1 for Bezier and rational
+    Bezier curves), and the distance to a segment is convex: so
+    ``max_j dist(X_j, X_0 X_m)`` bounds the distance of every point of the piece
+    from the one chord through its ends.
+    """
+    a = X[:, 0]
+    ab = X[:, -1] - a
+    length2 = np.einsum("kd,kd->k", ab, ab)
+    scale = np.divide(1.0, length2, out=np.zeros_like(length2), where=length2 > 0)  # a point-like chord: s = 0
+    worst = np.zeros(len(X))
+    for j in range(1, X.shape[1] - 1):
+        v = X[:, j] - a
+        s = np.clip(np.einsum("kd,kd->k", v, ab) * scale, 0.0, 1.0)
+        np.maximum(worst, norms(v - s[:, None] * ab), out=worst)
+    return worst
+
+
 def sample_counts(X: np.ndarray, w: np.ndarray | None, tolerance: float, px_per_segment: float, most: int) -> np.ndarray:
     """Samples (2 .. ``most``) for pieces with control points ``X`` in pixels: every chord's sag under
-    ``tolerance`` pixels and its length under ``px_per_segment`` pixels of the control polygon."""
+    ``tolerance`` pixels and its length under ``px_per_segment`` pixels of the control polygon.
+
+    A piece whose control polygon is at most ``px_per_segment`` long and within
+    ``tolerance`` of its chord (:func:`chord_deviation`) is that one chord: 2
+    samples, whatever its second derivative bound says. Only for one chord: the
+    piece may double back inside its hull, so shorter chords need the bound.
+    """
     length = over_points(np.add, norms(np.diff(X, axis=1)))
-    return counts_for(length, second_derivative_bound(X, w), tolerance, px_per_segment, most)
+    bound = second_derivative_bound(X, w)
+    short = np.flatnonzero((length <= px_per_segment) & (bound > 8.0 * tolerance))  # the bound asks for more than one chord
+    if short.size:
+        flat = short[chord_deviation(X[short]) <= tolerance]
+        bound[flat] = 0.0
+    return counts_for(length, bound, tolerance, px_per_segment, most)
 
 
 def counts_for(length: np.ndarray, bound: np.ndarray, tolerance: float, px_per_segment: float, most: int) -> np.ndarray:

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore
 
 from ...core import Curve, LodSampler
 from ...core.level_of_detail import Plan, basis_plan
@@ -70,7 +70,7 @@ class BasisView(PlotView):
         )
         self.domain_region.setZValue(-10)
         self.add_item(self.domain_region)
-        self.curves = Polylines([cosmetic_pen(colour) for colour in BASIS_COLOURS], cached=True)
+        self.curves = Polylines([cosmetic_pen(colour) for colour in BASIS_COLOURS])
         self.add_item(self.curves)
         self.knot_dots = Markers("o", 9, brush=KNOT_RED, draggable=True, horizontal_only=True)
         self.knot_dots.setZValue(10)
@@ -79,6 +79,7 @@ class BasisView(PlotView):
         self.drag_label.setZValue(20)
         self.drag_label.hide()
         self._connect_drags(self.knot_dots)
+        self.still_items = (self.curves, self.knot_dots)  # blitted while only points move
 
         self.rational_shown = True  #: draw R_{d,j} for a rational curve (False: the B-splines b_{d,j})
         self._show_layout(document.curve)
@@ -126,6 +127,9 @@ class BasisView(PlotView):
         return self.knot_dots.scene_position(index)
 
     # -- document -> plot ---------------------------------------------------
+    def _leaves_still(self, diff) -> bool:
+        return not (diff.layout or diff.knots.size or diff.weights.size)
+
     def _follow(self, change: Change) -> None:
         diff, curve = change.diff, change.curve
         if diff.layout:
@@ -251,8 +255,6 @@ class BasisView(PlotView):
 
     # -- mouse -> gesture -----------------------------------------------------
     def _begin_gesture(self, index: int, x: float, y: float) -> KnotDrag:
-        # every move of a knot redraws the functions: their device cache would be drawn and then blitted
-        self.curves.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.NoCache)
         return KnotDrag(self.document, index, x)
 
     def _move_gesture(self, gesture: KnotDrag, x: float, y: float) -> None:
@@ -264,4 +266,3 @@ class BasisView(PlotView):
 
     def _gesture_ended(self) -> None:
         self.drag_label.hide()
-        self.curves.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)

@@ -10,7 +10,9 @@ the core's plan for the view (:func:`~bspline_editor.core.level_of_detail.curve_
 each span gets samples over the part of it on screen, as many as keep every
 chord within a fraction of a pixel of the curve, so it is smooth at any zoom
 while the number of drawn points stays set by the screen; a point or knot move
-recomputes only the spans it reaches.
+recomputes only the spans it reaches. While changes leave the control points
+where they are (a knot drag), the pentagons and the polygon are blitted from
+their device cache (:meth:`PlotView._cache_still`).
 """
 
 from __future__ import annotations
@@ -50,6 +52,7 @@ class CurveView(PlotView):
             item.setZValue(z)
             self.add_item(item)
         self._connect_drags(self.point_markers)
+        self.still_items = (self.point_markers, self.polygon_item)
 
         self.sampler = LodSampler(document.curve, with_points=True)
         self._plan_of = None  # (plan, view rect, pixel size) of the last plan, for the next one during a drag
@@ -105,6 +108,9 @@ class CurveView(PlotView):
         self.point_markers.set_style(**POINT_LOOK[editable])
         self.point_markers.unsetCursor()
         self.polygon_item.set_pens([cosmetic_pen(POLYGON_COLOUR[editable])])
+
+    def _leaves_still(self, diff) -> bool:
+        return not (diff.layout or diff.points_moved or diff.weights.size)  # (weights: the points are drawn anew)
 
     def _redraw_all(self) -> None:
         self._follow_mode(self.document.drawing)

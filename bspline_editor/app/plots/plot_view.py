@@ -16,6 +16,12 @@ A view's ``snapping`` (an :class:`~bspline_editor.editing.snapping.Snapping`,
 or ``None``) is the snap rule its drags pass to the gesture, and
 :meth:`PlotView.drag_modifiers` the keyboard modifiers of the move (Shift).
 
+Items that a change leaves as they are (the control points during a knot
+drag, the knots and the basis functions during a point drag) are drawn from
+their device cache: one blit a repaint instead of a symbol per point (0.5 ms of
+a 1.9 ms repaint of the curve plot at n = 1000). A change that reaches them, or
+a new view, draws them directly again, so no cache is rendered for one paint.
+
 A view whose plot has no pixels (a splitter collapsed to zero) draws and
 computes nothing and catches up when it gets its size back.
 """
@@ -24,7 +30,7 @@ from __future__ import annotations
 
 import math
 
-from PySide6 import QtCore
+from PySide6 import QtCore, QtWidgets
 
 from ...core.level_of_detail import Plan, apply_plan
 from ...document import Change, Document
@@ -38,7 +44,8 @@ class PlotView(QtCore.QObject):
 
     Subclasses implement :meth:`_follow` (a change of the document),
     :meth:`_plan` and :meth:`_laid_out` (level of detail),
-    :meth:`_redraw_all` (everything, e.g. after the view got its size back) and,
+    :meth:`_redraw_all` (everything, e.g. after the view got its size back),
+    :meth:`_leaves_still` (which changes leave :attr:`still_items` as they are) and,
     for a drag, :meth:`_begin_gesture` and :meth:`_move_gesture`.
     """
 
@@ -53,6 +60,7 @@ class PlotView(QtCore.QObject):
         self.sampler = None
         self._title = None
         self._stale = False  # a change arrived while the plot had no pixels
+        self.still_items = ()  # drawn from their device cache while changes leave them as they are
 
     def _start_following(self) -> None:
         """Connect to the view's range and size and to the document (call at the end of ``__init__``)."""
@@ -103,10 +111,23 @@ class PlotView(QtCore.QObject):
         if self.pixel_size() is None:
             self._stale = True  # nothing to draw into; catch up when the plot gets pixels
             return
+        self._cache_still(self._leaves_still(change.diff))
         self._follow(change)
 
     def _follow(self, change: Change) -> None:
         raise NotImplementedError
+
+    def _leaves_still(self, diff) -> bool:
+        """Whether a change with ``diff`` leaves :attr:`still_items` as they are."""
+        return False
+
+    def _cache_still(self, still: bool) -> None:
+        """Draw :attr:`still_items` from their device cache if ``still``, else directly."""
+        modes = QtWidgets.QGraphicsItem.CacheMode
+        mode = modes.DeviceCoordinateCache if still else modes.NoCache
+        for item in self.still_items:
+            if item.cacheMode() != mode:
+                item.setCacheMode(mode)
 
     def _redraw_all(self) -> None:
         raise NotImplementedError
@@ -135,6 +156,7 @@ class PlotView(QtCore.QObject):
         return True
 
     def _view_changed(self, *args) -> None:
+        self._cache_still(False)  # a cache would be rendered anew at every step of a zoom
         if self.pixel_size() is None:
             return
         if self._stale:

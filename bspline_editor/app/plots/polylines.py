@@ -6,9 +6,9 @@ after the data changed). The editor's lines change under the mouse at every
 move and are never clicked, so this item only keeps a path per pen, the
 bounds, and an empty shape (the scene's hover search skips it). Twelve
 ``PlotCurveItem``s for the basis plot cost about as much Python per repaint as
-drawing the lines; one item with one path per colour halves that. With
-``cached=True`` (lines that rarely change, like the basis functions during a
-point drag) the device-coordinate cache makes such a repaint one blit.
+drawing the lines; one item with one path per colour halves that. Lines that
+a change leaves as they are (the basis functions during a point drag) are
+blitted from the device cache the view turns on (:meth:`.PlotView._cache_still`).
 
 All pens should be cosmetic and 1 px wide (:func:`.palette.cosmetic_pen`):
 wider pens are many times slower in Qt's raster painter.
@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6 import QtGui, QtWidgets
+from PySide6 import QtGui
 
 from .bounds import PaddedBounds
 
@@ -65,7 +65,7 @@ def polyline_path(x: np.ndarray, y: np.ndarray, connect: np.ndarray | None = Non
 class Polylines(PaddedBounds):
     """``len(pens)`` polylines, each broken into pieces by a connect array, drawn with their own pens."""
 
-    def __init__(self, pens, antialias: bool = True, cached: bool = False):
+    def __init__(self, pens, antialias: bool = True):
         super().__init__()
         self.pens = list(pens)
         self._data = [(np.zeros(0), np.zeros(0))] * len(self.pens)
@@ -73,8 +73,6 @@ class Polylines(PaddedBounds):
         self._paths = [QtGui.QPainterPath() for _ in self.pens]
         self._bounds = [None] * len(self.pens)
         self.antialias = bool(antialias)
-        if cached:
-            self.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
 
     # -- data ---------------------------------------------------------------
     def set_line(self, k: int, x, y, connect=None) -> None:
