@@ -132,6 +132,24 @@ def test_a_closed_rational_curve_draws_R_that_sum_to_one_and_the_combo_switches_
     assert view.draws_rational() and drawn_are(window, view.sampler.rational_values)
 
 
+@pytest.mark.parametrize("closed", [False, True], ids=["open", "closed"])
+def test_a_knot_drag_redraws_every_R_it_changes(make_window, closed):
+    """Moving t_j changes b_{j-d-1} .. b_j, so the weight function on their spans, so every R_k that lives
+    there: k = j-2d-1 .. j+d. Only the colours of the b's were redrawn: R functions beside them stayed as
+    they were (5.9e-4 off after one move), and the drawn R no longer summed to 1."""
+    n = 30
+    curve = examples.wave(n, 3, closed=closed).with_weights(np.random.default_rng(3).uniform(0.3, 3.0, n))
+    window = make_window(curve)
+    view = window.basis_view
+    j = 15
+    start = drive.viewport_point(window.basis_plot, view.knot_scene_position(j))
+    end = QtCore.QPoint(start.x() + 9, start.y())
+    drive.drag(window.basis_plot, start, end, steps=4)
+    assert window.curve.knots[j] != curve.knots[j] and view.shows(window.curve)
+    assert drawn_are(window, view.sampler.rational_values)
+    np.testing.assert_allclose(sums_per_block(window), 1.0, rtol=0, atol=1e-13)
+
+
 def test_a_weight_change_redraws_the_basis_plot(make_window):
     window = make_window()
     view = window.basis_view

@@ -214,14 +214,20 @@ class BasisView(PlotView):
             self._groups.append((samples, values, connect))
 
     def _colours_changed(self, diff, curve: Curve, everything: bool):
-        """Colours of the functions that ``diff`` changes: ``b_{j-d-1} .. b_j`` for each moved knot ``j``; with
-        ``R`` drawn, those nonzero where a reweighted ``b_{d,i}`` is, ``i-d .. i+d``; all when R became b or back."""
+        """Colours of the functions that ``diff`` changes; all when R became b or back.
+
+        A moved knot ``t_j`` changes ``b_{j-d-1} .. b_j``. With ``R`` drawn it also
+        changes the weight function on their spans ``j-d-1 .. j+d``, so every
+        ``R_k`` nonzero there: ``k = j-2d-1 .. j+d``. A new weight ``w_i`` changes
+        the weight function where ``b_{d,i}`` lives, so ``R_{i-d} .. R_{i+d}``.
+        """
         if everything:
             return range(len(BASIS_COLOURS))
         d = curve.degree
         N = len(self.function_colour)
-        reach = [(diff.knots[:, None] + np.arange(-d - 1, 1)).ravel()]
-        if diff.weights.size and self.draws_rational():
+        rational = self.draws_rational()
+        reach = [(diff.knots[:, None] + np.arange(-2 * d - 1 if rational else -d - 1, d + 1 if rational else 1)).ravel()]
+        if diff.weights.size and rational:
             reach.append((diff.coefficients(curve)[:, None] + np.arange(-d, d + 1)).ravel())
         functions = np.concatenate(reach)
         functions = functions[(functions >= 0) & (functions < N)]
