@@ -10,7 +10,8 @@ def drawn_curve_error_px(window) -> float:
 
     Two measures, the larger is returned: each drawn vertex against the curve at
     its parameter, and each chord against the curve at the chord's middle
-    parameter (the distance from that curve point to the chord: the sag).
+    parameter (the distance from that curve point to the chord: the sag), for the
+    chords drawn (a block off screen keeps its samples but is not joined).
     Only what lies in the view counts; 0 when the plot has no pixels.
     """
     view = window.curve_view
@@ -30,7 +31,8 @@ def drawn_curve_error_px(window) -> float:
     true = curve.evaluate(t)
     vertex = np.hypot((x - true[:, 0]) / px, (y - true[:, 1]) / py)
     worst = float(vertex[inside(x, y)].max(initial=0.0))
-    same_block = view.sampler.block[1:] == view.sampler.block[:-1]
+    # the chords drawn (a block off screen keeps its samples but is not joined) within a block
+    same_block = (view.sampler.block[1:] == view.sampler.block[:-1]) & view.sampler.connect[:-1]
     if not np.any(same_block):
         return worst
     scale = np.array([px, py])
