@@ -4,11 +4,13 @@
 
 import numpy as np
 import pytest
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore, QtGui, QtWidgets
 from PySide6.QtTest import QTest
 
 from bspline_editor import examples
 from bspline_editor.app import drive
+from bspline_editor.app.plots.text_labels import placed
+from bspline_editor.app.plots.weight_labels import COLOUR
 from bspline_editor.core.matrix_form import matrix_form_at
 from bspline_editor.core.support import basis_pieces, support_samples
 
@@ -244,3 +246,41 @@ def test_the_label_item_refuses_mismatched_data(qapp):
     item.set_labels([0.0, 1.0], [2.0, 3.0], ["a", "b"])
     item.move([1], [5.0], [6.0])
     assert item.positions().tolist() == [[0.0, 2.0], [5.0, 6.0]] and item.texts == ["a", "b"] and len(item) == 2
+
+
+def test_labels_at_the_plots_edges_go_to_the_other_side_of_their_points():
+    """Right of and below a point, unless that runs off the plot's right or bottom edge and the other side fits."""
+    x = np.array([10.0, 95.0, 50.0, 95.0, 2.0])
+    y = np.array([10.0, 10.0, 95.0, 95.0, 95.0])
+    left, top = placed(x, y, 20.0, 8.0, (3.0, 1.0), (0.0, 0.0, 100.0, 100.0))
+    assert left.tolist() == [13.0, 72.0, 53.0, 72.0, 5.0]
+    assert top.tolist() == [11.0, 11.0, 86.0, 86.0, 86.0]
+    assert placed(x, y, 200.0, 8.0, (3.0, 1.0), (0.0, 0.0, 100.0, 100.0))[0].tolist() == (x + 3.0).tolist()  # fits nowhere
+    assert placed(x, y, 20.0, 8.0, (3.0, 1.0))[0].tolist() == (x + 3.0).tolist()  # no clip: no edge
+
+
+def test_the_circles_labels_are_read_whole(make_window):
+    """The circle fitted to the plot: its bottom points' labels sit above them, inside the plot, drawn there."""
+    window = make_window(examples.circle())
+    view = window.curve_view
+    item = window.weights.labels.item
+    viewport = window.curve_plot.viewport()
+    viewport.repaint()
+    image = viewport.grab().toImage().convertToFormat(QtGui.QImage.Format.Format_ARGB32)
+    h, w = image.height(), image.width()
+    rows = np.frombuffer(image.constBits(), dtype=np.uint8, count=h * image.bytesPerLine()).reshape(h, -1)
+    pixels = rows[:, : 4 * w].reshape(h, w, 4).astype(int)[..., 2::-1]  # BGRA -> RGB
+    box = window.curve_plot.mapFromScene(view.view_box.sceneBoundingRect()).boundingRect()
+    points = [window.curve_plot.mapFromScene(view.view_box.mapViewToScene(QtCore.QPointF(*p))) for p in item.positions()]
+    x, y = np.array([p.x() for p in points], float), np.array([p.y() for p in points], float)
+    metrics = QtGui.QFontMetricsF(item.font)
+    widths = np.array([metrics.horizontalAdvance(t) + 4.0 for t in item.texts])
+    height = metrics.height() + 2.0
+    left, top = placed(x, y, widths, height, item.offset, (box.left(), box.top(), box.right(), box.bottom()))
+    below = y > box.center().y()
+    assert below.sum() == 2 and np.all(top[below] < y[below])  # above their points
+    for lx, ty, width in zip(left, top, widths):
+        assert box.left() <= lx and lx + width <= box.right() + 1 and box.top() <= ty and ty + height <= box.bottom() + 1
+        patch = pixels[int(ty) : int(ty + height), int(lx) : int(lx + width)]
+        ink = np.abs(patch - np.array(COLOUR)).sum(axis=-1) < 60
+        assert ink.sum() >= 20  # the label's text is drawn there

@@ -7,8 +7,10 @@ is for symbols: the texts are drawn once, with their light background, into one
 pixmap (an atlas, made again only when the texts change), and a paint is one
 ``QPainter.drawPixmapFragments`` call that puts each label at its device
 position, offset by a fixed number of pixels from its point, so a label keeps its
-size at any zoom. A vector device (the SVG export) gets real text. Moving a label
-is one array assignment.
+size at any zoom. A label that would run off the plot's right or bottom edge goes
+to the other side of its point (:func:`placed`), so the circle's bottom labels are
+read whole. A vector device (the SVG export) gets real text. Moving a label is one
+array assignment.
 """
 
 from __future__ import annotations
@@ -19,11 +21,27 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from .bounds import PaddedBounds
 
-__all__ = ["TextLabels"]
+__all__ = ["TextLabels", "placed"]
 
 _VECTOR_ENGINES = (QtGui.QPaintEngine.Type.SVG, QtGui.QPaintEngine.Type.Pdf, QtGui.QPaintEngine.Type.Picture)
 #: Device coordinates are clipped to this range before Qt sees them (Qt misbehaves beyond).
 _DEVICE_LIMIT = 2.0**30
+
+
+def placed(x, y, w, h, offset, clip=None):
+    """Top-left corners of labels ``w x h`` for points ``(x, y)``, all in device pixels.
+
+    A label sits ``offset = (ox, oy)`` right of and below its point; where it would
+    cross the right (bottom) edge of ``clip = (x0, y0, x1, y1)`` and fits on the
+    other side, it sits as far left of (above) the point instead.
+    """
+    ox, oy = offset
+    left, top = x + ox, y + oy
+    if clip is not None:
+        x0, y0, x1, y1 = clip
+        left = np.where((left + w > x1) & (x - ox - w >= x0), x - ox - w, left)
+        top = np.where((top + h > y1) & (y - oy - h >= y0), y - oy - h, top)
+    return left, top
 
 
 class TextLabels(PaddedBounds):
@@ -103,20 +121,26 @@ class TextLabels(PaddedBounds):
         if not self.texts:
             return
         tr = painter.transform()
-        ox, oy = self.offset
-        dx = np.clip(tr.m11() * self._x + tr.m21() * self._y + tr.m31() + ox, -_DEVICE_LIMIT, _DEVICE_LIMIT)
-        dy = np.clip(tr.m12() * self._x + tr.m22() * self._y + tr.m32() + oy, -_DEVICE_LIMIT, _DEVICE_LIMIT)
+        px = np.clip(tr.m11() * self._x + tr.m21() * self._y + tr.m31(), -_DEVICE_LIMIT, _DEVICE_LIMIT)
+        py = np.clip(tr.m12() * self._x + tr.m22() * self._y + tr.m32(), -_DEVICE_LIMIT, _DEVICE_LIMIT)
         painter.save()
         painter.resetTransform()
+        clip = None
+        if painter.hasClipping():  # the view box's rectangle, in device pixels now
+            r = painter.clipBoundingRect()
+            clip = (r.left(), r.top(), r.right(), r.bottom())
         engine = painter.paintEngine()
         if engine is not None and engine.type() in _VECTOR_ENGINES:
             metrics = QtGui.QFontMetricsF(self.font)
-            for x, y, text in zip(dx.tolist(), dy.tolist(), self.texts):
-                w, h = metrics.horizontalAdvance(text) + 4.0, metrics.height() + 2.0
-                self._draw_text(painter, QtCore.QPointF(x, y), text, w, h, metrics.ascent())
+            w = np.array([metrics.horizontalAdvance(text) + 4.0 for text in self.texts])
+            h = metrics.height() + 2.0
+            dx, dy = placed(px, py, w, h, self.offset, clip)
+            for x, y, text, width in zip(dx.tolist(), dy.tolist(), self.texts, w.tolist()):
+                self._draw_text(painter, QtCore.QPointF(x, y), text, width, h, metrics.ascent())
         else:
             dpr = float(widget.devicePixelRatioF()) if widget is not None else 1.0
             _, pixmap, source, _ = self._atlas_for(dpr)
+            dx, dy = placed(px, py, source[:, 2] / dpr, source[:, 3] / dpr, self.offset, clip)
             n = len(self.texts)
             fragments = np.empty((n, 10))  # QPainter::PixmapFragment: x, y (the centre), sx, sy, sw, sh, scales, rotation, opacity
             fragments[:, 0] = dx + 0.5 * source[:, 2] / dpr

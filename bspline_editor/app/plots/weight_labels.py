@@ -35,7 +35,8 @@ class WeightLabels:
     """The weight labels of ``document``'s curve in ``view_box`` (the curve plot's).
 
     After an update :attr:`labels` maps each labelled point ``i`` to its text;
-    :attr:`item` (a :class:`TextLabels`, in the view box) draws them, right of the points.
+    :attr:`item` (a :class:`TextLabels`, in the view box) draws them, right of the points (left of, or
+    above, those at the right or bottom edge of the plot).
     """
 
     def __init__(self, document: Document, view_box, limit: int = WEIGHT_LABEL_LIMIT):
