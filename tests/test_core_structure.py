@@ -10,7 +10,7 @@ import bspline_editor
 
 CORE = pathlib.Path(bspline_editor.__file__).parent / "core"
 KERNELS = ("insertion", "elevation", "removal", "point_editing", "periodic", "bernstein", "basis", "knots", "checks",
-           "chords", "pieces", "evaluation", "changes")
+           "chords", "pieces", "evaluation", "changes", "segments")
 
 
 def core_imports(module: str) -> set[str]:

@@ -37,6 +37,7 @@ import numpy as np
 from .bernstein import bernstein_matrix
 from .bezier import bezier_pieces
 from .curve import Curve, check_curve
+from .segments import segment_distance
 
 __all__ = [
     "CubicApproximation",
@@ -174,15 +175,6 @@ def _samples(piece, u0, u1):
     return np.repeat(piece, SAMPLES), u.reshape(-1), np.broadcast_to(s, u.shape).reshape(-1)
 
 
-def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distance of each point ``p`` to the segment from ``a`` to ``b`` (all ``(..., 2)``)."""
-    ab = b - a
-    length2 = np.sum(ab * ab, axis=-1)
-    t = np.sum((p - a) * ab, axis=-1) / np.where(length2 > 0, length2, 1.0)
-    t = np.clip(np.where(length2 > 0, t, 0.0), 0.0, 1.0)
-    return np.hypot(*np.moveaxis(p - a - t[..., None] * ab, -1, 0))
-
-
 def polyline_within(curve: Curve, tolerance) -> PolylineApproximation:
     """Vertices on the curve whose polyline is within ``tolerance`` of it (see the module's docstring).
 
@@ -200,7 +192,7 @@ def polyline_within(curve: Curve, tolerance) -> PolylineApproximation:
         a, b = ab[: len(piece)], ab[len(piece) :]
         sp, su, _ = _samples(piece, u0, u1)
         c = pieces.point(sp, su).reshape(len(piece), SAMPLES, 2)
-        return _segment_distance(c, a[:, None], b[:, None]).max(axis=1)
+        return segment_distance(c, a[:, None], b[:, None]).max(axis=1)
 
     piece, u0, u1, worst = _subdivide(pieces, tol, error, "polyline")
     p_end = np.concatenate([piece, piece[-1:]])

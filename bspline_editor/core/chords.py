@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .segments import segment_distance
+
 __all__ = ["chord_deviation", "counts_for", "norms", "over_points", "sample_counts", "second_derivative_bound"]
 
 
@@ -80,16 +82,9 @@ def chord_deviation(X: np.ndarray) -> np.ndarray:
     ``max_j dist(X_j, X_0 X_m)`` bounds the distance of every point of the piece
     from the one chord through its ends.
     """
-    a = X[:, 0]
-    ab = X[:, -1] - a
-    length2 = np.einsum("kd,kd->k", ab, ab)
-    scale = np.divide(1.0, length2, out=np.zeros_like(length2), where=length2 > 0)  # a point-like chord: s = 0
-    worst = np.zeros(len(X))
-    for j in range(1, X.shape[1] - 1):
-        v = X[:, j] - a
-        s = np.clip(np.einsum("kd,kd->k", v, ab) * scale, 0.0, 1.0)
-        np.maximum(worst, norms(v - s[:, None] * ab), out=worst)
-    return worst
+    if X.shape[1] <= 2:  # a line segment is its chord
+        return np.zeros(len(X))
+    return segment_distance(X[:, 1:-1], X[:, :1], X[:, -1:]).max(axis=1)
 
 
 def sample_counts(X: np.ndarray, w: np.ndarray | None, tolerance: float, px_per_segment: float, most: int) -> np.ndarray:

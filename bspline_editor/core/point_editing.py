@@ -20,6 +20,7 @@ import numpy as np
 from .checks import check_index
 from .knots import multiplicity
 from .periodic import copies, cut_period, unroll
+from .segments import segment_distance
 
 __all__ = ["add_point", "added_point_index", "delete_point"]
 
@@ -56,20 +57,11 @@ def delete_point(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool,
     return cut_period(K, C, start, n - 1, d)
 
 
-def _segment_distances(xy: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distance from ``xy`` to each segment ``a[i] b[i]``."""
-    ab = b - a
-    length2 = np.einsum("ij,ij->i", ab, ab)
-    s = np.where(length2 > 0, np.einsum("ij,ij->i", xy - a, ab) / np.where(length2 > 0, length2, 1.0), 0.0)
-    foot = a + np.clip(s, 0.0, 1.0)[:, None] * ab
-    return np.hypot(*(xy - foot).T)
-
-
 def added_point_index(points: np.ndarray, closed: bool, xy: np.ndarray) -> int:
     """The index a new point ``xy`` gets: ``0`` or ``n`` (open, the nearer end), after the nearest leg (closed)."""
     if not closed:
         return 0 if np.hypot(*(xy - points[0])) < np.hypot(*(xy - points[-1])) else len(points)
-    return int(np.argmin(_segment_distances(xy, points, np.roll(points, -1, axis=0)))) + 1
+    return int(np.argmin(segment_distance(xy, points, np.roll(points, -1, axis=0)))) + 1
 
 
 def add_point(knots: np.ndarray, rows: np.ndarray, degree: int, closed: bool, q: int, row: np.ndarray):
