@@ -14,6 +14,8 @@ generators themselves are in ``test_core_knot_generators.py``).
   ``scipy_curve`` (a curve's derivatives, the book's span at a right end whose
   span is empty), ``scipy_agrees_on_span``, and ``derivative_scale``, the natural
   size of a basis derivative to compare it at;
+* exact arithmetic: ``exact_piece_bezier`` (a basis function's piece on one span
+  by the Cox-de Boor recursion on polynomials in fractions, in Bernstein form);
 * errors: ``raises`` (a ``ValueError`` whose message has every fragment), the
   page's ``POINTS`` and ``KNOTS`` and ``knots_with``.
 """
@@ -21,6 +23,7 @@ generators themselves are in ``test_core_knot_generators.py``).
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -32,6 +35,7 @@ __all__ = [
     "KNOTS",
     "POINTS",
     "derivative_scale",
+    "exact_piece_bezier",
     "knots_with",
     "local_scipy_piece",
     "many_parameters",
@@ -221,3 +225,51 @@ def raises(call, *fragments):
     for fragment in fragments:
         assert str(fragment).lower() in message, f"{fragment!r} not in {message!r}"
     return message
+
+
+def _poly_mul(p: list, q: list) -> list:
+    out = [Fraction(0)] * (len(p) + len(q) - 1)
+    for i, a in enumerate(p):
+        for j, b in enumerate(q):
+            out[i + j] += a * b
+    return out
+
+
+def _poly_add(p: list, q: list) -> list:
+    n = max(len(p), len(q))
+    return [(p[i] if i < len(p) else 0) + (q[i] if i < len(q) else 0) for i in range(n)]
+
+
+def exact_piece_bezier(knots: np.ndarray, degree: int, span: int, r: int = 0) -> np.ndarray:
+    """``(d-r+1, d+1)``: the Bernstein coefficients of ``d^r/dt^r b_{d,s-d+k}`` on span ``s`` (non-empty), exactly, then rounded.
+
+    The Cox-de Boor recursion ``b_{p,i} = (t - t_i)/(t_{i+p} - t_i) b_{p-1,i} +
+    (t_{i+p+1} - t)/(t_{i+p+1} - t_{i+1}) b_{p-1,i+1}`` (``0/0 = 0``) on polynomials in
+    ``u = (t - t_s)/(t_{s+1} - t_s)`` with fraction coefficients, differentiated
+    ``r`` times, then turned from powers of ``u`` into the Bernstein basis of
+    degree ``m = d - r``: an oracle that shares nothing with the blossoms it checks.
+    """
+    d, s = degree, span
+    k = {i: Fraction(float(knots[i])) for i in range(s - d, s + d + 2)}
+    a, h = k[s], k[s + 1] - k[s]  # t = a + h u
+    level = {i: [Fraction(int(i == s))] for i in range(s - d, s + d + 1)}
+    for p in range(1, d + 1):
+        new = {}
+        for i in range(s - d, s + d + 1 - p):
+            term = [Fraction(0)]
+            if k[i + p] != k[i]:
+                w = k[i + p] - k[i]
+                term = _poly_add(term, _poly_mul([(a - k[i]) / w, h / w], level[i]))
+            if k[i + p + 1] != k[i + 1]:
+                w = k[i + p + 1] - k[i + 1]
+                term = _poly_add(term, _poly_mul([(k[i + p + 1] - a) / w, -h / w], level[i + 1]))
+            new[i] = term
+        level = new
+    m = d - r
+    out = np.empty((m + 1, d + 1))
+    for column, i in enumerate(range(s - d, s + 1)):
+        poly = level[i] + [Fraction(0)] * (d + 1 - len(level[i]))
+        for _ in range(r):  # d/dt = (1/h) d/du
+            poly = [j * poly[j] / h for j in range(1, len(poly))]
+        out[:, column] = [float(sum(Fraction(math.comb(j, q), math.comb(m, q)) * poly[q] for q in range(j + 1))) for j in range(m + 1)]
+    return out

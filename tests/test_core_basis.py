@@ -16,8 +16,10 @@ from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 from bspline_editor.core import basis, basis_factors, basis_matrix, find_spans
+from bspline_editor.core.pieces import BasisPieces
 from oracles_core import (
     derivative_scale,
+    exact_piece_bezier,
     local_scipy_piece,
     random_open_knots,
     random_periodic_knots,
@@ -216,3 +218,25 @@ def test_basis_factors_product_property(case):
     spans, values = basis(knots, degree, [x])
     assert i == spans[0]
     np.testing.assert_allclose(product(factors), values[0, 0], rtol=0, atol=1e-13)
+
+
+@pytest.mark.parametrize("degree", DEGREES)
+@pytest.mark.parametrize("offset", [0.0, 1e3, -1e4, 1e6])
+def test_the_bezier_pieces_of_the_basis_are_exact_to_a_few_ulps(degree, offset):
+    """Every derivative's Bezier coefficients on every span, against exact fractions, also far from 0.
+
+    Knots offset by a million domain widths are where values at nodes and a
+    solve (the pieces' former construction) lost up to eight digits.
+    """
+    rng = np.random.default_rng(100 * degree + int(np.log10(abs(offset) + 1)))
+    for clamped in (True, False):
+        knots = random_open_knots(rng, degree, degree + 4, clamped=clamped)
+        knots = knots + offset * (knots[-1] - knots[0])
+        pieces = BasisPieces(knots, degree)
+        for r in range(degree + 1):
+            Z = pieces.bezier(r)
+            for block in np.flatnonzero(~pieces.empty):
+                s = block + degree
+                exact = exact_piece_bezier(knots, degree, s, r)
+                error = np.abs(Z[block] - exact).max() / np.abs(exact).max()
+                assert error < 4e-15, (r, block, error)

@@ -8,9 +8,6 @@ relies on that), its end values are ``Q_0`` and ``Q_m``, and sub-pieces are
 convex combinations of them (de Casteljau's algorithm, Piegl & Tiller A1.5;
 Ramshaw's blossoms).
 
-* :func:`from_nodes` -- the inverse of ``E[p, j] = B_{m,j}(x_p)`` at the
-  ``m + 1`` Chebyshev-Lobatto nodes ``x_p``: values at the nodes to Bezier
-  coefficients (condition number below 65 for ``m <= 7``).
 * :func:`to_taylor` -- Bezier coefficients to the coefficients of the same
   polynomial in ``s = 2u - 1 in [-1, 1]`` (Horner there loses at most a few
   ulps: the matrix's entries sum to at most ``2^m`` in absolute value, measured
@@ -31,8 +28,6 @@ import numpy as np
 
 __all__ = [
     "bernstein_matrix",
-    "chebyshev_lobatto",
-    "from_nodes",
     "split_half",
     "to_taylor",
     "window_matrices",
@@ -56,27 +51,6 @@ def bernstein_matrix(degree: int, u: np.ndarray, derivative: int = 0) -> np.ndar
     for j in range(r + 1):
         out[:, j : j + m + 1] += (-1) ** (r - j) * comb(r, j) * low
     return scale * out
-
-
-@lru_cache(maxsize=None)
-def chebyshev_lobatto(m: int) -> np.ndarray:
-    """``m + 1`` Chebyshev-Lobatto nodes in ``[0, 1]``, ends exact (the midpoint when ``m = 0``)."""
-    if m == 0:
-        nodes = np.array([0.5])
-        nodes.setflags(write=False)
-        return nodes
-    nodes = 0.5 - 0.5 * np.cos(np.pi * np.arange(m + 1) / m)
-    nodes[0], nodes[-1] = 0.0, 1.0
-    nodes.setflags(write=False)
-    return nodes
-
-
-@lru_cache(maxsize=None)
-def from_nodes(m: int) -> np.ndarray:
-    """``(m+1, m+1)``: values at :func:`chebyshev_lobatto` nodes to Bezier coefficients (read-only)."""
-    out = np.linalg.inv(bernstein_matrix(m, chebyshev_lobatto(m)))
-    out.setflags(write=False)
-    return out
 
 
 @lru_cache(maxsize=None)

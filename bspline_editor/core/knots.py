@@ -107,6 +107,14 @@ def check_moved_knots(k: np.ndarray, degree: int, moved: np.ndarray) -> None:
     checked too.
     """
     d = degree
+    if len(moved) == 1:  # the drag's case
+        j = int(moved[0])
+        if 0 < j < k.size - 1:
+            # strictly between its (finite) neighbours and not too close: finite, and order,
+            # multiplicity (1), gaps and the domain (which keeps t_d < t_{d+1} <= .. <= t_N) are fine
+            a, v, b = k[j - 1 : j + 2].tolist()
+            if a < v < b and v - a >= _TINY and b - v >= _TINY:
+                return
     finite = np.isfinite(k[moved])
     if not finite.all():
         j = int(moved[np.argmin(finite)])
@@ -114,12 +122,6 @@ def check_moved_knots(k: np.ndarray, degree: int, moved: np.ndarray) -> None:
     ends = bool(moved[0] == 0 or moved[-1] == k.size - 1)
     if len(moved) == 1:
         j = int(moved[0])
-        if 0 < j < k.size - 1:
-            # strictly between its neighbours and not too close: order, multiplicity (1), gaps
-            # and the domain (which keeps t_d < t_{d+1} <= .. <= t_N) are all fine
-            a, v, b = k[j - 1 : j + 2].tolist()
-            if a < v < b and v - a >= _TINY and b - v >= _TINY:
-                return
         _check_range(k, d, max(0, j - d - 1), min(k.size, j + d + 2), ends)
         return
     for lo, hi in merged_ranges(moved - d - 1, moved + d + 2, k.size):

@@ -5,11 +5,12 @@ each basis function ``b_{d,b+k}``, ``k = 0..d``, is a polynomial of degree ``d``
 ``u``, and its ``r``-th derivative (in ``t``) one of degree ``m = d - r``.
 
 * :class:`BasisPieces` (the knots only) holds their Bezier coefficients
-  ``Z_r[b]`` ``(m+1, d+1)``: Algorithm 3 / 4 (:mod:`.basis`) at the ``m + 1``
-  Chebyshev-Lobatto nodes of the span, then the fixed well-conditioned
-  :func:`.bernstein.from_nodes` solve. Each derivative order gets its own nodes:
-  differencing the values' Bezier form would lose digits at high degree.
-  Column ``k`` multiplies coefficient ``c_{w_b+k}``, ``w = window_start``: the
+  ``Z_r[b]`` ``(m+1, d+1)``: the blossoms of the basis functions at the span's
+  ends, ``(t_s^(m-j), t_{s+1}^j)`` for coefficient ``j`` (:func:`.basis.bezier_basis`:
+  the page's matrix form with an argument per level, no solve, a few ulps for any
+  knot values). Each derivative order is its own blossom (with the direction ``1``
+  in ``r`` arguments): differencing the values' Bezier form would lose digits at
+  high degree. Column ``k`` multiplies coefficient ``c_{w_b+k}``, ``w = window_start``: the
   block's own ``w_b = b``, except on an empty span (``t_s = t_{s+1}``), whose block
   is constant, the value (or derivative) at ``t_s`` of the piece that holds
   ``t_s``, in that piece's columns (a derivative there needs functions the empty
@@ -35,8 +36,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from .basis import basis_on_spans
-from .bernstein import chebyshev_lobatto, from_nodes, to_taylor
+from .basis import bezier_basis
+from .bernstein import to_taylor
 from .knots import domain_spans, merged_ranges
 
 __all__ = ["BasisPieces", "CurvePieces", "LOCAL_LIMIT", "knot_blocks", "own_columns", "point_blocks"]
@@ -117,10 +118,13 @@ class BasisPieces:
     """Bezier coefficients of every basis piece on each span of a knot vector's domain.
 
     ``left`` and ``width`` are ``t_s`` and ``t_{s+1} - t_s`` of block ``b = s - d``
-    (``width = 0`` on an empty span, ``empty``). :meth:`bezier` gives ``Z_r``.
+    (``width = 0`` on an empty span, ``empty``; ``empty_count`` of them).
+    :meth:`bezier` gives ``Z_r``.
     """
 
-    __slots__ = ("knots", "degree", "left", "width", "empty", "window_start", "_origin", "_bezier", "__weakref__")
+    __slots__ = (
+        "knots", "degree", "left", "width", "empty", "empty_count", "window_start", "_origin", "_bezier", "__weakref__",
+    )
 
     def __init__(self, knots: np.ndarray, degree: int, _arrays=None):
         self.knots, self.degree = knots, degree
@@ -129,8 +133,9 @@ class BasisPieces:
             s, self.left, right, self.empty, piece = domain_spans(knots, degree, 0, S)
             self.width = np.where(self.empty, 0.0, right - self.left)
             self.window_start = piece - degree  # the first coefficient each block's columns multiply
+            self.empty_count = int(np.count_nonzero(self.empty))
         else:
-            self.left, self.width, self.empty, self.window_start = _arrays
+            self.left, self.width, self.empty, self.window_start, self.empty_count = _arrays
         self._origin = None  # (weak reference to the pieces these were derived from, the block ranges that differ)
         self._bezier: dict[int, np.ndarray] = {}
 
@@ -145,17 +150,20 @@ class BasisPieces:
         d = old.degree
         S = old.block_count
         arrays = [a.copy() for a in (old.left, old.width, old.empty, old.window_start)]
-        new = cls(knots, d, arrays)
+        new = cls(knots, d, arrays + [old.empty_count])
         # knot j bounds the spans j-1 and j (blocks j-d-1, j-d)
         for b in sorted({min(max(j - i, 0), S - 1) for j in moved.tolist() for i in (d, d + 1)}):
             left, right = float(knots[b + d]), float(knots[b + d + 1])
-            new.left[b], new.empty[b], new.width[b] = left, not right > left, right - left if right > left else 0.0
+            empty = not right > left
+            new.empty_count += int(empty) - int(new.empty[b])
+            new.left[b], new.empty[b], new.width[b] = left, empty, 0.0 if empty else right - left
         # an empty span borrows the piece of a span up to d away
         near_empty = False
-        for lo, hi in merged_ranges((moved - 3 * d - 1).tolist(), (moved + d + 1).tolist(), S):
-            if old.empty[lo:hi].any() or new.empty[lo:hi].any():
-                new.window_start[lo:hi] = domain_spans(knots, d, lo, hi)[4] - d
-                near_empty = True
+        if old.empty_count or new.empty_count:
+            for lo, hi in merged_ranges((moved - 3 * d - 1).tolist(), (moved + d + 1).tolist(), S):
+                if old.empty[lo:hi].any() or new.empty[lo:hi].any():
+                    new.window_start[lo:hi] = domain_spans(knots, d, lo, hi)[4] - d
+                    near_empty = True
         if near_empty or len(moved) > 1:
             ranges = knot_blocks(d, moved, old.empty, new.empty)
         else:  # one knot j, no empty span near: the pieces of blocks j-2d .. j-1
@@ -190,21 +198,12 @@ class BasisPieces:
         return Z
 
     def _fill(self, out: np.ndarray, r: int, lo: int, hi: int) -> None:
-        """``out[lo:hi] = Z_r`` of blocks ``lo .. hi-1``."""
-        if hi <= lo:
-            return
-        knots, d = self.knots, self.degree
-        m = d - r
-        left, width, empty = self.left[lo:hi], self.width[lo:hi], self.empty[lo:hi]
-        node_t = left[:, None] + width[:, None] * chebyshev_lobatto(m)
-        if m > 0:
-            node_t[:, -1] = knots[lo + d + 1 : hi + d + 1]  # exactly the knot (t_s on an empty span)
-        piece = self.window_start[lo:hi, None] + d
-        values = basis_on_spans(knots, d, node_t, piece, r)[r]  # (B, m+1, d+1)
-        np.matmul(from_nodes(m), values, out=out[lo:hi])
-        if empty.any():
-            at = np.flatnonzero(empty)
-            out[lo + at] = values[at, :1]  # the piece at t_s, exactly constant (not a solve of equal values)
+        """``out[lo:hi] = Z_r`` of blocks ``lo .. hi-1``: the blossoms at the span's ends (:func:`.basis.bezier_basis`)."""
+        if hi > lo:
+            knots, d = self.knots, self.degree
+            # t_s, t_{s+1} (both t_s on an empty span, which is then the constant of its piece there)
+            a, b = knots[lo + d : hi + d], knots[lo + d + 1 : hi + d + 1]
+            bezier_basis(knots, d, self.window_start[lo:hi] + d, a, b, r, out=out[lo:hi])
 
 
 class CurvePieces:
@@ -234,11 +233,13 @@ class CurvePieces:
 
     def windows(self, lo: int, hi: int) -> np.ndarray:
         """``(hi-lo, d+1, D)``: the coefficients ``c_{w_b} .. c_{w_b+d}`` that the columns of blocks ``lo .. hi-1`` multiply."""
-        d = self.basis.degree
-        if hi - lo > 64 and not self.basis.empty[lo:hi].any():  # a strided view: no copy
-            rows = self.rows[lo : hi + d]
+        d, rows = self.basis.degree, self.rows
+        if hi - lo > 64 and rows.flags.c_contiguous and not (self.basis.empty_count and self.basis.empty[lo:hi].any()):
+            # a strided view of the rows themselves: no copy (read-only, as the rows are)
             step, across = rows.strides
-            return np.lib.stride_tricks.as_strided(rows, (hi - lo, d + 1, rows.shape[1]), (step, step, across), writeable=False)
+            view = np.ndarray((hi - lo, d + 1, rows.shape[1]), rows.dtype, rows, lo * step, (step, step, across))
+            view.setflags(write=False)
+            return view
         return self.rows[self.basis.window_start[lo:hi, None] + _window_offsets(d)]
 
     def _fill(self, out: np.ndarray, r: int, lo: int, hi: int) -> None:

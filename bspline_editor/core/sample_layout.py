@@ -108,6 +108,9 @@ class SampleLayout:
             out = out.reshape(hi - lo, P)
             np.multiply(width[lo:hi, None], self.u[a:b].reshape(hi - lo, P), out=out)
             out += left[lo:hi, None]
+            if not self.windowed.size:  # every block ends at its span's end
+                out[:, -1] = right[lo:hi]
+                return
         else:
             counts = self.counts[lo:hi]
             np.multiply(np.repeat(width[lo:hi], counts), self.u[a:b], out=out)
@@ -125,6 +128,8 @@ class SampleLayout:
 
     def _windowed_pieces(self, pieces: np.ndarray, m: int, lo: int) -> np.ndarray:
         """``pieces`` (blocks ``lo ..``, Bezier coefficients of degree ``m``) restricted to the blocks' windows."""
+        if not self.windowed.size:
+            return pieces
         a, b = self.windowed.searchsorted(lo), self.windowed.searchsorted(lo + len(pieces))
         if a == b:
             return pieces
@@ -141,7 +146,8 @@ class SampleLayout:
         """Samples of the Bezier ``pieces`` ``(hi-lo, m+1, K)`` of blocks ``lo .. hi-1`` into ``out``.
 
         ``out`` is ``(M, K)`` (``axis_last``) or ``(K, M)``; ``empty`` marks the
-        blocks (of ``lo .. hi-1``) of empty spans, which get their constant.
+        blocks (of ``lo .. hi-1``) of empty spans, which get their constant
+        (``None``: there are none).
         """
         m = pieces.shape[1] - 1
         pieces = self._windowed_pieces(pieces, m, lo)
@@ -169,7 +175,7 @@ class SampleLayout:
                 out[idx] = np.matmul(E.T, part).reshape(-1, part.shape[2])
             else:
                 out[:, idx] = np.matmul(part.transpose(2, 0, 1), E).reshape(part.shape[2], -1)
-        if empty.any():
+        if empty is not None and empty.any():
             empty = np.flatnonzero(empty)
             counts = self.counts[lo + empty]
             idx = expand(self.offsets[lo + empty], counts)

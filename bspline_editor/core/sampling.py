@@ -274,8 +274,8 @@ class LodSampler:
             return
         basis = self._curve.basis_pieces
         Z = basis.bezier(r)[lo:hi]
-        empty = basis.empty[lo:hi]
-        if own and empty.any():
+        empty = basis.empty[lo:hi] if basis.empty_count else None
+        if own and empty is not None and empty.any():
             at = np.flatnonzero(empty)
             Z = Z.copy()
             Z[at] = own_columns(Z[at], basis, lo + at)
@@ -287,7 +287,8 @@ class LodSampler:
             return
         curve = self._curve
         pieces, d = curve.pieces, curve.degree
-        empty = curve.basis_pieces.empty[lo:hi]
+        basis = pieces.basis
+        empty = basis.empty[lo:hi] if basis.empty_count else None
         top = min(self.derivatives, d)
         if not curve.rational:
             for r in range(top + 1):
