@@ -1,11 +1,12 @@
-"""During a drag the curve plot plans again only the blocks a move reached: the result is the full plan."""
+"""During a drag the plots plan again only the blocks a move reached: the result is the full plan, and
+checking those blocks alone decides a new layout as checking all of them does."""
 
 import numpy as np
 import pytest
 
 from bspline_editor import examples
 from bspline_editor.core import LodSampler
-from bspline_editor.core.level_of_detail import curve_plan
+from bspline_editor.core.level_of_detail import apply_plan, basis_plan, curve_plan, needs_relayout, replanned
 
 
 @pytest.mark.parametrize("closed", [False, True])
@@ -36,3 +37,50 @@ def test_without_a_previous_plan_every_block_is_planned():
     view, pixel = (-1, 12, -3, 3), (13 / 1200, 6 / 600)
     full = curve_plan(curve, view, pixel)
     assert np.array_equal(curve_plan(curve, view, pixel, blocks=(2, 4)).counts, full.counts)
+
+
+PLAN_FIELDS = ("counts", "windows", "inner", "visible", "drawn")
+
+
+def assert_same_plan(step, whole):
+    for name in PLAN_FIELDS:
+        np.testing.assert_array_equal(getattr(step, name), getattr(whole, name), err_msg=name)
+
+
+@pytest.mark.parametrize("closed", [False, True])
+@pytest.mark.parametrize("rational", [False, True])
+@pytest.mark.parametrize("zoom", [1.0, 8.0, 1e4])
+def test_planning_the_blocks_a_knot_reached_again_gives_the_whole_basis_plan(closed, rational, zoom):
+    """Knot moves of a drag, some onto a neighbour (an empty span, a borrowed piece) and back."""
+    rng = np.random.default_rng(11)
+    curve = examples.wave(40, 3, closed=closed)
+    if rational:
+        curve = curve.with_weights(rng.uniform(0.5, 2.0, curve.n))
+    d = curve.degree
+    t0, t1 = curve.domain
+    centre = t0 + 0.4 * (t1 - t0)
+    half = 0.5 * (t1 - t0) / zoom
+    t_range, pixel, py = (centre - half, centre + half), 2 * half / 900, 1 / 400
+    sampler = LodSampler(curve, with_points=False)
+    plan = basis_plan(curve, t_range, pixel, py)
+    apply_plan(sampler, plan, force=True)
+    j = int(np.searchsorted(curve.knots, centre)) + 1
+    for step_index in range(16):
+        k = np.array(curve.knots)
+        if step_index % 5 == 4:
+            k[j] = k[j - 1]  # onto its left neighbour: span j-1 becomes empty
+        else:
+            k[j] = k[j - 1] + rng.uniform(0.05, 0.95) * (k[j + 1] - k[j - 1])
+        try:
+            moved = curve.with_knots(k)
+        except ValueError:
+            continue
+        lo, hi = sampler.update(moved)
+        step = basis_plan(moved, t_range, pixel, py, previous=plan, blocks=(lo, hi))
+        whole = basis_plan(moved, t_range, pixel, py)
+        assert_same_plan(step, whole)
+        part = replanned(step, (lo, hi), basis=True)
+        assert needs_relayout(step, sampler, part) == needs_relayout(whole, sampler)
+        apply_plan(sampler, step, blocks=part)
+        assert not needs_relayout(whole, sampler)
+        curve, plan = moved, step

@@ -45,8 +45,8 @@ def second_derivative_bound(X: np.ndarray, w: np.ndarray | None) -> np.ndarray:
     R = over_points(np.maximum, norms(X))
     wmin = np.maximum(over_points(np.minimum, w), 1e-12)
     A = w[..., None] * X
-    A1 = m * over_points(np.maximum, norms(np.diff(A, axis=1)))
-    W1 = m * over_points(np.maximum, np.abs(np.diff(w, axis=1)))
+    A1 = m * over_points(np.maximum, norms(A[:, 1:] - A[:, :-1]))
+    W1 = m * over_points(np.maximum, np.abs(w[:, 1:] - w[:, :-1]))
     if m >= 2:
         A2 = m * (m - 1) * over_points(np.maximum, norms(A[:, 2:] - 2.0 * A[:, 1:-1] + A[:, :-2]))
         W2 = m * (m - 1) * over_points(np.maximum, np.abs(w[:, 2:] - 2.0 * w[:, 1:-1] + w[:, :-2]))
@@ -96,7 +96,7 @@ def sample_counts(X: np.ndarray, w: np.ndarray | None, tolerance: float, px_per_
     samples, whatever its second derivative bound says. Only for one chord: the
     piece may double back inside its hull, so shorter chords need the bound.
     """
-    length = over_points(np.add, norms(np.diff(X, axis=1)))
+    length = over_points(np.add, norms(X[:, 1:] - X[:, :-1]))
     bound = second_derivative_bound(X, w)
     short = np.flatnonzero((length <= px_per_segment) & (bound > 8.0 * tolerance))  # the bound asks for more than one chord
     if short.size:

@@ -51,6 +51,7 @@ __all__ = [
     "curve_plan",
     "headroom",
     "needs_relayout",
+    "replanned",
 ]
 
 #: Design sag of a chord, in pixels (the requirement is 0.5).
@@ -83,15 +84,35 @@ class Plan:
         """``(counts, windows, drawn)`` for :meth:`LodSampler.set_counts`: the counts with :func:`headroom`."""
         return headroom(self.counts), self.windows, self.drawn
 
-    def counts_for(self, windows: np.ndarray) -> np.ndarray:
-        """The counts the plan's sample density asks for over other ``windows`` (a laid-out sampler's)."""
-        density = (self.counts - 1) / (self.windows[:, 1] - self.windows[:, 0])
+    def counts_for(self, windows: np.ndarray, part: slice = slice(None)) -> np.ndarray:
+        """The counts the plan's sample density asks for over other ``windows`` (a laid-out sampler's) of the
+        blocks ``part``."""
+        mine = self.windows[part]
+        density = (self.counts[part] - 1) / (mine[:, 1] - mine[:, 0])
         wanted = np.minimum(density * (windows[:, 1] - windows[:, 0]), MOST)
-        return np.where(self.visible, np.maximum(np.ceil(wanted).astype(np.int64) + 1, 2), 2)
+        return np.where(self.visible[part], np.maximum(np.ceil(wanted).astype(np.int64) + 1, 2), 2)
+
+    def spliced(self, lo: int, hi: int, counts, windows, inner, visible, drawn: np.ndarray) -> "Plan":
+        """This plan with blocks ``lo .. hi-1`` replaced by the arrays given (``drawn``: the whole new array)."""
+        arrays = []
+        for old, new in ((self.counts, counts), (self.windows, windows), (self.inner, inner), (self.visible, visible)):
+            whole = old.copy()
+            whole[lo:hi] = new
+            arrays.append(whole)
+        return Plan(*arrays, drawn)
+
+
+_WHOLE = np.array([[0.0, 1.0]])
+_WHOLE.setflags(write=False)
+
+
+def _whole_spans(count: int) -> np.ndarray:
+    """``(count, 2)`` windows ``[0, 1]``: every span whole."""
+    return _WHOLE.repeat(count, axis=0)
 
 
 def _nothing(S: int) -> Plan:
-    whole = np.tile([0.0, 1.0], (S, 1))
+    whole = _whole_spans(S)
     none = np.zeros(S, dtype=bool)
     return Plan(np.full(S, 2, dtype=np.int64), whole, whole.copy(), none, none.copy(), drawable=False)
 
@@ -105,31 +126,37 @@ def headroom(desired: np.ndarray) -> np.ndarray:
     return np.minimum(-(-more // step) * step, MOST)
 
 
-def needs_relayout(plan: Plan, sampler) -> bool:
+def needs_relayout(plan: Plan, sampler, blocks: tuple[int, int] | None = None) -> bool:
     """Whether a view should lay ``sampler`` out again for ``plan``.
 
     Yes when the number of blocks differs, a visible block is not drawn or its
     part on screen leaves the laid-out window, or a block has fewer samples than
     the plan's density asks for over its window, or more than ``3 x + 4`` of
     them. Never for a plan that is not drawable.
+
+    With ``blocks = (lo, hi)`` only those blocks are looked at: for a plan made
+    from the previous one by planning them again (the others, and the view, as
+    they were when the previous plan needed no new layout).
     """
     if not plan.drawable:
         return False
     if sampler.span_count != len(plan.counts):
         return True
-    vis = plan.visible
-    if np.any(vis & ~sampler.drawn):
+    part = slice(0, len(plan.counts)) if blocks is None else slice(max(0, blocks[0]), max(0, blocks[1]))
+    vis = plan.visible[part]
+    drawn, windows, counts = sampler.drawn[part], sampler.windows[part], sampler.counts[part]
+    if (vis & ~drawn).any():
         return True
-    inner, window = plan.inner[vis], sampler.windows[vis]
-    if np.any(inner[:, 0] < window[:, 0]) or np.any(inner[:, 1] > window[:, 1]):
+    inner = plan.inner[part]
+    if (((inner[:, 0] < windows[:, 0]) | (inner[:, 1] > windows[:, 1])) & vis).any():
         return True
-    desired = plan.counts_for(sampler.windows)
-    return bool(np.any(sampler.counts < desired) or np.any(sampler.counts > 3 * desired + 4))
+    desired = plan.counts_for(windows, part)
+    return bool(((counts < desired) | (counts > 3 * desired + 4)).any())
 
 
-def apply_plan(sampler, plan: Plan, force: bool = False) -> bool:
-    """Lay ``sampler`` out for ``plan`` if :func:`needs_relayout` (or ``force``) says so; True if it did."""
-    if not plan.drawable or not (force or needs_relayout(plan, sampler)):
+def apply_plan(sampler, plan: Plan, force: bool = False, blocks: tuple[int, int] | None = None) -> bool:
+    """Lay ``sampler`` out for ``plan`` if :func:`needs_relayout` (on ``blocks``) or ``force`` says so; True if it did."""
+    if not plan.drawable or not (force or needs_relayout(plan, sampler, blocks)):
         return False
     sampler.set_counts(*plan.layout())
     return True
@@ -183,7 +210,10 @@ def curve_plan(
 
     def pixels(Q):
         P, w = projected(Q)
-        return np.stack([to_pixels(P[..., 0], cx, px), to_pixels(P[..., 1], cy, py)], axis=-1), w
+        X = np.empty(P.shape)
+        to_pixels(P[..., 0], cx, px, out=X[..., 0])
+        to_pixels(P[..., 1], cy, py, out=X[..., 1])
+        return X, w
 
     def classify(Q, X=None):
         """Which pieces' control boxes meet the view, and which are small enough to draw whole."""
@@ -200,7 +230,7 @@ def curve_plan(
     meets, small = classify(Q, X)
     visible = meets & ~empty
     large = visible & ~small
-    inner = np.tile([0.0, 1.0], (len(Q), 1))
+    inner = _whole_spans(len(Q))
     counts = np.full(len(Q), 2, dtype=np.int64)
     whole = np.flatnonzero(visible & ~large)
     if whole.size:
@@ -219,14 +249,18 @@ def curve_plan(
     windows[:, 0], windows[:, 1] = widen(inner[:, 0], inner[:, 1])
     if (lo_block, hi_block) == (0, S):
         return Plan(counts, windows, inner, visible, visible | empty)
-    part = slice(lo_block, hi_block)
-    arrays = []
-    for old, new in ((previous.counts, counts), (previous.windows, windows), (previous.inner, inner),
-                     (previous.visible, visible), (previous.drawn, visible | empty)):  # fmt: skip
-        whole_array = old.copy()
-        whole_array[part] = new
-        arrays.append(whole_array)
-    return Plan(*arrays)
+    drawn = previous.drawn.copy()
+    drawn[lo_block:hi_block] = visible | empty
+    return previous.spliced(lo_block, hi_block, counts, windows, inner, visible, drawn)
+
+
+def replanned(plan: Plan, blocks: tuple[int, int], basis: bool) -> tuple[int, int]:
+    """The blocks whose plan can differ when ``blocks`` were planned again: those, and for the basis plot
+    (which draws a visible block's neighbours too) one more on each side."""
+    lo, hi = blocks
+    if basis:
+        lo, hi = lo - 1, hi + 1
+    return max(0, lo), min(len(plan.counts), hi)
 
 
 def basis_plan(
@@ -238,6 +272,8 @@ def basis_plan(
     tolerance: float = TOLERANCE,
     px_per_segment: float = 2.5,
     per_pixel: float = 3.0,
+    previous: Plan | None = None,
+    blocks: tuple[int, int] | None = None,
 ) -> Plan:
     """The plan of the basis plot: the t axis shows ``t_range = (t0, t1)`` at ``pixel_size_t`` per pixel.
 
@@ -250,9 +286,17 @@ def basis_plan(
     asks for gets at most ``per_pixel`` samples per pixel of its width (plus its
     ends): a function rising through a few pixel columns shows as its extent in
     each column, which that many samples already draw.
+
+    As :func:`curve_plan`, with ``previous`` (the same view's plan for the curve
+    before) and ``blocks = (lo, hi)`` (the blocks whose basis pieces changed: a
+    knot drag's) only those are planned again; the blocks drawn change around
+    them too (:func:`replanned`).
     """
     curve = check_curve(curve)
     S = curve.span_count
+    lo, hi = 0, S
+    if previous is not None and blocks is not None and previous.drawable and len(previous.counts) == S:
+        lo, hi = max(0, int(blocks[0])), min(S, int(blocks[1]))
     try:
         t0, t1 = t_range
     except (TypeError, ValueError):
@@ -263,10 +307,10 @@ def basis_plan(
         return _nothing(S)
     (ct, pt, ht), (_, py, _) = at_, ay
     basis = curve.basis_pieces
-    left, width, empty = basis.left, basis.width, basis.empty
+    left, width, empty = basis.left[lo:hi], basis.width[lo:hi], basis.empty[lo:hi]
     lo_t, hi_t = ct - ht * pt, ct + ht * pt
     visible = ~empty & (left + width >= lo_t) & (left <= hi_t)
-    inner = np.tile([0.0, 1.0], (S, 1))
+    inner = _whole_spans(hi - lo)
     width_px = np.minimum(0.5 * width, FAR * (0.5 * pt)) / (0.5 * pt)  # clipped before the division
     large = visible & (width_px > LARGE * 2.0 * ht)
     if large.any():
@@ -276,24 +320,40 @@ def basis_plan(
             inner[large, k] = np.clip(offset / half, 0.0, 1.0)
     windows = inner.copy()
     windows[:, 0], windows[:, 1] = widen(inner[:, 0], inner[:, 1])
-    counts = np.full(S, 2, dtype=np.int64)
+    counts = np.full(hi - lo, 2, dtype=np.int64)
     at = np.flatnonzero(visible)
     if at.size:
-        Z = sub_pieces(basis.bezier(0)[at], windows[at])  # (K, d+1, d+1): column k is b_{d,w+k}
+        Z = sub_pieces(basis.bezier(0)[lo + at], windows[at])  # (K, d+1, d+1): column k is b_{d,w+k}
         K, m1, cols = Z.shape
         span_px = width_px[at] * (windows[at, 1] - windows[at, 0])
-        ys = np.moveaxis(Z, 2, 1).reshape(K * cols, m1, 1) / py  # every function's piece, in pixels
+        ys = Z.transpose(0, 2, 1).reshape(K * cols, m1, 1) / py  # every function's piece, in pixels
         weights = None
         if getattr(curve, "rational", False) if rational is None else rational:
-            w = curve.coefficient_weights[basis.window_start[at, None] + np.arange(cols)]  # (K, cols)
+            w = curve.coefficient_weights[basis.window_start[lo + at, None] + np.arange(cols)]  # (K, cols)
             denominator = Z @ w[..., None]  # (K, m+1, 1): the weight function's Bezier coefficients
-            ys = np.moveaxis(Z * w[:, None, :] / denominator, 2, 1).reshape(K * cols, m1, 1) / py
+            ys = (Z * w[:, None, :] / denominator).transpose(0, 2, 1).reshape(K * cols, m1, 1) / py
             weights = np.repeat(denominator[..., 0], cols, axis=0)
         bound = second_derivative_bound(ys, weights).reshape(K, cols).max(axis=1)
         wanted = counts_for(span_px, bound, tolerance, px_per_segment, MOST)
         columns = np.ceil(np.minimum(per_pixel * span_px, MOST)).astype(np.int64) + 2
         counts[at] = np.minimum(wanted, columns)
-    drawn = visible | empty
-    drawn[1:] |= visible[:-1]
-    drawn[:-1] |= visible[1:]
-    return Plan(counts, windows, inner, visible, drawn)
+    if (lo, hi) == (0, S):
+        return Plan(counts, windows, inner, visible, _drawn(visible, basis.empty, 0, S))
+    plan = previous.spliced(lo, hi, counts, windows, inner, visible, previous.drawn.copy())
+    a, b = replanned(plan, (lo, hi), basis=True)
+    plan.drawn[a:b] = _drawn(plan.visible, basis.empty, a, b)
+    return plan
+
+
+def _drawn(visible: np.ndarray, empty: np.ndarray, a: int, b: int) -> np.ndarray:
+    """The basis plot's drawn blocks ``a .. b-1``: the visible ones, their neighbours and the empty spans."""
+    drawn = visible[a:b] | empty[a:b]
+    if a > 0:
+        drawn |= visible[a - 1 : b - 1]
+    else:
+        drawn[1:] |= visible[: b - 1]
+    if b < len(visible):
+        drawn |= visible[a + 1 : b + 1]
+    else:
+        drawn[:-1] |= visible[a + 1 :]
+    return drawn

@@ -44,11 +44,15 @@ def axis(lo, hi, pixel):
     return 0.5 * lo + 0.5 * hi, pixel, half
 
 
-def to_pixels(x: np.ndarray, centre: float, pixel: float) -> np.ndarray:
+def to_pixels(x: np.ndarray, centre: float, pixel: float, out: np.ndarray | None = None) -> np.ndarray:
     """``(x - centre) / pixel`` clipped to ``+-FAR`` (divided last, after the clip, so nothing overflows)."""
     limit = FAR * (0.5 * pixel)  # a Python float: may be inf, without a warning
-    diff = 0.5 * x - 0.5 * centre
-    return np.clip(diff, -limit, limit) / (0.5 * pixel)
+    diff = np.multiply(x, 0.5, out=out)
+    diff -= 0.5 * centre
+    np.maximum(diff, -limit, out=diff)
+    np.minimum(diff, limit, out=diff)
+    diff /= 0.5 * pixel
+    return diff
 
 
 def projected(Q: np.ndarray):

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pyqtgraph as pg
+from PySide6 import QtWidgets
 
 from ...core import Curve
 from ..plots.markers import Markers
@@ -49,6 +50,7 @@ class PointMarker(Markers):
         self.text = None
         if label:
             self.text = pg.TextItem(label, color=colour, anchor=(-0.15, 1.1))
+            self.text.textItem.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)  # a blit a repaint
             self.text.setParentItem(self)
 
     def set_point(self, point) -> None:

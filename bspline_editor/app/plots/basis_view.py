@@ -138,8 +138,14 @@ class BasisView(PlotView):
                 self.show_domain()
         elif diff.knots.size or diff.weights.size:
             was_rational = self.draws_rational()
-            self.sampler.update(curve, diff)
-            if not self._relayout() and (diff.knots.size or was_rational or self.draws_rational()):
+            lo, hi = self.sampler.update(curve, diff)
+            if not diff.weights.size:  # only the pieces of blocks lo .. hi-1 changed: plan those again
+                self._changed = (lo, hi)
+            try:
+                laid_out = self._relayout()
+            finally:
+                self._changed = None
+            if not laid_out and (diff.knots.size or was_rational or self.draws_rational()):
                 self._draw_colours(self._colours_changed(diff, curve, was_rational != self.draws_rational()))
             if diff.knots.size:
                 self._draw_knots(curve)
@@ -176,10 +182,13 @@ class BasisView(PlotView):
         self.show_title(f"{name}, i = 0..{N - 1}{share}; domain [t<sub>{d}</sub>, t<sub>{N}</sub>] shaded")
 
     # -- level of detail ------------------------------------------------------
-    def _plan(self) -> Plan:
-        x0, x1, _, _ = self.view_rect()
-        px, py = self.pixel_size()
-        return basis_plan(self.sampler.curve, (x0, x1), px, pixel_size_y=py, rational=self.draws_rational())
+    _plans_neighbours = True
+
+    def _plan(self, view, pixel, previous: Plan | None, blocks) -> Plan:
+        (x0, x1, _, _), (px, py) = view, pixel
+        return basis_plan(
+            self.sampler.curve, (x0, x1), px, pixel_size_y=py, rational=self.draws_rational(), previous=previous, blocks=blocks
+        )
 
     def _laid_out(self) -> None:
         self._build_groups()

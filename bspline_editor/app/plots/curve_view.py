@@ -55,8 +55,6 @@ class CurveView(PlotView):
         self.still_items = (self.point_markers, self.polygon_item)
 
         self.sampler = LodSampler(document.curve, with_points=True)
-        self._plan_of = None  # (plan, view rect, pixel size) of the last plan, for the next one during a drag
-        self._changed = None  # the blocks the last change reached (None: plan all of them)
         self._drawn_planes = None  # the sampler arrays whose samples the curve line shows
         self._follow_mode(document.drawing)
         self._draw_points(document.curve)
@@ -88,16 +86,19 @@ class CurveView(PlotView):
         if diff.empty:
             return
         lo, hi = self.sampler.update(curve, diff)
-        self._changed = None if diff.layout else (lo, hi)
         if diff.layout or diff.weights.size:
             self._set_title(curve)
         if diff.points_moved or diff.weights.size:
             self._draw_points(curve)
         if change.kind == "replace":
             self.fit()
-        if not self._relayout(force=diff.layout):
+        self._changed = None if diff.layout else (lo, hi)  # only these blocks' pieces changed: plan those again
+        try:
+            laid_out = self._relayout(force=diff.layout)
+        finally:
+            self._changed = None
+        if not laid_out:
             self._draw_curve(lo, hi)
-        self._changed = None
 
     def _follow_mode(self, drawing) -> None:
         """Control points draggable (black) unless the drawing is in the through-points mode (grey, fixed)."""
@@ -152,16 +153,8 @@ class CurveView(PlotView):
         self.knot_markers.set_positions(knot_xy[:, 0], knot_xy[:, 1])
 
     # -- level of detail ------------------------------------------------------
-    def _plan(self) -> Plan:
-        """The core's plan; during a drag (same view, a few blocks changed) only those blocks are planned again."""
-        view, pixel = self.view_rect(), self.pixel_size()
-        last = self._plan_of
-        if last is not None and self._changed is not None and last[1] == view and last[2] == pixel:
-            plan = curve_plan(self.sampler.curve, view, pixel, previous=last[0], blocks=self._changed)
-        else:
-            plan = curve_plan(self.sampler.curve, view, pixel)
-        self._plan_of = (plan, view, pixel)
-        return plan
+    def _plan(self, view, pixel, previous: Plan | None, blocks) -> Plan:
+        return curve_plan(self.sampler.curve, view, pixel, previous=previous, blocks=blocks)
 
     def _laid_out(self) -> None:
         self._draw_curve()

@@ -32,7 +32,7 @@ import math
 
 from PySide6 import QtCore, QtWidgets
 
-from ...core.level_of_detail import Plan, apply_plan
+from ...core.level_of_detail import Plan, apply_plan, replanned
 from ...document import Change, Document
 from .style import book_plot
 
@@ -43,7 +43,8 @@ class PlotView(QtCore.QObject):
     """A plot (``plot_widget``, ``view_box``) following ``document``.
 
     Subclasses implement :meth:`_follow` (a change of the document),
-    :meth:`_plan` and :meth:`_laid_out` (level of detail),
+    :meth:`_plan` and :meth:`_laid_out` (level of detail; :attr:`_changed` the blocks
+    a change reached, while it is followed, for planning only those again),
     :meth:`_redraw_all` (everything, e.g. after the view got its size back),
     :meth:`_leaves_still` (which changes leave :attr:`still_items` as they are) and,
     for a drag, :meth:`_begin_gesture` and :meth:`_move_gesture`.
@@ -58,6 +59,8 @@ class PlotView(QtCore.QObject):
         self.snapping = None  # what the drags snap to (editing.snapping.Snapping), or None
         self._drag_items = []
         self.sampler = None
+        self._plan_of = None  # (plan, view rect, pixel size) of the last plan, for the next one during a drag
+        self._changed = None  # while a change is followed: the blocks it reached, if only they need planning again
         self._title = None
         self._stale = False  # a change arrived while the plot had no pixels
         self.still_items = ()  # drawn from their device cache while changes leave them as they are
@@ -138,19 +141,39 @@ class PlotView(QtCore.QObject):
         (x0, x1), (y0, y1) = self.view_box.viewRange()
         return float(x0), float(x1), float(y0), float(y1)
 
-    def _plan(self) -> Plan:
-        """The core's plan of samples for what the plot shows now."""
+    def _plan(self, view, pixel, previous: Plan | None, blocks) -> Plan:
+        """The core's plan of samples for ``view`` at ``pixel`` size; with ``previous`` (this view's last plan)
+        only ``blocks`` are planned again."""
         raise NotImplementedError
+
+    #: Whether a block's plan reaches its neighbours (the basis plot draws a visible block's neighbours too).
+    _plans_neighbours = False
 
     def _laid_out(self) -> None:
         """The sampler was laid out anew: draw everything it holds."""
         raise NotImplementedError
 
     def _relayout(self, force: bool = False) -> bool:
-        """Lay the samples out anew when the plan asks for it (or ``force``); True if it did."""
-        if self.pixel_size() is None:
+        """Lay the samples out anew when the plan asks for it (or ``force``); True if it did.
+
+        During a drag (same view, :attr:`_changed` set by :meth:`_follow`) only the
+        blocks the change reached are planned and checked again: every other block
+        passed the last check and is as it was.
+        """
+        pixel = self.pixel_size()
+        if pixel is None:
             return False
-        if not apply_plan(self.sampler, self._plan(), force):
+        view, last, blocks = self.view_rect(), self._plan_of, self._changed
+        previous = None
+        if (
+            blocks is not None and not force and last is not None and last[1:] == (view, pixel)
+            and last[0].drawable and len(last[0].counts) == self.sampler.span_count
+        ):  # fmt: skip
+            previous = last[0]
+        plan = self._plan(view, pixel, previous, blocks if previous is not None else None)
+        self._plan_of = (plan, view, pixel)
+        checked = None if previous is None else replanned(plan, blocks, self._plans_neighbours)
+        if not apply_plan(self.sampler, plan, force, checked):
             return False
         self._laid_out()
         return True
