@@ -159,6 +159,32 @@ def test_point_marker_sits_where_it_is_told(plot):
     assert marker.text.pos().x() == 2.0 and marker.text.pos().y() == 1.5
 
 
+def test_the_point_label_stays_in_the_plot_at_its_edges(plot, qtbot):
+    """C(t) near the right or top edge: its label goes left of or below the point, inside the view."""
+    marker = PointMarker()
+    plot.addItem(marker)
+    plot.setXRange(0.0, 10.0, padding=0.0)
+    plot.setYRange(0.0, 10.0, padding=0.0)
+    qtbot.wait(20)
+    view = plot.getViewBox().sceneBoundingRect()
+
+    def label_rect():
+        return marker.text.textItem.mapRectToScene(marker.text.textItem.boundingRect())
+
+    for point in [(5.0, 5.0), (9.9, 5.0), (5.0, 9.9), (9.9, 9.9), (0.1, 9.9), (9.9, 0.3)]:
+        marker.set_point(point)
+        rect = label_rect()
+        assert view.contains(rect), (point, rect, view)
+    marker.set_point((5.0, 5.0))
+    middle = label_rect()
+    at = marker.mapToScene(QtCore.QPointF(5.0, 5.0))
+    assert middle.left() > at.x() and middle.bottom() < at.y()  # right of and above the point
+    marker.set_point((5.0, 9.9))
+    plot.setYRange(0.0, 30.0, padding=0.0)  # the view moves: the point is far from the top now
+    qtbot.wait(20)
+    assert label_rect().bottom() < marker.mapToScene(QtCore.QPointF(5.0, 9.9)).y()
+
+
 def test_derivative_arrows_are_the_taylor_terms(plot):
     curve = wave(9, 3)  # uniform clamped knots: h = 1
     arrows = DerivativeArrows()

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6 import QtWidgets
+from PySide6 import QtCore, QtWidgets
 
 from ...core import Curve
 from ..plots.markers import Markers
@@ -40,8 +40,16 @@ def cursor_point(curve: Curve, t: float) -> CursorPoint:
     return CursorPoint(tt, point[0], first[0], second[0])
 
 
+#: The label's anchor: right of and above the point; the other side where that would leave the plot.
+LABEL_RIGHT, LABEL_LEFT, LABEL_ABOVE, LABEL_BELOW = -0.15, 1.15, 1.1, -0.1
+
+
 class PointMarker(Markers):
-    """The point ``C(t)`` on the curve plot: a ring with an optional label ``C(t)``."""
+    """The point ``C(t)`` on the curve plot: a ring with an optional label ``C(t)``.
+
+    The label sits right of and above the point; near the plot's right (top) edge,
+    where it would be cut off, it goes to the left (below), as the weight labels do.
+    """
 
     def __init__(self, colour=(220, 0, 0), size: float = 12.0, label: str | None = "C(t)"):
         super().__init__("o", size, brush=None, pen=cosmetic_pen(colour))
@@ -49,7 +57,7 @@ class PointMarker(Markers):
         self.point = np.array([np.nan, np.nan])
         self.text = None
         if label:
-            self.text = pg.TextItem(label, color=colour, anchor=(-0.15, 1.1))
+            self.text = pg.TextItem(label, color=colour, anchor=(LABEL_RIGHT, LABEL_ABOVE))
             self.text.textItem.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)  # a blit a repaint
             self.text.setParentItem(self)
 
@@ -59,6 +67,25 @@ class PointMarker(Markers):
         self.set_positions([self.point[0]], [self.point[1]])
         if self.text is not None:
             self.text.setPos(*self.point)
+            self._place_label()
+
+    def viewTransformChanged(self):
+        super().viewTransformChanged()
+        self._place_label()
+
+    def _place_label(self) -> None:
+        """Flip the label to the point's left or below it where it would cross the view's right or top edge."""
+        box = self.getViewBox()
+        if self.text is None or box is None or not np.isfinite(self.point).all():
+            return
+        at = self.mapToScene(QtCore.QPointF(float(self.point[0]), float(self.point[1])))
+        view = box.sceneBoundingRect()
+        size = self.text.textItem.boundingRect()  # in pixels: the label ignores the view's scale
+        w, h = size.width(), size.height()
+        ax = LABEL_LEFT if at.x() + (1 - LABEL_RIGHT) * w > view.right() and at.x() - LABEL_LEFT * w >= view.left() else LABEL_RIGHT
+        ay = LABEL_BELOW if at.y() - LABEL_ABOVE * h < view.top() and at.y() + (1 - LABEL_BELOW) * h <= view.bottom() else LABEL_ABOVE
+        if (ax, ay) != tuple(self.text.anchor):
+            self.text.setAnchor((ax, ay))
 
 
 class DerivativeArrows(pg.ItemGroup):
