@@ -82,3 +82,22 @@ def test_replace_rebuilds_and_fits(qtbot):
     (x0, x1), _ = w.curve_view.view_box.viewRange()
     assert x0 < -4 and x1 > 4
     assert w.side_menu.degree_spin.value() == 3 and w.side_menu.closed_toggle.isChecked()
+
+
+def test_a_narrow_plot_keeps_its_view_when_its_title_grows(make_window, qtbot):
+    """On a plot narrower than its title the view fits the widget, and a longer title (the curve becoming
+    rational) changes neither the view's size nor its range: the points stay under the mouse."""
+    w = make_window(examples.wave(80, 3), size=(651, 779))
+    view = w.curve_view
+    widget = w.curve_plot
+    title = view.plot_widget.getPlotItem().titleLabel
+    qtbot.waitUntil(lambda: view.view_box.width() > 0)
+    assert title.item.boundingRect().width() > widget.width()  # the title is wider than the plot
+    assert view.plot_widget.getPlotItem().width() <= widget.viewport().width()  # the plot fits its widget
+    before = (view.view_box.width(), view.view_box.viewRange())
+    w.document.apply(w.curve.with_weight(40, 1.5), "Weight w40")
+    qtbot.wait(30)
+    assert "rational" in view._title
+    assert view.plot_widget.getPlotItem().width() <= widget.viewport().width()
+    assert view.view_box.width() == before[0]
+    assert view.view_box.viewRange() == before[1]

@@ -34,7 +34,7 @@ from PySide6 import QtCore, QtWidgets
 
 from ...core.level_of_detail import Plan, apply_plan, replanned
 from ...document import Change, Document
-from .style import book_plot
+from .style import book_plot, set_title
 
 __all__ = ["PlotView"]
 
@@ -84,7 +84,7 @@ class PlotView(QtCore.QObject):
         """Put ``title`` (rich text) over the plot, if it is new: a new title lays the plot out again."""
         if title != self._title:
             self._title = title
-            self.plot_widget.getPlotItem().setTitle(title, color="k")
+            set_title(self.plot_widget, title)
 
     def pixel_size(self) -> tuple[float, float] | None:
         """Data units per pixel ``(px, py)``, or ``None`` while the plot has no pixels."""

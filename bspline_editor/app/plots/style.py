@@ -10,9 +10,53 @@ glyphs.
 from __future__ import annotations
 
 import pyqtgraph as pg
-from PySide6 import QtWidgets
+from PySide6 import QtCore, QtWidgets
 
-__all__ = ["book_plot"]
+__all__ = ["book_plot", "fit_title", "set_title"]
+
+#: A title wider than its plot is drawn smaller, down to this fraction of its size.
+SMALLEST_TITLE = 0.5
+#: Room left beside the title, in pixels.
+_TITLE_MARGIN = 24.0
+
+
+def set_title(widget: pg.PlotWidget, title: str) -> None:
+    """Put ``title`` (rich text, black) over the plot, fitted to its width (:func:`fit_title`)."""
+    widget.getPlotItem().setTitle(title, color="k")
+    fit_title(widget)
+
+
+def fit_title(widget: pg.PlotWidget) -> None:
+    """Draw the title smaller where it is wider than the plot.
+
+    pyqtgraph makes a title's width the plot's minimum width. On a plot narrower than
+    its title the view then became wider than its widget (its right part off screen),
+    and a longer title (the curve becoming rational) widened the view and so, with the
+    aspect locked, changed its range: the points moved under a still mouse.
+    """
+    item = widget.getPlotItem()
+    label = item.titleLabel
+    text = label.item
+    natural = text.boundingRect().width()
+    room = widget.width() - item.getAxis("left").width() - _TITLE_MARGIN
+    scale = 1.0 if natural <= room or room <= 0 else max(SMALLEST_TITLE, room / natural)
+    if abs(text.scale() - scale) > 1e-3:
+        text.setScale(scale)
+        label.setText(label.text)  # pyqtgraph measures the scaled text again: its minimum width, its centre
+
+
+class _TitleFitter(QtCore.QObject):
+    """Fits the plot's title to its width at every resize of the plot widget."""
+
+    def __init__(self, widget: pg.PlotWidget):
+        super().__init__(widget)
+        self.widget = widget
+        widget.installEventFilter(self)
+
+    def eventFilter(self, watched, event) -> bool:
+        if event.type() == QtCore.QEvent.Type.Resize:
+            fit_title(self.widget)
+        return False
 
 
 def book_plot(title: str = "", x_label: str = "", y_label: str = "") -> pg.PlotWidget:
@@ -23,8 +67,9 @@ def book_plot(title: str = "", x_label: str = "", y_label: str = "") -> pg.PlotW
         axis = item.getAxis(name)
         axis.setPen(pg.mkPen("k"))
         axis.setTextPen(pg.mkPen("k"))
+    widget.title_fitter = _TitleFitter(widget)
     if title:
-        item.setTitle(title, color="k")
+        set_title(widget, title)
     if x_label:
         item.setLabel("bottom", x_label, color="k")
     if y_label:
