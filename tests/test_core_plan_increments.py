@@ -6,7 +6,7 @@ import pytest
 
 from bspline_editor import examples
 from bspline_editor.core import LodSampler
-from bspline_editor.core.level_of_detail import apply_plan, basis_plan, curve_plan, needs_relayout, replanned
+from bspline_editor.core.level_of_detail import apply_plan, basis_plan, curve_plan, needs_relayout
 
 
 @pytest.mark.parametrize("closed", [False, True])
@@ -79,8 +79,8 @@ def test_planning_the_blocks_a_knot_reached_again_gives_the_whole_basis_plan(clo
         step = basis_plan(moved, t_range, pixel, py, previous=plan, blocks=(lo, hi))
         whole = basis_plan(moved, t_range, pixel, py)
         assert_same_plan(step, whole)
-        part = replanned(step, (lo, hi), basis=True)
-        assert needs_relayout(step, sampler, part) == needs_relayout(whole, sampler)
-        apply_plan(sampler, step, blocks=part)
+        assert step.changed is not None and whole.changed is None  # the step's check looks at its changed blocks only
+        assert needs_relayout(step, sampler) == needs_relayout(whole, sampler)
+        apply_plan(sampler, step)
         assert not needs_relayout(whole, sampler)
         curve, plan = moved, step

@@ -19,6 +19,7 @@ matrix, never a Python loop over sample points.
 
 from __future__ import annotations
 
+import math
 from functools import lru_cache
 
 import numpy as np
@@ -61,7 +62,7 @@ def _level_slice(k: int) -> slice:
 
 # The kernel works on N parameters at once in a levels-first layout: weights ``(d(d+1)/2, N)``,
 # rows of basis values ``(d+1, N)``. Every operation is then on contiguous rows of one shape,
-# which for the few parameters of a drag costs a third of what strided last-axis slices do.
+# which for the few parameters of a drag costs half of what strided last-axis slices do.
 
 
 def _weights(knots: np.ndarray, d: int, x: np.ndarray, spans: np.ndarray):
@@ -85,8 +86,8 @@ def _triangle(w: np.ndarray, top: int, keep=()) -> tuple:
     Level ``k`` takes the row ``b`` of length ``k`` to ``(1 - w) b`` in entries
     ``0 .. k-1`` plus ``w b`` in entries ``1 .. k``, in place (``b - w b``, then
     ``+ w b`` shifted by one). Returns the rows and a dict of copies of the
-    prefixes ``T_1 ... T_k`` for the levels ``k`` in ``keep`` (``k = 0``: ones),
-    which derivatives start from.
+    prefixes ``T_1 ... T_k`` for the levels ``k < top`` in ``keep`` (``k = 0``:
+    ones), which derivatives start from.
     """
     N = w.shape[1]
     kept = {0: np.ones((1, N))} if 0 in keep else {}
@@ -103,8 +104,6 @@ def _triangle(w: np.ndarray, top: int, keep=()) -> tuple:
         bw = b[:k] * w[_level_slice(k)]
         b[:k] -= bw  # (1 - w) b
         b[1 : k + 1] += bw
-    if top in keep:
-        kept[top] = b
     return b, kept
 
 
@@ -193,10 +192,7 @@ def bezier_basis(knots: np.ndarray, degree: int, spans: np.ndarray, a: np.ndarra
     w, width = _weights(knots, d, x, np.repeat(spans, m + 1))
     rows = _triangle(w, m)[0]
     if r:
-        scale = 1.0
-        for i in range(r):
-            scale *= d - i
-        rows = _differentiated(rows, 1.0 / width, d, scale)
+        rows = _differentiated(rows, 1.0 / width, d, float(math.perm(d, r)))  # d! / (d-r)!
     Z = rows.reshape(d + 1, B, m + 1).transpose(1, 2, 0)
     if out is None:
         return Z.copy()

@@ -35,7 +35,7 @@ before it is cast, so no finite input overflows or warns. A view without pixels
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -51,7 +51,6 @@ __all__ = [
     "curve_plan",
     "headroom",
     "needs_relayout",
-    "replanned",
 ]
 
 #: Design sag of a chord, in pixels (the requirement is 0.5).
@@ -70,7 +69,9 @@ class Plan:
     ``visible`` ``(S,)`` whether there is one, ``drawn`` which blocks the view
     draws (visible ones and empty spans, which join their neighbours). With
     ``drawable`` False the view has no pixels: it draws nothing and computes
-    nothing until it has them again.
+    nothing until it has them again. ``changed = (lo, hi)``: the plan was made
+    from another by planning some blocks again, and only blocks ``lo .. hi-1``
+    can differ from it (``None``: a whole plan).
     """
 
     counts: np.ndarray
@@ -79,6 +80,7 @@ class Plan:
     visible: np.ndarray
     drawn: np.ndarray
     drawable: bool = True
+    changed: tuple[int, int] | None = None
 
     def layout(self):
         """``(counts, windows, drawn)`` for :meth:`LodSampler.set_counts`: the counts with :func:`headroom`."""
@@ -92,14 +94,15 @@ class Plan:
         wanted = np.minimum(density * (windows[:, 1] - windows[:, 0]), MOST)
         return np.where(self.visible[part], np.maximum(np.ceil(wanted).astype(np.int64) + 1, 2), 2)
 
-    def spliced(self, lo: int, hi: int, counts, windows, inner, visible, drawn: np.ndarray) -> "Plan":
-        """This plan with blocks ``lo .. hi-1`` replaced by the arrays given (``drawn``: the whole new array)."""
+    def spliced(self, lo: int, hi: int, counts, windows, inner, visible, drawn) -> "Plan":
+        """This plan with blocks ``lo .. hi-1`` replaced by the arrays given; ``changed`` is ``(lo, hi)``."""
         arrays = []
-        for old, new in ((self.counts, counts), (self.windows, windows), (self.inner, inner), (self.visible, visible)):
+        olds = (self.counts, self.windows, self.inner, self.visible, self.drawn)
+        for old, new in zip(olds, (counts, windows, inner, visible, drawn)):
             whole = old.copy()
             whole[lo:hi] = new
             arrays.append(whole)
-        return Plan(*arrays, drawn)
+        return Plan(*arrays, changed=(lo, hi))
 
 
 _WHOLE = np.array([[0.0, 1.0]])
@@ -126,7 +129,7 @@ def headroom(desired: np.ndarray) -> np.ndarray:
     return np.minimum(-(-more // step) * step, MOST)
 
 
-def needs_relayout(plan: Plan, sampler, blocks: tuple[int, int] | None = None) -> bool:
+def needs_relayout(plan: Plan, sampler) -> bool:
     """Whether a view should lay ``sampler`` out again for ``plan``.
 
     Yes when the number of blocks differs, a visible block is not drawn or its
@@ -134,15 +137,15 @@ def needs_relayout(plan: Plan, sampler, blocks: tuple[int, int] | None = None) -
     the plan's density asks for over its window, or more than ``3 x + 4`` of
     them. Never for a plan that is not drawable.
 
-    With ``blocks = (lo, hi)`` only those blocks are looked at: for a plan made
-    from the previous one by planning them again (the others, and the view, as
-    they were when the previous plan needed no new layout).
+    For a plan made from the previous one (:attr:`Plan.changed`) only the blocks
+    that changed are looked at: the others, and the view, are as they were when
+    the previous plan was applied to ``sampler`` or needed no new layout of it.
     """
     if not plan.drawable:
         return False
     if sampler.span_count != len(plan.counts):
         return True
-    part = slice(0, len(plan.counts)) if blocks is None else slice(max(0, blocks[0]), max(0, blocks[1]))
+    part = slice(None) if plan.changed is None else slice(*plan.changed)
     vis = plan.visible[part]
     drawn, windows, counts = sampler.drawn[part], sampler.windows[part], sampler.counts[part]
     if (vis & ~drawn).any():
@@ -154,9 +157,9 @@ def needs_relayout(plan: Plan, sampler, blocks: tuple[int, int] | None = None) -
     return bool(((counts < desired) | (counts > 3 * desired + 4)).any())
 
 
-def apply_plan(sampler, plan: Plan, force: bool = False, blocks: tuple[int, int] | None = None) -> bool:
-    """Lay ``sampler`` out for ``plan`` if :func:`needs_relayout` (on ``blocks``) or ``force`` says so; True if it did."""
-    if not plan.drawable or not (force or needs_relayout(plan, sampler, blocks)):
+def apply_plan(sampler, plan: Plan, force: bool = False) -> bool:
+    """Lay ``sampler`` out for ``plan`` if :func:`needs_relayout` (or ``force``) says so; True if it did."""
+    if not plan.drawable or not (force or needs_relayout(plan, sampler)):
         return False
     sampler.set_counts(*plan.layout())
     return True
@@ -249,18 +252,7 @@ def curve_plan(
     windows[:, 0], windows[:, 1] = widen(inner[:, 0], inner[:, 1])
     if (lo_block, hi_block) == (0, S):
         return Plan(counts, windows, inner, visible, visible | empty)
-    drawn = previous.drawn.copy()
-    drawn[lo_block:hi_block] = visible | empty
-    return previous.spliced(lo_block, hi_block, counts, windows, inner, visible, drawn)
-
-
-def replanned(plan: Plan, blocks: tuple[int, int], basis: bool) -> tuple[int, int]:
-    """The blocks whose plan can differ when ``blocks`` were planned again: those, and for the basis plot
-    (which draws a visible block's neighbours too) one more on each side."""
-    lo, hi = blocks
-    if basis:
-        lo, hi = lo - 1, hi + 1
-    return max(0, lo), min(len(plan.counts), hi)
+    return previous.spliced(lo_block, hi_block, counts, windows, inner, visible, visible | empty)
 
 
 def basis_plan(
@@ -289,8 +281,8 @@ def basis_plan(
 
     As :func:`curve_plan`, with ``previous`` (the same view's plan for the curve
     before) and ``blocks = (lo, hi)`` (the blocks whose basis pieces changed: a
-    knot drag's) only those are planned again; the blocks drawn change around
-    them too (:func:`replanned`).
+    knot drag's) only those are planned again; the blocks drawn change one block
+    around them too, so ``changed`` is one block wider on each side.
     """
     curve = check_curve(curve)
     S = curve.span_count
@@ -339,21 +331,13 @@ def basis_plan(
         counts[at] = np.minimum(wanted, columns)
     if (lo, hi) == (0, S):
         return Plan(counts, windows, inner, visible, _drawn(visible, basis.empty, 0, S))
-    plan = previous.spliced(lo, hi, counts, windows, inner, visible, previous.drawn.copy())
-    a, b = replanned(plan, (lo, hi), basis=True)
+    plan = previous.spliced(lo, hi, counts, windows, inner, visible, visible | empty)
+    a, b = max(0, lo - 1), min(S, hi + 1)  # a block is drawn next to a visible one
     plan.drawn[a:b] = _drawn(plan.visible, basis.empty, a, b)
-    return plan
+    return replace(plan, changed=(a, b))
 
 
 def _drawn(visible: np.ndarray, empty: np.ndarray, a: int, b: int) -> np.ndarray:
     """The basis plot's drawn blocks ``a .. b-1``: the visible ones, their neighbours and the empty spans."""
-    drawn = visible[a:b] | empty[a:b]
-    if a > 0:
-        drawn |= visible[a - 1 : b - 1]
-    else:
-        drawn[1:] |= visible[: b - 1]
-    if b < len(visible):
-        drawn |= visible[a + 1 : b + 1]
-    else:
-        drawn[:-1] |= visible[a + 1 :]
-    return drawn
+    padded = np.concatenate([[False], visible, [False]])  # padded[i + 1] is visible[i]
+    return visible[a:b] | empty[a:b] | padded[a:b] | padded[a + 2 : b + 2]

@@ -182,8 +182,6 @@ class BasisView(PlotView):
         self.show_title(f"{name}, i = 0..{N - 1}{share}; domain [t<sub>{d}</sub>, t<sub>{N}</sub>] shaded")
 
     # -- level of detail ------------------------------------------------------
-    _plans_neighbours = True
-
     def _plan(self, view, pixel, previous: Plan | None, blocks) -> Plan:
         (x0, x1, _, _), (px, py) = view, pixel
         return basis_plan(

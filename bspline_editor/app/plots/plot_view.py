@@ -32,7 +32,7 @@ import math
 
 from PySide6 import QtCore, QtWidgets
 
-from ...core.level_of_detail import Plan, apply_plan, replanned
+from ...core.level_of_detail import Plan, apply_plan
 from ...document import Change, Document
 from .style import book_plot, set_title
 
@@ -146,9 +146,6 @@ class PlotView(QtCore.QObject):
         only ``blocks`` are planned again."""
         raise NotImplementedError
 
-    #: Whether a block's plan reaches its neighbours (the basis plot draws a visible block's neighbours too).
-    _plans_neighbours = False
-
     def _laid_out(self) -> None:
         """The sampler was laid out anew: draw everything it holds."""
         raise NotImplementedError
@@ -167,13 +164,11 @@ class PlotView(QtCore.QObject):
         previous = None
         if (
             blocks is not None and not force and last is not None and last[1:] == (view, pixel)
-            and last[0].drawable and len(last[0].counts) == self.sampler.span_count
         ):  # fmt: skip
             previous = last[0]
         plan = self._plan(view, pixel, previous, blocks if previous is not None else None)
         self._plan_of = (plan, view, pixel)
-        checked = None if previous is None else replanned(plan, blocks, self._plans_neighbours)
-        if not apply_plan(self.sampler, plan, force, checked):
+        if not apply_plan(self.sampler, plan, force):  # a patched plan: only its changed blocks are checked
             return False
         self._laid_out()
         return True
