@@ -12,7 +12,7 @@ from PySide6 import QtCore, QtGui
 from PySide6.QtTest import QTest
 
 from bspline_editor.app import MainWindow
-from bspline_editor.app.drive import viewport_point
+from bspline_editor.app.drive import settle, viewport_point
 from bspline_editor.core import de_boor
 
 __all__ = [
@@ -38,7 +38,7 @@ def open_window(qtbot, curve=None, size=(1400, 1000)) -> MainWindow:
     window.resize(*size)
     window.show()
     qtbot.waitExposed(window)
-    qtbot.wait(30)
+    settle(window)
     return window
 
 

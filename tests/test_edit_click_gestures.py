@@ -9,7 +9,7 @@ from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
 from bspline_editor import examples
-from bspline_editor.app.drive import viewport_point
+from bspline_editor.app.drive import settle, viewport_point
 from bspline_editor.core import Curve
 from bspline_editor.editing.nearest import dense_parameters, nearest_parameter
 
@@ -110,7 +110,7 @@ def test_double_click_on_the_curve_inserts_a_knot_there(window, qtbot, closed):
     curve = examples.wave(9, 3, closed=closed)
     window.file_actions.new(curve)
     window.curve_view.fit()
-    qtbot.wait(20)
+    settle(window)
     lo, hi = curve.domain
     t0 = lo + 0.37 * (hi - lo)
     target = curve.evaluate([t0])[0]
@@ -176,7 +176,7 @@ def test_delete_is_refused_below_degree_plus_one_points(window, qtbot, closed):
     curve = Curve([[0, 0], [1, 2], [2, 0], [3, 1.5]], 3, closed=closed)
     window.file_actions.new(curve)
     window.curve_view.fit()
-    qtbot.wait(20)
+    settle(window)
     click(qtbot, window.curve_plot, point_viewport(window, 1))
     assert window.edit_gestures.selection == ("point", 1)
     window.edit_actions.delete_action.trigger()
@@ -239,7 +239,7 @@ def test_ctrl_click_on_a_closed_curve_goes_into_the_nearest_leg(window, qtbot):
     curve = Curve([[0, 0], [4, 0], [4, 4], [0, 4]], 2, closed=True)
     window.file_actions.new(curve)
     window.curve_view.fit()
-    qtbot.wait(20)
+    settle(window)
     click(qtbot, window.curve_plot, curve_viewport(window, (2.0, 4.15)), CTRL)  # near the leg p2 p3
     after = window.curve
     assert after.n == 5 and after.closed
@@ -319,7 +319,7 @@ def test_a_click_on_a_plot_without_pixels_does_nothing(window, qtbot):
 
     last_dot = window.basis_view.knot_scene_position(len(window.curve.knots) - 1)
     window.splitter.setSizes([0, window.splitter.height()])
-    qtbot.wait(20)
+    settle(window)
     assert window.basis_view.pixel_size() is None
     window.document.apply(examples.wave(5, 2), "fewer knots")  # the dots are stale now
     before = window.document.drawing

@@ -200,7 +200,7 @@ def test_save_failure_keeps_the_document_modified(window, answers, tmp_path):
 
 
 def test_title_follows_a_real_drag(window, qtbot):
-    from bspline_editor.app.drive import drag, viewport_point
+    from bspline_editor.app.drive import settle, drag, viewport_point
 
     assert not window.isWindowModified()
     start = viewport_point(window.curve_plot, window.curve_view.point_scene_position(4))
@@ -424,7 +424,7 @@ def test_open_then_edit_then_reopen_restores_exactly(window, answers, tmp_path):
 def collapse_basis_plot(window, qtbot):
     """Drag the splitter between the plots until the basis plot has no height (what a user can do)."""
     window.splitter.setSizes([0, 1000])
-    qtbot.wait(20)
+    settle(window)
     assert window.basis_plot.viewport().height() == 0
 
 
@@ -449,7 +449,7 @@ def test_a_collapsed_plot_computes_nothing_and_catches_up(window, qtbot):
     window.document.apply(moved, "Move knot")  # the basis plot has no pixels: it waits
     assert all(np.array_equal(a, np.array(view.curves.line(c)[1])) for c, a in enumerate(drawn))
     window.splitter.setSizes([400, 600])
-    qtbot.wait(30)
+    settle(window)
     assert view.pixel_size() is not None
     assert view.sampler.curve is window.curve  # caught up with the knot move
     assert view.knot_dots.positions()[5, 0] == 3.5

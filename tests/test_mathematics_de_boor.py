@@ -12,6 +12,7 @@ from bspline_editor import examples
 from bspline_editor.app import drive
 from bspline_editor.app.mathematics.level_palette import level_colours
 from bspline_editor.core import Curve
+from bspline_editor.app.drive import settle
 from construction_window import (
     assert_construction_is_de_boor,
     click_box,
@@ -124,7 +125,7 @@ def test_the_construction_follows_a_knot_drag(window, qtbot):
 def test_the_level_spin_limits_what_is_drawn(window, qtbot):
     toggle, spin, _ = controls(window)
     window.document.replace(examples.wave(12, 5))
-    qtbot.wait(20)
+    settle(window)
     click_box(qtbot, toggle)
     assert (spin.maximum(), spin.value()) == (5, 5)
     for level in (4, 3, 2, 1, 0):

@@ -32,14 +32,14 @@ def test_window_panel_follows_a_drag_when_it_ends(qtbot):
     from PySide6 import QtCore
 
     from bspline_editor.app import MainWindow
-    from bspline_editor.app.drive import drag, viewport_point
+    from bspline_editor.app.drive import settle, drag, viewport_point
 
     w = MainWindow()
     qtbot.addWidget(w)
     w.resize(1400, 900)
     w.show()
     qtbot.waitExposed(w)
-    qtbot.wait(20)
+    settle(w)
     t = w.math.t
     i = w.math_panel.span_index
     index = i  # a point the cursor's span uses

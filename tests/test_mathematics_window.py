@@ -8,6 +8,7 @@ from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
 from bspline_editor.app import MainWindow
+from bspline_editor.app.drive import settle
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
 NONE = QtCore.Qt.KeyboardModifier.NoModifier
@@ -40,7 +41,7 @@ def window(qtbot):
     w.resize(1400, 1000)
     w.show()
     qtbot.waitExposed(w)
-    qtbot.wait(30)
+    settle(w)
     return w
 
 
@@ -80,7 +81,7 @@ def test_all_on_in_the_window_closed_degree_five(window, qtbot):
 
     closed = wave(9, 5, closed=True)
     window.document.replace(closed)
-    qtbot.wait(20)
+    settle(window)
     lo, hi = closed.domain
     for t in np.linspace(lo, hi, 9):
         window.layer.set_t(t)

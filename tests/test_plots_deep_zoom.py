@@ -11,12 +11,13 @@ import numpy as np
 import pytest
 
 from plot_checks import drawn_curve_error_px, true_to_drawn_px
+from bspline_editor.app.drive import settle
 
 
 def zoom_to(window, qtbot, centre, width):
     box = window.curve_view.view_box
     box.setRange(xRange=(centre[0] - width / 2, centre[0] + width / 2), yRange=(centre[1] - width / 4, centre[1] + width / 4), padding=0)
-    qtbot.wait(10)
+    settle(window)
 
 
 @pytest.mark.parametrize("far_point", [False, True])
@@ -52,7 +53,7 @@ def test_a_point_at_the_coordinate_limit_draws_without_overflow(window, qtbot):
     c = window.curve
     window.document.apply(c.with_point(7, (MAX_COORDINATE, -MAX_COORDINATE)), "far")
     window.curve_view.fit()
-    qtbot.wait(10)
+    settle(window)
     plot = window.curve_plot
     centre = plot.viewport().rect().center()
     for notches in (30, 30, -60, -30):  # zoom in far, and out again past the fit

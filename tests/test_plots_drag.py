@@ -6,7 +6,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from bspline_editor import examples
 from bspline_editor.app import MainWindow
-from bspline_editor.app.drive import drag, move, pause, press, release, viewport_point
+from bspline_editor.app.drive import settle, drag, move, pause, press, release, viewport_point
 
 
 @pytest.fixture
@@ -138,7 +138,7 @@ def test_closed_curve_knot_drag_moves_the_periodic_copies(qtbot):
     w.resize(1400, 900)
     w.show()
     qtbot.waitExposed(w)
-    qtbot.wait(20)
+    settle(w)
     n = 8
     k0 = w.curve.knots.copy()
     start = knot_point(w, 4)

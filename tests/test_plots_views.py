@@ -4,6 +4,7 @@ import numpy as np
 
 from bspline_editor import examples
 from bspline_editor.app import MainWindow
+from bspline_editor.app.drive import settle
 
 
 def make(qtbot, curve=None):
@@ -12,7 +13,7 @@ def make(qtbot, curve=None):
     w.resize(1400, 900)
     w.show()
     qtbot.waitExposed(w)
-    qtbot.wait(20)
+    settle(w)
     return w
 
 
@@ -35,7 +36,7 @@ def test_zooming_resamples_the_visible_spans(qtbot):
     view = w.curve_view
     before = view.sampler.counts.copy()
     view.view_box.setRange(xRange=(2.8, 3.2), yRange=(1.5, 1.9), padding=0)
-    qtbot.wait(20)
+    settle(w)
     after = view.sampler.counts
     assert after.max() > before.max()
     x, y = view.curve_item.getData()
@@ -49,7 +50,7 @@ def test_zooming_the_t_axis_resamples_the_basis(qtbot):
     view = w.basis_view
     total_before = view.sampler.sample_count
     view.view_box.setRange(xRange=(100, 104), padding=0)
-    qtbot.wait(20)
+    settle(w)
     counts = view.sampler.counts
     assert counts[100] > 20 and counts[0] == 2
     assert view.sampler.sample_count < total_before + 2000
@@ -101,3 +102,30 @@ def test_a_narrow_plot_keeps_its_view_when_its_title_grows(make_window, qtbot):
     assert view.plot_widget.getPlotItem().width() <= widget.viewport().width()
     assert view.view_box.width() == before[0]
     assert view.view_box.viewRange() == before[1]
+
+
+def _curve_layout(window):
+    box = window.curve_view.view_box
+    return box.sceneBoundingRect().getRect(), box.viewRange()
+
+
+def test_a_new_curve_does_not_move_under_the_mouse_after_its_first_paint(window, qtbot):
+    """The view a new, fitted curve shows is the one a click is mapped through: its axis's labels
+    (narrower than the page's curve's) do not resize the plot after the first paint."""
+    window.file_actions.new(examples.wave(9, 3))
+    window.curve_view.fit()
+    qtbot.wait(1)
+    before = _curve_layout(window)
+    settle(window)
+    assert _curve_layout(window) == before
+
+
+def test_the_curve_plot_settles_with_the_basis_plot_collapsed(window):
+    """With the basis plot dragged to no height, the curve plot's layout once flipped between two widths
+    of its y axis at every paint (the locked aspect changed the y labels back); it settles now."""
+    window.splitter.setSizes([0, window.splitter.height()])
+    settle(window)  # raises when the layout still changes after 50 paints
+    layout = _curve_layout(window)
+    window.curve_plot.viewport().repaint()
+    settle(window)
+    assert _curve_layout(window) == layout

@@ -12,7 +12,7 @@ from PySide6 import QtCore, QtWidgets
 from PySide6.QtTest import QTest
 
 from bspline_editor import io
-from bspline_editor.app.drive import click, drag, viewport_point
+from bspline_editor.app.drive import settle, click, drag, viewport_point
 from bspline_editor.app.through_points.items import sampled
 from bspline_editor.core import greville, interpolate, interpolation, parameters
 from bspline_editor.editing.nearest import dense_parameters, nearest_parameter
@@ -41,7 +41,7 @@ def mode_combo(window):
 def through(window, qtbot):
     """Switch to "Through points" with the combo, as a user would."""
     mode_combo(window).setCurrentIndex(1)
-    qtbot.wait(20)
+    settle(window)
     assert window.document.fit is not None
 
 

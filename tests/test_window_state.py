@@ -8,6 +8,7 @@ from PySide6.QtTest import QTest
 from bspline_editor.app import MainWindow
 from bspline_editor.app.window.window_state import PREFERRED_SIZE, fitted_size
 from bspline_editor.examples import wave
+from bspline_editor.app.drive import settle
 
 
 @pytest.fixture
@@ -37,12 +38,12 @@ def test_geometry_and_docks_come_back(qtbot, settings):
     window.show()
     window.resize(700, 520)
     window.math_dock.hide()
-    qtbot.wait(20)
+    settle(window)
     window.close()
     again = MainWindow(settings=settings)
     qtbot.addWidget(again)
     again.show()
-    qtbot.wait(20)
+    settle(again)
     assert (again.width(), again.height()) == (700, 520)
     assert not again.math_dock.isVisible() and again.side_menu.isVisible()
 
@@ -52,7 +53,7 @@ def test_the_side_menu_scrolls_when_the_window_is_short(qtbot, settings):
     qtbot.addWidget(window)
     window.show()
     window.resize(900, 420)
-    qtbot.wait(30)
+    settle(window)
     scroll = window.side_menu.scroll_area
     assert scroll.verticalScrollBar().maximum() > 0  # the groups did not get squeezed or cut off
 

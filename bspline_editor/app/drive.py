@@ -13,7 +13,7 @@ import time
 from PySide6 import QtCore, QtWidgets
 from PySide6.QtTest import QTest
 
-__all__ = ["viewport_point", "press", "move", "release", "drag", "pause", "click", "double_click", "wheel"]
+__all__ = ["viewport_point", "settle", "press", "move", "release", "drag", "pause", "click", "double_click", "wheel"]
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
 NO_MODIFIER = QtCore.Qt.KeyboardModifier.NoModifier
@@ -22,6 +22,47 @@ NO_MODIFIER = QtCore.Qt.KeyboardModifier.NoModifier
 def viewport_point(plot_widget, scene_pos: QtCore.QPointF) -> QtCore.QPoint:
     """Viewport pixel of a scene position (scene: what ``item.mapToScene`` gives)."""
     return plot_widget.mapFromScene(scene_pos)
+
+
+def _layout_state(widget) -> str:
+    """Where every plot of ``widget`` (a window or a plot widget) lies and what it shows, with its axes' sizes."""
+    import pyqtgraph as pg
+
+    plots = [widget] if isinstance(widget, pg.PlotWidget) else widget.findChildren(pg.PlotWidget)
+    state = []
+    for plot in plots:
+        item = plot.getPlotItem()
+        box = item.getViewBox()
+        axes = [item.getAxis(name) for name in ("left", "bottom")]
+        state.append((plot.size().toTuple(), box.sceneBoundingRect().getRect(), box.viewRange(), [a.size().toTuple() for a in axes]))
+    return repr(state)  # a collapsed plot's range may be NaN, which no float equals
+
+
+def settle(widget, rounds: int = 50) -> None:
+    """Paint ``widget`` and process events until its plots' layout stops changing.
+
+    pyqtgraph measures an axis's tick labels when it paints them, and a new width
+    of the labels resizes the view box in a layout request that the event loop
+    handles later; a locked aspect then changes the view's range. So after a new
+    curve, a fit or a resize, the view a user sees is final only after a paint and
+    the turn of the event loop that follows it, however long that takes on a busy
+    machine. Tests and scripts that map points through the view call this first,
+    instead of waiting a number of milliseconds.
+    """
+    app = QtWidgets.QApplication.instance()
+    app.processEvents()
+    before = _layout_state(widget)
+    for _ in range(rounds):
+        widget.repaint()
+        views = [widget] if isinstance(widget, QtWidgets.QGraphicsView) else widget.findChildren(QtWidgets.QGraphicsView)
+        for view in views:
+            view.viewport().repaint()
+        app.processEvents()
+        after = _layout_state(widget)
+        if after == before:
+            return
+        before = after
+    raise RuntimeError(f"the layout of {widget!r} did not settle in {rounds} paints")
 
 
 def pause(ms: float = 15.0) -> None:

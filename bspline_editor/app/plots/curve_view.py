@@ -43,6 +43,12 @@ class CurveView(PlotView):
     def __init__(self, document: Document, parent=None):
         super().__init__(document, "Curve", "x", "y", parent)
         self.view_box.setAspectLocked(True, ratio=1.0)
+        # The y axis's labels may widen but never narrow. With the aspect locked, a
+        # narrower axis widens the view, which can change the y ticks' labels back to
+        # wider ones: the layout then flipped between two widths at every paint (seen
+        # with the basis plot collapsed), and a new curve moved under the mouse after
+        # its first paint.
+        self.plot_widget.getPlotItem().getAxis("left").setStyle(autoReduceTextSpace=False)
 
         self.polygon_item = Polylines([cosmetic_pen("k")])
         self.curve_item = ChunkedLine(cosmetic_pen(CURVE_COLOUR))
