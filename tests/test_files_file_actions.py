@@ -12,6 +12,7 @@ from PySide6 import QtCore, QtGui
 from PySide6.QtTest import QTest
 
 from bspline_editor import examples, io
+from bspline_editor.app.drive import settle
 from bspline_editor.app.files.file_actions import add_recent, title_for, with_document_extension
 from bspline_editor.core import Curve
 
@@ -200,7 +201,7 @@ def test_save_failure_keeps_the_document_modified(window, answers, tmp_path):
 
 
 def test_title_follows_a_real_drag(window, qtbot):
-    from bspline_editor.app.drive import settle, drag, viewport_point
+    from bspline_editor.app.drive import drag, viewport_point
 
     assert not window.isWindowModified()
     start = viewport_point(window.curve_plot, window.curve_view.point_scene_position(4))
