@@ -69,7 +69,7 @@ def test_hovering_a_row_highlights_that_level_in_the_plot(qtbot):
         point = anchor_point(browser, LEVEL_LINK.format(k=k))
         assert point is not None
         hover(qtbot, browser.viewport(), point)
-        assert panel.hovered_level == k
+        qtbot.waitUntil(lambda: panel.hovered_level == k)
         np.testing.assert_allclose(ring.positions(), layer.constructions.construction.levels[k], atol=1e-12)
         assert ring.pen.color().name() == level_hex(k, 3) and ring.pen.widthF() > 1
     assert seen == [2, 0, 3, 1]
@@ -87,10 +87,10 @@ def test_hovering_elsewhere_in_the_panel_clears_the_highlight(qtbot):
     panel.flush()
     browser = panel.point_browser
     hover(qtbot, browser.viewport(), anchor_point(browser, LEVEL_LINK.format(k=1)))
-    assert len(layer.constructions.de_boor.ring) == 2
+    qtbot.waitUntil(lambda: len(layer.constructions.de_boor.ring) == 2)
     QTest.mouseMove(browser.viewport(), QtCore.QPoint(3, 3))  # the margin: no link
-    qtbot.wait(15)
-    assert panel.hovered_level is None and len(layer.constructions.de_boor.ring) == 0
+    qtbot.waitUntil(lambda: panel.hovered_level is None)
+    assert len(layer.constructions.de_boor.ring) == 0
 
 
 def test_the_section_comes_and_goes_with_the_construction_toggle(qtbot):
@@ -105,6 +105,6 @@ def test_the_section_comes_and_goes_with_the_construction_toggle(qtbot):
     click_box(qtbot, toggle)
     assert panel.read_from_the_right and "Read from the right" in panel.plain_text()
     hover(qtbot, panel.point_browser.viewport(), anchor_point(panel.point_browser, LEVEL_LINK.format(k=1)))
-    assert panel.hovered_level == 1
+    qtbot.waitUntil(lambda: panel.hovered_level == 1)
     click_box(qtbot, toggle)
     assert "Read from the right" not in panel.plain_text() and panel.hovered_level is None

@@ -27,6 +27,8 @@ from PySide6.QtGui import QColor
 from ...core.matrix_form import MatrixForm
 from ..plots.palette import BASIS_COLOURS
 from .level_palette import level_hex
+from .rational_html import rational_point_html
+from .rich_text import EDGE, INK, MINUS, MUTED, RULE, colour_hex, index_label, knot, num, sub
 
 __all__ = ["DEFAULT_PALETTE", "LEVEL_LINK", "POINT_SECTION", "RIGHT_SECTION", "default_colour", "level_of_link", "matrix_form_html"]
 
@@ -42,53 +44,9 @@ def default_colour(index: int) -> str:
 ColourOf = Callable[[int], "QColor | str"]
 
 
-# -- rich text ---------------------------------------------------------------
-
-_MINUS = "\u2212"
-_INK = "#222222"
-_MUTED = "#8a8a8a"
-_RULE = "#444444"
-
-
-def _num(value: float, decimals: int) -> str:
-    """A fixed-width number with a typographic minus (so columns do not jump as t moves)."""
-    text = f"{value:.{decimals}f}"
-    if text.startswith("-"):
-        text = _MINUS + text[1:] if float(text) != 0.0 else text[1:]
-    return text
-
-
-def _knot(value: float) -> str:
-    """A knot value, short: ``2`` rather than ``2.0000``."""
-    text = f"{value:.4f}".rstrip("0").rstrip(".")
-    if text in ("-0", ""):
-        text = "0"
-    return text.replace("-", _MINUS)
-
-
-def _sub(name: str, index) -> str:
-    return f"<i>{name}</i><sub>{index}</sub>"
-
-
-def _index(offset: int, name: str = "i") -> str:
-    """``i``, ``i-1``, ``i+2`` with the typographic minus."""
-    if offset == 0:
-        return name
-    return f"{name}{_MINUS if offset < 0 else '+'}{abs(offset)}"
-
-
-def _colour_hex(colour) -> str:
-    if isinstance(colour, QColor):
-        return colour.name()
-    return QColor(colour).name()
-
-
-_EDGE = f"1px solid {_RULE}"
-
-
 def _caps(r: int, rows: int) -> str:
     """The short top/bottom strokes that turn a cell border into a bracket."""
-    return (f"border-top:{_EDGE};" if r == 0 else "") + (f"border-bottom:{_EDGE};" if r == rows - 1 else "")
+    return (f"border-top:{EDGE};" if r == 0 else "") + (f"border-bottom:{EDGE};" if r == rows - 1 else "")
 
 
 def _matrix_row_table(form: MatrixForm, k: int, colours: list[str], decimals: int) -> str:
@@ -100,13 +58,13 @@ def _matrix_row_table(form: MatrixForm, k: int, colours: list[str], decimals: in
     d, i = form.degree, form.span_index
     T, prod = form.factors[k - 1], form.products[k - 1]
     last = k == d
-    zero = f'<span style="color:{_MUTED}">0</span>'
-    label = f"{_sub('T', 1)}" if k == 1 else f"{_sub('T', 1)}&#8943;{_sub('T', k)}"
+    zero = f'<span style="color:{MUTED}">0</span>'
+    label = f"{sub('T', 1)}" if k == 1 else f"{sub('T', 1)}&#8943;{sub('T', k)}"
     value_style = "font-weight:bold;" if last else ""
     names = " ".join(
-        f'<span style="color:{colours[m + d - k]}">{_sub("b", f"{k},{i - k + m}")}</span>'
+        f'<span style="color:{colours[m + d - k]}">{sub("b", f"{k},{i - k + m}")}</span>'
         if last
-        else _sub("b", f"{k},{i - k + m}")
+        else sub("b", f"{k},{i - k + m}")
         for m in range(k + 1)
     )
     mid = (k - 1) // 2  # the product row sits level with the middle row of T_k
@@ -117,24 +75,24 @@ def _matrix_row_table(form: MatrixForm, k: int, colours: list[str], decimals: in
         if r == 0:
             out.append(
                 f'<td rowspan="{k}" width="64" valign="middle" align="right" style="padding-right:4px">'
-                f"{_sub('T', k)}(<i>t</i>) =</td>"
+                f"{sub('T', k)}(<i>t</i>) =</td>"
             )
-        out.append(f'<td width="3" style="border-left:{_EDGE};{caps}"></td>')
+        out.append(f'<td width="3" style="border-left:{EDGE};{caps}"></td>')
         for c in range(k + 1):
-            entry = _num(T[r, c], decimals) if c in (r, r + 1) else zero
+            entry = num(T[r, c], decimals) if c in (r, r + 1) else zero
             out.append(f'<td align="right" style="padding:1px 5px">{entry}</td>')
-        out.append(f'<td width="3" style="border-right:{_EDGE};{caps}"></td>')
+        out.append(f'<td width="3" style="border-right:{EDGE};{caps}"></td>')
         if r == mid:
             out.append(
-                f'<td align="right" style="padding:0 4px 0 16px; color:{_INK if last else _MUTED}">{label} =</td>'
-                f'<td width="3" style="border-left:{_EDGE};{_caps(0, 1)}"></td>'
+                f'<td align="right" style="padding:0 4px 0 16px; color:{INK if last else MUTED}">{label} =</td>'
+                f'<td width="3" style="border-left:{EDGE};{_caps(0, 1)}"></td>'
             )
             for m, v in enumerate(prod):
                 colour = f"color:{colours[m + d - k]};" if last else ""
-                out.append(f'<td align="right" style="padding:1px 5px;{value_style}{colour}">{_num(v, decimals)}</td>')
+                out.append(f'<td align="right" style="padding:1px 5px;{value_style}{colour}">{num(v, decimals)}</td>')
             out.append(
-                f'<td width="3" style="border-right:{_EDGE};{_caps(0, 1)}"></td>'
-                f'<td style="padding-left:6px; color:{_MUTED}">= [&thinsp;{names}&thinsp;]</td>'
+                f'<td width="3" style="border-right:{EDGE};{_caps(0, 1)}"></td>'
+                f'<td style="padding-left:6px; color:{MUTED}">= [&thinsp;{names}&thinsp;]</td>'
             )
         out.append("</tr>")
     out.append("</table>")
@@ -168,9 +126,9 @@ def _right_reading(form: MatrixForm, decimals: int) -> str:
     out = [
         RIGHT_SECTION,
         f'<p style="margin:12px 0 2px 0"><b>Read from the right</b> &nbsp; '
-        f"{_sub('L', 1)} = {_sub('T', 'd')} [&thinsp;<i>c</i>&thinsp;], "
-        f"{_sub('L', 'k')} = {_sub('T', 'd&minus;k+1')} {_sub('L', 'k&minus;1')} &hellip; {_sub('L', 'd')} = <i>C</i>(<i>t</i>)"
-        f'<span style="color:{_MUTED}"> &nbsp; (de Boor: on the legs of the level above)</span></p>',
+        f"{sub('L', 1)} = {sub('T', 'd')} [&thinsp;<i>c</i>&thinsp;], "
+        f"{sub('L', 'k')} = {sub('T', 'd&minus;k+1')} {sub('L', 'k&minus;1')} &hellip; {sub('L', 'd')} = <i>C</i>(<i>t</i>)"
+        f'<span style="color:{MUTED}"> &nbsp; (de Boor: on the legs of the level above)</span></p>',
         '<table cellspacing="0" cellpadding="2" style="margin-left:8px">',
     ]
     for k, level in enumerate(levels):
@@ -184,11 +142,11 @@ def _right_reading(form: MatrixForm, decimals: int) -> str:
             )
 
         if k == 0:
-            name = f"{_sub('L', 0)} = [&thinsp;<i>c</i>&thinsp;]"
+            name = f"{sub('L', 0)} = [&thinsp;<i>c</i>&thinsp;]"
         else:
-            name = f"{_sub('L', k)} = {_sub('T', d - k + 1)} {_sub('L', k - 1) if k > 1 else '[&thinsp;<i>c</i>&thinsp;]'}"
+            name = f"{sub('L', k)} = {sub('T', d - k + 1)} {sub('L', k - 1) if k > 1 else '[&thinsp;<i>c</i>&thinsp;]'}"
         row = [cell(name, "text-align:right;")]
-        row += [cell(f"({_num(x, decimals)}, {_num(y, decimals)})", "font-weight:bold;" if k == d else "") for x, y in level]
+        row += [cell(f"({num(x, decimals)}, {num(y, decimals)})", "font-weight:bold;" if k == d else "") for x, y in level]
         out.append("<tr>" + "".join(row) + "</tr>")
     out.append("</table>")
     return "".join(out)
@@ -199,60 +157,60 @@ def matrix_form_html(
 ) -> str:
     """The panel's rich text for ``form``, built in one pass (no widgets); ``read_from_the_right`` adds de Boor's levels."""
     d, i = form.degree, form.span_index
-    colours = [_colour_hex(colour_of(int(j))) for j in form.basis_indices]
+    colours = [colour_hex(colour_of(int(j))) for j in form.basis_indices]
     out: list[str] = []
     add = out.append
-    tt = _num(form.t, decimals)
+    tt = num(form.t, decimals)
 
     # -- where t is -------------------------------------------------------
     add(
         f'<p style="margin:0 0 4px 0"><span style="font-size:large"><i>t</i> = <b>{tt}</b></span>'
-        f"&nbsp;&nbsp; in span <i>i</i> = <b>{i}</b>: &nbsp;{_sub('t', i)} = {_knot(form.span[0])} &le; <i>t</i> "
-        f"{'&le;' if form.t >= form.span[1] else '&lt;'} {_sub('t', i + 1)} = {_knot(form.span[1])}"
+        f"&nbsp;&nbsp; in span <i>i</i> = <b>{i}</b>: &nbsp;{sub('t', i)} = {knot(form.span[0])} &le; <i>t</i> "
+        f"{'&le;' if form.t >= form.span[1] else '&lt;'} {sub('t', i + 1)} = {knot(form.span[1])}"
         f"&nbsp;&nbsp; (degree <i>d</i> = {d}{', closed' if form.closed else ''})</p>"
     )
 
     # -- the page's formula with this span's indices ------------------------
-    mats = " ".join(f"{_sub('T', k)}(<i>t</i>)" for k in range(1, d + 1))
-    cs = " ".join(_sub("c", int(j)) for j in form.basis_indices)
+    mats = " ".join(f"{sub('T', k)}(<i>t</i>)" for k in range(1, d + 1))
+    cs = " ".join(sub("c", int(j)) for j in form.basis_indices)
     add(
         f'<p style="margin:2px 0 2px 0"><i>c</i>(<i>t</i>) = {mats} [&thinsp;{cs}&thinsp;]<sup>T</sup>'
-        f'<span style="color:{_MUTED}"> &nbsp;&nbsp; the page: <i>c</i>(<i>t</i>) = {_sub("T", 1)}(<i>t</i>) &#8943; '
-        f"{_sub('T', 'd')}(<i>t</i>) [&thinsp;{_sub('c', _index(-d))} &hellip; {_sub('c', 'i')}&thinsp;]<sup>T</sup>"
-        f" for <i>t</i> in [{_sub('t', 'i')}, {_sub('t', 'i+1')})</span></p>"
+        f'<span style="color:{MUTED}"> &nbsp;&nbsp; the page: <i>c</i>(<i>t</i>) = {sub("T", 1)}(<i>t</i>) &#8943; '
+        f"{sub('T', 'd')}(<i>t</i>) [&thinsp;{sub('c', index_label(-d))} &hellip; {sub('c', 'i')}&thinsp;]<sup>T</sup>"
+        f" for <i>t</i> in [{sub('t', 'i')}, {sub('t', 'i+1')})</span></p>"
     )
 
     # -- the weights, knots substituted --------------------------------------
     add(
-        f'<p style="margin:10px 0 2px 0"><b>Weights</b> &nbsp; {_sub("w", "k,j")}(<i>t</i>) = '
-        f"(<i>t</i> {_MINUS} {_sub('t', 'j')}) / ({_sub('t', 'j+k')} {_MINUS} {_sub('t', 'j')})"
-        f'<span style="color:{_MUTED}"> &nbsp; (0/0 = 0)</span></p>'
+        f'<p style="margin:10px 0 2px 0"><b>Weights</b> &nbsp; {sub("w", "k,j")}(<i>t</i>) = '
+        f"(<i>t</i> {MINUS} {sub('t', 'j')}) / ({sub('t', 'j+k')} {MINUS} {sub('t', 'j')})"
+        f'<span style="color:{MUTED}"> &nbsp; (0/0 = 0)</span></p>'
     )
     # one row per k, one column per j: the triangle of the page's matrices
     full = d <= FULL_SUBSTITUTION_DEGREE
-    ts = _knot(form.t)
+    ts = knot(form.t)
     add('<table cellspacing="0" cellpadding="2" style="margin-left:8px">')
     for k in range(1, d + 1):
-        add(f'<tr><td style="color:{_MUTED}; padding-right:6px">{_sub("T", k)}:</td>')
+        add(f'<tr><td style="color:{MUTED}; padding-right:6px">{sub("T", k)}:</td>')
         add("<td></td>" * (d - k))
         for r, w in enumerate(form.weights[k - 1]):
             j = i - k + 1 + r
             a, b = form.weight_knots[k - 1][r]
-            expr = f"({ts} {_MINUS} {_knot(a)}) / ({_knot(b)} {_MINUS} {_knot(a)}) = " if full or k <= 2 else ""
+            expr = f"({ts} {MINUS} {knot(a)}) / ({knot(b)} {MINUS} {knot(a)}) = " if full or k <= 2 else ""
             add(
-                f'<td align="right" style="padding-right:12px">{_sub("w", f"{k},{j}")} = {expr}'
-                f"<b>{_num(w, decimals)}</b></td>"
+                f'<td align="right" style="padding-right:12px">{sub("w", f"{k},{j}")} = {expr}'
+                f"<b>{num(w, decimals)}</b></td>"
             )
         add("</tr>")
     add("</table>")
 
     # -- the matrices, each with the running product (Algorithm 3 after step k) --
     add(
-        f'<p style="margin:10px 0 0 0"><b>Matrices</b> &nbsp; row <i>r</i> of {_sub("T", "k")}: '
-        f"1 {_MINUS} {_sub('w', 'k,j')} and {_sub('w', 'k,j')} in columns <i>r</i>, <i>r</i>+1, "
-        f"<i>j</i> = <i>i</i>{_MINUS}<i>k</i>+1+<i>r</i></p>"
-        f'<p style="margin:0 0 2px 0; color:{_MUTED}">right: the product so far, '
-        f"{_sub('T', 1)}&#8943;{_sub('T', 'k')} (Algorithm 3 after step <i>k</i>) = the degree-<i>k</i> basis values</p>"
+        f'<p style="margin:10px 0 0 0"><b>Matrices</b> &nbsp; row <i>r</i> of {sub("T", "k")}: '
+        f"1 {MINUS} {sub('w', 'k,j')} and {sub('w', 'k,j')} in columns <i>r</i>, <i>r</i>+1, "
+        f"<i>j</i> = <i>i</i>{MINUS}<i>k</i>+1+<i>r</i></p>"
+        f'<p style="margin:0 0 2px 0; color:{MUTED}">right: the product so far, '
+        f"{sub('T', 1)}&#8943;{sub('T', 'k')} (Algorithm 3 after step <i>k</i>) = the degree-<i>k</i> basis values</p>"
     )
     for k in range(1, d + 1):
         add(_matrix_row_table(form, k, colours, decimals))
@@ -260,45 +218,43 @@ def matrix_form_html(
     # -- the basis values times the control points --------------------------
     total = float(np.sum(form.basis_values))
     if form.closed:
-        wrap = f"{_sub('c', 'j')} = {_sub('p', '<i>j</i> mod <i>n</i>')}, <i>n</i> = {form.n}"
+        wrap = f"{sub('c', 'j')} = {sub('p', '<i>j</i> mod <i>n</i>')}, <i>n</i> = {form.n}"
     else:
-        wrap = f"{_sub('c', 'j')} = {_sub('p', 'j')}"
+        wrap = f"{sub('c', 'j')} = {sub('p', 'j')}"
     add(POINT_SECTION)
     if form.rational:  # the weights of the points: w_j b_{d,j}, W(t), R_{d,j} and C(t)
-        from .rational_html import rational_point_html
-
         add(rational_point_html(form, colours, decimals, wrap))
         if read_from_the_right and form.right_levels:
             add(_right_reading(form, decimals))
         return "".join(out)
     add(
         f'<p style="margin:10px 0 2px 0"><b>Point</b> &nbsp; <i>c</i>(<i>t</i>) = '
-        f"&sum;<sub><i>j</i> = {_index(-d)} .. <i>i</i></sub> {_sub('b', 'd,j')}(<i>t</i>) {_sub('c', 'j')}"
-        f'<span style="color:{_MUTED}"> &nbsp; ({wrap})</span></p>'
+        f"&sum;<sub><i>j</i> = {index_label(-d)} .. <i>i</i></sub> {sub('b', 'd,j')}(<i>t</i>) {sub('c', 'j')}"
+        f'<span style="color:{MUTED}"> &nbsp; ({wrap})</span></p>'
     )
-    rule = f"border-top:1px solid {_RULE};"
+    rule = f"border-top:1px solid {RULE};"
     add('<table cellspacing="0" cellpadding="2" style="margin-left:8px">')
     add(
-        f'<tr style="color:{_MUTED}"><td></td><td align="right"><i>j</i></td>'
-        f'<td align="right" style="padding-left:8px">{_sub("b", f"{d},j")}(<i>t</i>)</td>'
-        f'<td></td><td align="center" colspan="2">{_sub("c", "j")}</td></tr>'
+        f'<tr style="color:{MUTED}"><td></td><td align="right"><i>j</i></td>'
+        f'<td align="right" style="padding-left:8px">{sub("b", f"{d},j")}(<i>t</i>)</td>'
+        f'<td></td><td align="center" colspan="2">{sub("c", "j")}</td></tr>'
     )
     for m, j in enumerate(form.basis_indices):
         x, y = form.control_points[m]
-        name = _sub("p", int(form.point_indices[m]))
+        name = sub("p", int(form.point_indices[m]))
         add(
             f'<tr><td><span style="color:{colours[m]}">&#9632;</span></td>'
             f'<td align="right">{j}</td>'
-            f'<td align="right" style="padding-left:8px; color:{colours[m]}"><b>{_num(form.basis_values[m], decimals)}</b></td>'
+            f'<td align="right" style="padding-left:8px; color:{colours[m]}"><b>{num(form.basis_values[m], decimals)}</b></td>'
             f'<td align="right" style="padding-left:10px">&times;&nbsp;{name}&nbsp;=</td>'
-            f'<td align="right">({_num(x, decimals)},</td><td align="right">{_num(y, decimals)})</td></tr>'
+            f'<td align="right">({num(x, decimals)},</td><td align="right">{num(y, decimals)})</td></tr>'
         )
     add(
         f'<tr><td></td><td align="right" style="{rule}">&sum;</td>'
-        f'<td align="right" style="{rule}">{_num(total, decimals)}</td>'
+        f'<td align="right" style="{rule}">{num(total, decimals)}</td>'
         f'<td align="right" style="padding-left:10px; {rule}"><b><i>C</i>(<i>t</i>) =</b></td>'
-        f'<td align="right" style="{rule}"><b>({_num(form.point[0], decimals)},</b></td>'
-        f'<td align="right" style="{rule}"><b>{_num(form.point[1], decimals)})</b></td></tr>'
+        f'<td align="right" style="{rule}"><b>({num(form.point[0], decimals)},</b></td>'
+        f'<td align="right" style="{rule}"><b>{num(form.point[1], decimals)})</b></td></tr>'
     )
     add("</table>")
     if read_from_the_right and form.right_levels:

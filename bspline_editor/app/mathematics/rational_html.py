@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...core.matrix_form import MatrixForm
-from .matrix_html import _MUTED, _RULE, _index, _num, _sub
+from .rich_text import MUTED, RULE, index_label, num, sub
 
 __all__ = ["rational_point_html"]
 
@@ -25,43 +25,43 @@ def rational_point_html(form: MatrixForm, colours: list[str], decimals: int, wra
     ``colours`` are those of the functions ``j = i-d .. i``; ``wrap`` says what ``c_j`` stands for.
     """
     d = form.degree
-    Rj, bj, wj = _sub("R", f"{d},j"), _sub("b", f"{d},j"), _sub("w", "j")
-    rule = f"border-top:1px solid {_RULE};"
+    Rj, bj, wj = sub("R", f"{d},j"), sub("b", f"{d},j"), sub("w", "j")
+    rule = f"border-top:1px solid {RULE};"
     right = 'align="right"'
     pad = 'style="padding-left:8px"'
     out = [
         f'<p style="margin:10px 0 0 0"><b>Point</b> (rational) &nbsp; <i>C</i>(<i>t</i>) = '
-        f"&sum;<sub><i>j</i> = {_index(-d)} .. <i>i</i></sub> {Rj}(<i>t</i>) {_sub('c', 'j')}"
-        f'<span style="color:{_MUTED}"> &nbsp; ({wrap})</span></p>'
+        f"&sum;<sub><i>j</i> = {index_label(-d)} .. <i>i</i></sub> {Rj}(<i>t</i>) {sub('c', 'j')}"
+        f'<span style="color:{MUTED}"> &nbsp; ({wrap})</span></p>'
         f'<p style="margin:0 0 2px 0">{Rj}(<i>t</i>) = {wj} {bj}(<i>t</i>) / <i>W</i>(<i>t</i>), &nbsp; '
         f"<i>W</i>(<i>t</i>) = &sum; {wj} {bj}(<i>t</i>)"
-        f'<span style="color:{_MUTED}"> &nbsp; ({wj}: the weight of {_sub("p", "j")})</span></p>',
+        f'<span style="color:{MUTED}"> &nbsp; ({wj}: the weight of {sub("p", "j")})</span></p>',
         '<table cellspacing="0" cellpadding="2" style="margin-left:8px">',
-        f'<tr style="color:{_MUTED}"><td></td><td {right}><i>j</i></td>'
+        f'<tr style="color:{MUTED}"><td></td><td {right}><i>j</i></td>'
         f'<td {right} {pad}>{bj}(<i>t</i>)</td><td {right} {pad}>{wj}</td>'
         f'<td {right} {pad}>{wj} {bj}(<i>t</i>)</td><td {right} {pad}>{Rj}(<i>t</i>)</td>'
-        f'<td></td><td {right}>{_sub("c", "j")}</td></tr>',
+        f'<td></td><td {right}>{sub("c", "j")}</td></tr>',
     ]
     for m, j in enumerate(form.basis_indices):
         colour = colours[m]
         x, y = form.control_points[m]
         out.append(
             f'<tr><td><span style="color:{colour}">&#9632;</span></td><td {right}>{j}</td>'
-            f'<td {right} {pad}>{_num(form.basis_values[m], decimals)}</td>'
-            f'<td {right} {pad}>{_num(form.control_weights[m], decimals)}</td>'
-            f'<td {right} {pad}>{_num(form.weighted[m], decimals)}</td>'
-            f'<td {right} style="padding-left:8px; color:{colour}"><b>{_num(form.rational_values[m], decimals)}</b></td>'
-            f'<td {right} {pad}>&times;&nbsp;{_sub("p", int(form.point_indices[m]))}</td>'
-            f'<td {right}>({_num(x, decimals)}, {_num(y, decimals)})</td></tr>'
+            f'<td {right} {pad}>{num(form.basis_values[m], decimals)}</td>'
+            f'<td {right} {pad}>{num(form.control_weights[m], decimals)}</td>'
+            f'<td {right} {pad}>{num(form.weighted[m], decimals)}</td>'
+            f'<td {right} style="padding-left:8px; color:{colour}"><b>{num(form.rational_values[m], decimals)}</b></td>'
+            f'<td {right} {pad}>&times;&nbsp;{sub("p", int(form.point_indices[m]))}</td>'
+            f'<td {right}>({num(x, decimals)}, {num(y, decimals)})</td></tr>'
         )
     out.append(
         f'<tr><td></td><td {right} style="{rule}">&sum;</td>'
-        f'<td {right} style="{rule}">{_num(float(np.sum(form.basis_values)), decimals)}</td>'
+        f'<td {right} style="{rule}">{num(float(np.sum(form.basis_values)), decimals)}</td>'
         f'<td {right} style="{rule}"><i>W</i>(<i>t</i>) =</td>'
-        f'<td {right} style="{rule}"><b>{_num(form.weight_sum, decimals)}</b></td>'
-        f'<td {right} style="{rule}">{_num(float(np.sum(form.rational_values)), decimals)}</td>'
+        f'<td {right} style="{rule}"><b>{num(form.weight_sum, decimals)}</b></td>'
+        f'<td {right} style="{rule}">{num(float(np.sum(form.rational_values)), decimals)}</td>'
         f'<td {right} style="padding-left:8px; {rule}"><b><i>C</i>(<i>t</i>) =</b></td>'
-        f'<td {right} style="{rule}"><b>({_num(form.point[0], decimals)}, {_num(form.point[1], decimals)})</b></td></tr>'
+        f'<td {right} style="{rule}"><b>({num(form.point[0], decimals)}, {num(form.point[1], decimals)})</b></td></tr>'
     )
     out.append("</table>")
     return "".join(out)
