@@ -37,15 +37,15 @@ def _blocks(page: Path):
     return blocks
 
 
-def _prose(page: Path) -> str:
-    """The page's text outside its fenced blocks and inline code (where links live)."""
+def _prose(page: Path, code: bool = False) -> str:
+    """The page's text outside its fenced blocks, and without its inline code unless ``code``."""
     text, inside = [], False
     for line in page.read_text(encoding="utf-8").splitlines():
         if FENCE.match(line) or (inside and line.strip() == "```"):
             inside = not inside
             continue
         if not inside:
-            text.append(re.sub(r"`[^`]*`", "", line))
+            text.append(line if code else re.sub(r"`[^`]*`", "", line))
     return "\n".join(text)
 
 
@@ -56,7 +56,15 @@ def _slug(heading: str) -> str:
 
 
 def _anchors(page: Path) -> set[str]:
-    return {_slug(m.group(1)) for m in re.finditer(r"^#+ (.+)$", _prose(page), re.M)}
+    return {_slug(m.group(1)) for m in re.finditer(r"^#+ (.+)$", _prose(page, code=True), re.M)}
+
+
+def test_anchors_are_githubs():
+    assert _slug("Files: `bspline_editor.io`") == "files-bspline_editorio"
+    assert _slug("Exact numbers: the table, snapping and a tracing image") == (
+        "exact-numbers-the-table-snapping-and-a-tracing-image"
+    )
+    assert _slug("The mathematics at any t") == "the-mathematics-at-any-t"
 
 
 PYTHON = [(page, line, text) for page in PAGES for language, line, text in _blocks(page) if language == "python"]
