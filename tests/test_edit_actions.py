@@ -137,16 +137,6 @@ def test_elevate_degree_keeps_the_shape(window, closed, degree):
     assert window.curve == curve
 
 
-def test_elevate_disabled_with_the_reason_when_core_says_no(window, monkeypatch):
-    monkeypatch.setattr(Curve, "can_elevate_degree", lambda self: (False, "not exact for this curve"))
-    window.edit_actions._update()
-    action = window.edit_actions.elevate_action
-    assert not action.isEnabled() and "not exact for this curve" in action.toolTip()
-    monkeypatch.undo()
-    window.document.apply(window.curve.with_point(0, (0.5, 0.5)), "Move point p0")
-    assert action.isEnabled() and "exactly" in action.toolTip()
-
-
 def test_insert_knot_at_refusal_goes_to_the_status_bar(window):
     before = window.curve
     window.edit_actions.ask_knot_value = lambda lo, hi, suggested: 0.0  # the clamped start: full already

@@ -186,14 +186,11 @@ def test_elevate_degree_fixed_cases(degree, closed):
         check_elevated(curve, new)
         if not closed:
             assert np.array_equal(multiplicities(new.knots)[[0, -1]], [degree + 2, degree + 2])
-        assert curve.can_elevate_degree() == (True, "")
 
 
 @settings(max_examples=150, deadline=None)
 @given(curves)
 def test_elevate_degree_random(curve):
-    ok, reason = ops.can_elevate_degree(curve)
-    assert ok, reason
     check_elevated(curve, curve.elevate_degree())
 
 

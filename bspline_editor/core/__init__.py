@@ -17,7 +17,7 @@ from .basis import basis, basis_factors, basis_matrix
 from .curve import Curve
 from .knots import clamped_uniform_knots, find_spans, multiplicities, periodic_uniform_knots
 from .rational import rational_basis
-from .operations import add_point, can_elevate_degree, delete_point, elevate_degree, insert_knot, remove_knot
+from .operations import add_point, delete_point, elevate_degree, insert_knot, remove_knot
 from .de_boor import DeBoorConstruction, de_boor, de_boor_construction
 from .blossom import BlossomLabels, blossom, blossom_arguments, format_blossom
 from .bezier import BezierPieces, bezier_pieces, bezier_segments
@@ -44,7 +44,6 @@ __all__ = [
     "LodSampler",
     "SpanSampler",
     "add_point",
-    "can_elevate_degree",
     "delete_point",
     "elevate_degree",
     "insert_knot",

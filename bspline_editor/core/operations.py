@@ -24,7 +24,6 @@ from .point_editing import added_point_index as _added_point_index
 __all__ = [
     "insert_knot",
     "elevate_degree",
-    "can_elevate_degree",
     "remove_knot",
     "delete_point",
     "add_point",
@@ -43,13 +42,6 @@ def insert_knot(curve: Curve, t, times: int = 1) -> Curve:
     any ``t`` counts as its copy in the domain (the right end as the left end).
     """
     return check_curve(curve).insert_knot(t, times)
-
-
-def can_elevate_degree(curve) -> tuple[bool, str]:
-    """Whether :func:`elevate_degree` applies: ``(True, "")`` for every curve (elevation is always exact), else why not."""
-    if not isinstance(curve, Curve):
-        return False, "no curve"
-    return True, ""
 
 
 def elevate_degree(curve: Curve) -> Curve:

@@ -34,10 +34,6 @@ class ShapeEditing:
         knots, rows = elevation.elevate_degree(self.knots, self._edit_rows(), self.degree, self.closed)
         return self._edited(knots, rows, self.degree + 1)
 
-    def can_elevate_degree(self) -> tuple[bool, str]:
-        """``(True, "")``: every curve can be raised one degree, exactly (kept for the UI's action state)."""
-        return True, ""
-
     def remove_knot(self, index: int):
         """The curve with knot ``index`` removed (Tiller); see :func:`.removal.remove_knot`."""
         knots, rows = removal.remove_knot(self.knots, self._edit_rows(), self.degree, self.closed, index)

@@ -82,12 +82,7 @@ class EditActions(QtCore.QObject):
 
     def elevate_degree(self):
         """Replace the curve by the same curve of degree ``d + 1`` (one undo step)."""
-        curve = self.document.curve
-        ok, reason = curve.can_elevate_degree()
-        if not ok:
-            self.gestures.show_status(f"Cannot elevate the degree: {reason}")
-            return None
-        d = curve.degree
+        d = self.document.curve.degree
         return self.gestures.apply(
             lambda c: c.elevate_degree(),
             f"Elevate degree to {d + 1}",
@@ -108,8 +103,4 @@ class EditActions(QtCore.QObject):
         self.redo_action.setEnabled(redo)
         self.undo_action.setText(f"&Undo {doc.undo_label()}" if undo else "&Undo")
         self.redo_action.setText(f"&Redo {doc.redo_label()}" if redo else "&Redo")
-        ok, reason = doc.curve.can_elevate_degree()
-        self.elevate_action.setEnabled(ok)
-        base = "Raise the degree by one keeping the curve exactly: every knot's multiplicity grows by one"
-        self.elevate_action.setToolTip(base if ok else f"Not available: {reason}")
         self.delete_action.setEnabled(self.gestures.can_delete())
