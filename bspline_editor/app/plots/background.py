@@ -1,77 +1,32 @@
-"""The tracing image under the curve plot: reading it (scaled down if large, in a worker thread)
-and drawing it at its placement.
+"""The tracing image under the curve plot: reading it (in a worker thread) and drawing it at its
+placement.
 
 A :class:`~bspline_editor.drawing.Background` says where the image goes: its
 lower-left corner at ``(x, y)``, ``scale`` curve units per pixel of the image
 file, ``opacity``. :class:`BackgroundImage` draws the image there with y up, as
 the plot's axes are, behind everything else. An image larger than
-:data:`MAX_DISPLAY_SIDE` pixels on a side is decoded at a reduced size for the
-screen (its placement still counts the file's own pixels). The item caches its
-drawing in device coordinates, so a drag of a point or a knot blits it instead
-of scaling the image again at every move.
+:data:`MAX_DISPLAY_SIDE` pixels on a side is read at a reduced size for the
+screen (its placement still counts the file's own pixels; see
+:mod:`.image_reading`). The item caches its drawing in device coordinates, so
+a drag of a point or a knot blits it instead of scaling the image again at
+every move.
 
-:func:`read_image` reads a file or raises :class:`ImageError` saying why not
-(missing, not an image, unreadable); :class:`ImageLoader` runs it in a worker
-thread and reports the result on the GUI thread, so that a large file never
-blocks the window.
+:func:`~.image_reading.read_image` reads a file or raises :class:`ImageError`
+saying why not (missing, not a regular file, not an image, too large,
+damaged); :class:`ImageLoader` runs it in a worker thread and reports the
+result on the GUI thread, so that a large file never blocks the window.
 """
 
 from __future__ import annotations
 
-import os
 import threading
-from dataclasses import dataclass
 
 import pyqtgraph as pg
 from PySide6 import QtCore, QtGui, QtWidgets
 
+from .image_reading import MAX_DISPLAY_SIDE, ImageError, LoadedImage, read_image
+
 __all__ = ["BackgroundImage", "ImageError", "ImageLoader", "LoadedImage", "MAX_DISPLAY_SIDE", "read_image"]
-
-#: Images are shown at most this many pixels on a side (larger ones are scaled down for display).
-MAX_DISPLAY_SIDE = 4096
-
-
-class ImageError(ValueError):
-    """An image that cannot be shown; the message says why."""
-
-
-@dataclass(frozen=True)
-class LoadedImage:
-    """An image read for display: ``image`` (at most :data:`MAX_DISPLAY_SIDE` on a side) and the file's own
-    ``width`` and ``height`` in pixels."""
-
-    path: str
-    image: QtGui.QImage
-    width: int
-    height: int
-
-    @property
-    def reduced(self) -> bool:
-        return self.image.width() < self.width or self.image.height() < self.height
-
-
-def read_image(path: str, max_side: int = MAX_DISPLAY_SIDE) -> LoadedImage:
-    """Read ``path`` for display (any thread). Raises :class:`ImageError` if it is missing or not an image."""
-    if not os.path.exists(path):
-        raise ImageError(f"{path} is missing")
-    if os.path.isdir(path):
-        raise ImageError(f"{path} is a folder, not an image")
-    reader = QtGui.QImageReader(path)
-    reader.setDecideFormatFromContent(True)
-    if not reader.canRead():
-        raise ImageError(f"{path} is not an image this editor can read (PNG or JPEG): {reader.errorString()}")
-    size = reader.size()
-    if size.isValid() and max(size.width(), size.height()) > max_side:
-        reader.setScaledSize(size.scaled(max_side, max_side, QtCore.Qt.AspectRatioMode.KeepAspectRatio))
-    image = reader.read()
-    if image.isNull():
-        raise ImageError(f"{path} cannot be read as an image: {reader.errorString()}")
-    if not size.isValid():
-        size = image.size()
-    if max(image.width(), image.height()) > max_side:  # a format that could not decode at a smaller size
-        image = image.scaled(max_side, max_side, QtCore.Qt.AspectRatioMode.KeepAspectRatio, QtCore.Qt.TransformationMode.SmoothTransformation)
-    image = image.convertToFormat(QtGui.QImage.Format.Format_ARGB32_Premultiplied)
-    return LoadedImage(path, image, size.width(), size.height())
 
 
 class ImageLoader(QtCore.QObject):

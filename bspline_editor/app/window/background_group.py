@@ -10,10 +10,12 @@ slider is one gesture, so one step however long (Esc puts it back).
 
 The image itself is read in a worker thread (:class:`~..plots.background.ImageLoader`)
 and drawn by a :class:`~..plots.background.BackgroundImage` under the curve
-plot. A file that is not an image is refused with a message and nothing
-changes. When a document's image is missing or unreadable, the status bar
-says so and the document opens all the same: it keeps its background entry
-(so saving does not lose it), the group shows it as missing, and File ▸
+plot. A file that is not an image (or not a regular file, too large to
+decode, damaged) is refused with a message and nothing changes; a large image
+is shown scaled down, placed as at full size, and the status bar says so.
+When a document's image is missing or unreadable, the status bar says so and
+the document opens all the same: it keeps its background entry (so saving
+does not lose it), the group shows it as missing (or damaged...), and File ▸
 Background image… or Clear background deal with it.
 """
 
@@ -47,12 +49,20 @@ def default_placement(view_rect, width: int, height: int) -> tuple[float, float,
     return x0 + ((x1 - x0) - w * scale) / 2, y0 + ((y1 - y0) - h * scale) / 2, scale
 
 
+def _size_text(loaded: LoadedImage) -> str:
+    """The image's size in pixels, and what it is shown at when it was read scaled down."""
+    size = f"{loaded.width} x {loaded.height} pixels"
+    if not loaded.reduced:
+        return size
+    return f"shown scaled down from {size} to {loaded.image.width()} x {loaded.image.height()} (placed as at full size)"
+
+
 class BackgroundGroup(QtWidgets.QGroupBox):
     """The "Background" group of ``window``'s side menu, with the image ``item`` under its curve plot.
 
     ``state`` is ``"none"``, ``"loading"``, ``"shown"`` or ``"missing"`` (the
-    document names an image that cannot be shown); ``loading`` is True while a
-    file is being read.
+    document names an image that cannot be shown: the label says why);
+    ``loading`` is True while a file is being read.
     """
 
     def __init__(self, window):
@@ -225,7 +235,7 @@ class BackgroundGroup(QtWidgets.QGroupBox):
                 self._cache = result
                 self._show(result)
             else:
-                self._set_state("missing", f"{self._shown_path} (missing)")
+                self._set_state("missing", f"{self._shown_path} ({result.reason})")
                 self.show_status(
                     f"Background image: {result}. The document keeps it (saving keeps it too); "
                     "choose another with File ▸ Background image…, or Clear background"
@@ -241,12 +251,13 @@ class BackgroundGroup(QtWidgets.QGroupBox):
         opacity = previous.opacity if previous is not None else DEFAULT_OPACITY
         self._apply(self.document.drawing.with_background(Background(result.path, x, y, scale, opacity)), "Background image")
         if self.document.background is not None and self.document.background.path == result.path:
-            note = f", shown at {result.image.width()} x {result.image.height()}" if result.reduced else ""
-            self.show_status(f"Background image {result.path}: {result.width} x {result.height} pixels{note}")
+            self.show_status(f"Background image {result.path}: {_size_text(result)}")
 
     def _show(self, loaded: LoadedImage) -> None:
         self.item.set_image(loaded)
-        self._set_state("shown", loaded.path)
+        self._set_state("shown", f"{loaded.path} (scaled down)" if loaded.reduced else loaded.path)
+        if loaded.reduced:
+            self.path_label.setToolTip(f"{loaded.path}: {_size_text(loaded)}")
 
     def _set_state(self, state: str, text: str) -> None:
         self.state = state
