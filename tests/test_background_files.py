@@ -100,6 +100,14 @@ def test_an_image_too_large_to_decode_is_refused_naming_its_size(qtbot, window, 
     assert window.document.background is None and not window.document.can_undo()
 
 
+def test_an_image_qt_still_refuses_as_too_large_is_said_too_large(tmp_path, low_allocation_limit, monkeypatch):
+    """Should the reader misjudge what decoding takes, Qt's own refusal is reported as such, not as damage."""
+    monkeypatch.setattr(image_reading, "_decoded_size", lambda reader, size, target: QtCore.QSize(1, 1))
+    with pytest.raises(ImageError, match=r"scan\.png is too large to read: .*allocation limit of 1 megabytes") as error:
+        read_image(make_png(tmp_path / "scan.png", 1200, 800))
+    assert error.value.reason == "too large"
+
+
 def test_display_size_keeps_the_aspect_and_a_pixel_on_the_short_side():
     assert image_reading.display_size(1, 30000, 4096) == (1, 4096)
     assert image_reading.display_size(30000, 1, 4096) == (4096, 1)

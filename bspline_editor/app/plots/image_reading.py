@@ -120,6 +120,8 @@ def read_image(path: str, max_side: int | None = None) -> LoadedImage:
         image, warnings = _read(reader, needed)
     if image.isNull():
         detail = "; ".join(warnings) or reader.errorString()
+        if "allocation limit" in detail:  # a size the reader could not tell before decoding
+            raise ImageError(f"{path} is too large to read: {detail}", "too large")
         raise ImageError(f"{path} is damaged or incomplete: it cannot be read as an image ({detail})", "damaged")
     if warnings and image_format in (b"jpeg", b"jpg"):
         raise ImageError(
