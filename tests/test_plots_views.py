@@ -97,7 +97,7 @@ def test_a_narrow_plot_keeps_its_view_when_its_title_grows(make_window, qtbot):
     assert view.plot_widget.getPlotItem().width() <= widget.viewport().width()  # the plot fits its widget
     before = (view.view_box.width(), view.view_box.viewRange())
     w.document.apply(w.curve.with_weight(40, 1.5), "Weight w40")
-    qtbot.wait(30)
+    settle(w)
     assert "rational" in view._title
     assert view.plot_widget.getPlotItem().width() <= widget.viewport().width()
     assert view.view_box.width() == before[0]

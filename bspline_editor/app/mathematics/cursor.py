@@ -64,8 +64,9 @@ class ParameterCursor(pg.InfiniteLine):
         """The label as the user reads it, e.g. ``t = 2.5000``."""
         return self.label.textItem.toPlainText()
 
-    def set_curve(self, curve: Curve, t: float | None = None) -> None:
-        """Follow ``curve``: bound the line to its domain; move to ``t`` if given, else keep ``t`` (clamped)."""
+    def set_curve(self, curve: Curve, t: float | None = None, emit: bool = True) -> None:
+        """Follow ``curve``: bound the line to its domain; move to ``t`` if given, else keep ``t`` (clamped).
+        ``sigMoved`` is emitted if ``t`` moved, unless ``emit`` is False."""
         lo, hi = curve.domain
         if t is None:
             t = self.t if self._curve is not None else 0.5 * (lo + hi)
@@ -77,7 +78,7 @@ class ParameterCursor(pg.InfiniteLine):
             self._quiet = False
         before = self._reported
         self.set_t(t, emit=False)
-        if self.t != before:
+        if emit and self.t != before:
             self._report()
 
     def set_t(self, t: float, emit: bool = True) -> None:

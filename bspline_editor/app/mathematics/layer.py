@@ -112,7 +112,6 @@ class MathLayer(QtCore.QObject):
         self.comb.setVisible(False)
         self.basis_derivatives.setVisible(False)
 
-        self._settle_ms = 0
         self.cursor.sigMoved.connect(self._t_changed)
         self.set_curve(document.curve)
         document.subscribe(self._on_change)
@@ -141,11 +140,7 @@ class MathLayer(QtCore.QObject):
     def _on_change(self, change: Change) -> None:
         if change.kind == "saved" or change.diff.empty:
             return
-        self._settle_ms = self.DRAG_SETTLE_MS if change.kind == "preview" else 0
-        try:
-            self.set_curve(change.curve, change.diff, preview=change.kind == "preview")
-        finally:
-            self._settle_ms = 0
+        self.set_curve(change.curve, change.diff, preview=change.kind == "preview")
 
     def set_curve(self, curve: Curve, diff=None, preview: bool = False) -> None:
         """Bring every shown item to ``curve`` (the document does this by itself)."""
@@ -160,10 +155,9 @@ class MathLayer(QtCore.QObject):
         self._diff = diff
         self._stale = {"comb": True, "derivatives": True}
         self._refresh_hidden()
-        before = self.cursor.t
-        self.cursor.set_curve(curve)  # emits sigMoved only if t had to move into a new domain
-        if self.cursor.t == before:
-            self._t_changed(before)
+        self.cursor.set_curve(curve, emit=False)  # t is clamped into the new domain
+        # during a drag (a preview) the panel's costly layout waits for the mouse to rest
+        self._show_at(self.cursor.t, settle_ms=self.DRAG_SETTLE_MS if preview else 0)
         if degree_changed:
             self.togglesChanged.emit()  # the level control's range follows the degree
 
@@ -176,6 +170,10 @@ class MathLayer(QtCore.QObject):
             self._stale["derivatives"] = False
 
     def _t_changed(self, t: float) -> None:
+        """The cursor moved to ``t``."""
+        self._show_at(t)
+
+    def _show_at(self, t: float, settle_ms: int = 0) -> None:
         """``t`` or the curve changed: evaluate once, hand the numbers to everything shown."""
         if not self.cursor_shown:
             return
@@ -185,7 +183,7 @@ class MathLayer(QtCore.QObject):
         if self.tangent_shown or self.second_shown:
             self.arrows.set_state(self.state)
         if self.panel is not None:
-            self.panel.set_state(self._curve, t, settle_ms=self._settle_ms)
+            self.panel.set_state(self._curve, t, settle_ms=settle_ms)
 
     # -- toggles -------------------------------------------------------------------
     def set_t(self, t: float) -> None:

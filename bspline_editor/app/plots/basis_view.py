@@ -139,12 +139,8 @@ class BasisView(PlotView):
         elif diff.knots.size or diff.weights.size:
             was_rational = self.draws_rational()
             lo, hi = self.sampler.update(curve, diff)
-            if not diff.weights.size:  # only the pieces of blocks lo .. hi-1 changed: plan those again
-                self._changed = (lo, hi)
-            try:
-                laid_out = self._relayout()
-            finally:
-                self._changed = None
+            # without new weights only the pieces of blocks lo .. hi-1 changed: plan those again
+            laid_out = self._relayout(changed=None if diff.weights.size else (lo, hi))
             if not laid_out and (diff.knots.size or was_rational or self.draws_rational()):
                 self._draw_colours(self._colours_changed(diff, curve, was_rational != self.draws_rational()))
             if diff.knots.size:

@@ -98,11 +98,8 @@ class CurveView(PlotView):
             self._draw_points(curve)
         if change.kind == "replace":
             self.fit()
-        self._changed = None if diff.layout else (lo, hi)  # only these blocks' pieces changed: plan those again
-        try:
-            laid_out = self._relayout(force=diff.layout)
-        finally:
-            self._changed = None
+        # without a new layout only the pieces of blocks lo .. hi-1 changed: plan those again
+        laid_out = self._relayout(force=diff.layout, changed=None if diff.layout else (lo, hi))
         if not laid_out:
             self._draw_curve(lo, hi)
 

@@ -43,8 +43,7 @@ class PlotView(QtCore.QObject):
     """A plot (``plot_widget``, ``view_box``) following ``document``.
 
     Subclasses implement :meth:`_follow` (a change of the document),
-    :meth:`_plan` and :meth:`_laid_out` (level of detail; :attr:`_changed` the blocks
-    a change reached, while it is followed, for planning only those again),
+    :meth:`_plan` and :meth:`_laid_out` (level of detail),
     :meth:`_redraw_all` (everything, e.g. after the view got its size back),
     :meth:`_leaves_still` (which changes leave :attr:`still_items` as they are) and,
     for a drag, :meth:`_begin_gesture` and :meth:`_move_gesture`.
@@ -60,7 +59,6 @@ class PlotView(QtCore.QObject):
         self._drag_items = []
         self.sampler = None
         self._plan_of = None  # (plan, view rect, pixel size) of the last plan, for the next one during a drag
-        self._changed = None  # while a change is followed: the blocks it reached, if only they need planning again
         self._title = None
         self._stale = False  # a change arrived while the plot had no pixels
         self.still_items = ()  # drawn from their device cache while changes leave them as they are
@@ -150,17 +148,18 @@ class PlotView(QtCore.QObject):
         """The sampler was laid out anew: draw everything it holds."""
         raise NotImplementedError
 
-    def _relayout(self, force: bool = False) -> bool:
+    def _relayout(self, force: bool = False, changed: tuple[int, int] | None = None) -> bool:
         """Lay the samples out anew when the plan asks for it (or ``force``); True if it did.
 
-        During a drag (same view, :attr:`_changed` set by :meth:`_follow`) only the
-        blocks the change reached are planned and checked again: every other block
-        passed the last check and is as it was.
+        ``changed``: the blocks ``lo .. hi-1`` whose pieces a change replaced, when
+        only they did. In the same view as the last plan (a drag) only those blocks
+        are planned and checked again: every other block passed the last check and
+        is as it was.
         """
         pixel = self.pixel_size()
         if pixel is None:
             return False
-        view, last, blocks = self.view_rect(), self._plan_of, self._changed
+        view, last, blocks = self.view_rect(), self._plan_of, changed
         previous = None
         if (
             blocks is not None and not force and last is not None and last[1:] == (view, pixel)

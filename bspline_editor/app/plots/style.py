@@ -43,15 +43,19 @@ def fit_title(widget: pg.PlotWidget) -> None:
     if abs(text.scale() - scale) > 1e-3:
         text.setScale(scale)
         label.setText(label.text)  # pyqtgraph measures the scaled text again: its minimum width, its centre
+    if room > 0 and label.minimumWidth() > room:
+        label.setMinimumWidth(room)  # too wide even at its smallest: its ends are cut, the plot keeps to its widget
 
 
 class _TitleFitter(QtCore.QObject):
-    """Fits the plot's title to its width at every resize of the plot widget."""
+    """Fits the plot's title to its width at every resize of the plot widget, and
+    whenever its y axis (whose labels take part of that width) changes size."""
 
     def __init__(self, widget: pg.PlotWidget):
         super().__init__(widget)
         self.widget = widget
         widget.installEventFilter(self)
+        widget.getPlotItem().getAxis("left").geometryChanged.connect(lambda: fit_title(widget))
 
     def eventFilter(self, watched, event) -> bool:
         if event.type() == QtCore.QEvent.Type.Resize:
