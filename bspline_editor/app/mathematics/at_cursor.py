@@ -18,6 +18,7 @@ from ...core import Curve
 from ..plots.markers import Markers
 from ..plots.palette import cosmetic_pen
 from ..plots.polylines import Polylines
+from ..plots.pg_compat import text_item
 
 __all__ = ["CursorPoint", "DerivativeArrows", "PointMarker", "cursor_point"]
 
@@ -58,7 +59,7 @@ class PointMarker(Markers):
         self.text = None
         if label:
             self.text = pg.TextItem(label, color=colour, anchor=(LABEL_RIGHT, LABEL_ABOVE))
-            self.text.textItem.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)  # a blit a repaint
+            text_item(self.text).setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)  # a blit a repaint
             self.text.setParentItem(self)
 
     def set_point(self, point) -> None:
@@ -80,7 +81,7 @@ class PointMarker(Markers):
             return
         at = self.mapToScene(QtCore.QPointF(float(self.point[0]), float(self.point[1])))
         view = box.sceneBoundingRect()
-        size = self.text.textItem.boundingRect()  # in pixels: the label ignores the view's scale
+        size = text_item(self.text).boundingRect()  # in pixels: the label ignores the view's scale
         w, h = size.width(), size.height()
         ax = LABEL_LEFT if at.x() + (1 - LABEL_RIGHT) * w > view.right() and at.x() - LABEL_LEFT * w >= view.left() else LABEL_RIGHT
         ay = LABEL_BELOW if at.y() - LABEL_ABOVE * h < view.top() and at.y() + (1 - LABEL_BELOW) * h <= view.bottom() else LABEL_ABOVE

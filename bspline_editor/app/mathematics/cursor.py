@@ -14,6 +14,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...core import Curve
 from ..plots.palette import cosmetic_pen
+from ..plots.pg_compat import text_item
 
 __all__ = ["ParameterCursor"]
 
@@ -42,7 +43,7 @@ class ParameterCursor(pg.InfiniteLine):
         )
         self.setZValue(30)
         # the label's text is laid out anew at every paint: a still one is blitted instead (0.09 ms a repaint)
-        self.label.textItem.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
+        text_item(self.label).setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self._quiet = False
         self._reported: float | None = None  # the last t announced by sigMoved
         self._curve: Curve | None = None
@@ -62,7 +63,7 @@ class ParameterCursor(pg.InfiniteLine):
     @property
     def label_text(self) -> str:
         """The label as the user reads it, e.g. ``t = 2.5000``."""
-        return self.label.textItem.toPlainText()
+        return text_item(self.label).toPlainText()
 
     def set_curve(self, curve: Curve, t: float | None = None, emit: bool = True) -> None:
         """Follow ``curve``: bound the line to its domain; move to ``t`` if given, else keep ``t`` (clamped).

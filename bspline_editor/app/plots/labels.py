@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pyqtgraph as pg
 from PySide6 import QtCore, QtWidgets
+from .pg_compat import text_item
 
 __all__ = ["LABEL_Z", "label_item", "points_in_view", "use_labels"]
 
@@ -28,7 +29,7 @@ def label_item(anchor=(0.5, 1.15), colour=TEXT_COLOUR) -> pg.TextItem:
     item.setAcceptHoverEvents(False)
     # a repaint of an unchanged label is a blit (40 labels: 0.1 ms instead of 0.7 ms a repaint)
     item.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
-    item.textItem.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
+    text_item(item).setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
     return item
 
 

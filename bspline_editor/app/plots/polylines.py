@@ -26,6 +26,7 @@ import pyqtgraph as pg
 from PySide6 import QtGui
 
 from .bounds import PaddedBounds
+from .pg_compat import polygon_buffer
 
 __all__ = ["Polylines", "polyline_path"]
 
@@ -49,8 +50,7 @@ def polyline_path(x: np.ndarray, y: np.ndarray, connect: np.ndarray | None = Non
     lengths = np.diff(bounds)
     path = QtGui.QPainterPath()
     path.reserve(n)
-    piece = pg.functions.create_qpolygonf(int(lengths.max()))
-    points = pg.functions.ndarray_from_qpolygonf(piece)  # resizing within the capacity keeps the buffer
+    piece, points = polygon_buffer(int(lengths.max()))  # resizing within the capacity keeps the buffer
     for lo, hi in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
         m = hi - lo
         if m < 2:

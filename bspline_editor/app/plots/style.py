@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import pyqtgraph as pg
 from PySide6 import QtCore, QtWidgets
+from .pg_compat import title_label, title_text_item
 
 __all__ = ["book_plot", "fit_title", "set_title"]
 
@@ -35,8 +36,8 @@ def fit_title(widget: pg.PlotWidget) -> None:
     aspect locked, changed its range: the points moved under a still mouse.
     """
     item = widget.getPlotItem()
-    label = item.titleLabel
-    text = label.item
+    label = title_label(item)
+    text = title_text_item(item)
     natural = text.boundingRect().width()
     room = widget.width() - item.getAxis("left").width() - _TITLE_MARGIN
     scale = 1.0 if natural <= room or room <= 0 else max(SMALLEST_TITLE, room / natural)
