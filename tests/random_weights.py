@@ -34,7 +34,7 @@ def check_weights(window) -> None:
     if selection is not None and selection[0] == "point":
         w = float(curve.weights[selection[1]])
         assert controls.spin.isEnabled() and controls.index == selection[1], "the weight box does not follow the selection"
-        assert controls.spin.value() == round(min(max(w, MIN_WEIGHT), MAX_WEIGHT), controls.spin.decimals())
+        assert controls.spin.value() == min(max(w, MIN_WEIGHT), MAX_WEIGHT), "the weight box shows another weight"
     else:
         assert not controls.spin.isEnabled() and controls.index is None, "the weight box is on without a point"
     labels = window.weights.labels

@@ -11,6 +11,7 @@ from bspline_editor.editing.typed_values import (
     MAX_WEIGHT,
     MIN_WEIGHT,
     TypedValueError,
+    number_text,
     parse_number,
     typed_knot,
     typed_point_value,
@@ -27,6 +28,25 @@ def test_parse_number_takes_numbers(text, value):
 def test_parse_number_refuses_what_is_not_a_finite_number(text, words):
     with pytest.raises(ValueError, match=words):
         parse_number(text)
+
+
+@pytest.mark.parametrize("text", ["1,234.5", "1.234,5", "1.000.000,25"])
+def test_a_number_with_both_separators_is_refused_with_how_to_write_it(text):
+    with pytest.raises(ValueError, match="not a number: write it with one decimal point and no thousands separator"):
+        parse_number(text)
+
+
+def test_parse_number_refuses_underscores_and_keeps_every_digit():
+    with pytest.raises(ValueError, match="not a number"):
+        parse_number("1_5")  # Python's float() would read 15
+    assert parse_number("0,123456789012345678") == 0.123456789012345678
+    assert parse_number("1.23456") == 1.23456
+
+
+def test_number_text_is_the_tables_text_and_reads_back():
+    assert [number_text(v) for v in (0.25, 1e-6, 0.1 + 0.2, 1234567.5, -2.0)] == ["0.25", "1e-06", "0.3", "1234567.5", "-2"]
+    for value in (0.25, 1e-6, 123.456, -7.125):
+        assert parse_number(number_text(value)) == value
 
 
 def test_a_typed_coordinate_and_weight():

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from PySide6 import QtCore, QtWidgets
 
-from bspline_editor.app import MainWindow
+from bspline_editor.app import MainWindow, drive
 from bspline_editor.core import clamped_uniform_knots, periodic_uniform_knots
 
 
@@ -112,3 +112,88 @@ def test_a_long_knot_vector_is_written_in_rows_of_six(window):
     values = [float(v) for v in text.strip("{}").replace("\n", " ").split(",")]
     assert np.allclose(values, knots, rtol=1e-5, atol=1e-12)  # every knot, in order, to 6 digits
     assert window.side_menu.knot_text.document().blockCount() == len(rows)  # a block a row: laid out only in view
+
+
+# -- the wheel over the side menu ----------------------------------------------------------------------------
+def wheel_widgets(window):
+    """Every spin box, combo box and slider of the side menu (its scroll bars aside)."""
+    body = window.side_menu.scroll_area.widget()
+    kinds = (QtWidgets.QAbstractSpinBox, QtWidgets.QComboBox, QtWidgets.QAbstractSlider)
+    return [w for w in body.findChildren(QtWidgets.QWidget) if isinstance(w, kinds) and not isinstance(w, QtWidgets.QScrollBar)]
+
+
+def value_of(widget):
+    return widget.currentIndex() if isinstance(widget, QtWidgets.QComboBox) else widget.value()
+
+
+def wheel_over_widget(window, widget, steps):
+    """Scroll ``widget`` into view and turn the wheel over its middle, as the mouse does."""
+    scroll = window.side_menu.scroll_area
+    scroll.ensureWidgetVisible(widget)
+    drive.settle(window)
+    viewport = scroll.viewport()
+    return drive.wheel_over(viewport, widget.mapTo(viewport, widget.rect().center()), steps)
+
+
+@pytest.fixture
+def small_window(make_window):
+    """A window whose side menu is taller than its dock: it scrolls."""
+    w = make_window(size=(1000, 600), active=True)
+    w.edit_gestures.select("point", 3)  # the weight box is on
+    bar = w.side_menu.scroll_area.verticalScrollBar()
+    assert bar.maximum() > 0
+    return w
+
+
+def test_the_wheel_over_a_box_without_the_focus_scrolls_the_side_menu_and_changes_nothing(small_window):
+    window = small_window
+    window.curve_plot.setFocus()
+    bar = window.side_menu.scroll_area.verticalScrollBar()
+    widgets = wheel_widgets(window)
+    names = {w.objectName() for w in widgets}
+    assert {"degreeSpin", "weightSpin", "gridSpin", "knotStepSpin", "deBoorLevel", "basisKindCombo"} <= names
+    assert len(widgets) >= 12  # the combos and sliders made elsewhere too (mode, parametrization, comb, opacity...)
+    for widget in widgets:
+        drawing, values = window.document.drawing, [value_of(w) for w in widgets]
+        before = bar.value()
+        steps = -1 if before < bar.maximum() else 1  # towards the user: the menu scrolls down
+        taker = wheel_over_widget(window, widget, steps)
+        assert window.document.drawing is drawing, f"the wheel over {widget.objectName() or widget} changed the document"
+        assert [value_of(w) for w in widgets] == values, f"the wheel over {widget.objectName() or widget} changed a value"
+        assert bar.value() != before and taker is window.side_menu.scroll_area.viewport(), f"no scroll over {widget!r}"
+    assert window.document.gesture is None and not window.document.can_undo()
+
+
+def test_a_box_with_the_focus_takes_the_wheel(small_window, qtbot):
+    window = small_window
+    bar = window.side_menu.scroll_area.verticalScrollBar()
+    box = spin(window)
+    box.setFocus()
+    qtbot.waitUntil(box.hasFocus)
+    before = bar.value()
+    taker = wheel_over_widget(window, box, 1)
+    assert taker is box and bar.value() == before
+    assert window.curve.degree == 3 and box.value() == 3  # one notch away from the user: one up
+    window.edit_gestures.select("point", 3)  # (a new degree cleared the selection)
+    weight = window.findChild(QtWidgets.QDoubleSpinBox, "weightSpin")
+    weight.setFocus()
+    qtbot.waitUntil(weight.hasFocus)
+    taker = wheel_over_widget(window, weight, 1)  # the README's "the wheel over the box": x1.1 a notch
+    before = bar.value()
+    assert taker is weight and window.curve.weights[3] == pytest.approx(1.1, rel=1e-15)
+    taker = wheel_over_widget(window, weight, -2)
+    assert window.curve.weights[3] == pytest.approx(1 / 1.1, rel=1e-15) and bar.value() == before
+    qtbot.waitUntil(lambda: window.document.gesture is None)  # the run of notches: one undo step
+    assert window.document.undo_label() == "Weight w3"
+
+
+def test_every_group_added_later_is_guarded_too(small_window):
+    group = QtWidgets.QGroupBox("extra")
+    layout = QtWidgets.QVBoxLayout(group)
+    combo = QtWidgets.QComboBox()
+    combo.addItems(["a", "b", "c"])
+    layout.addWidget(combo)
+    small_window.side_menu.add_group(group)
+    small_window.curve_plot.setFocus()
+    wheel_over_widget(small_window, combo, -1)
+    assert combo.currentIndex() == 0 and combo.focusPolicy() == QtCore.Qt.FocusPolicy.StrongFocus

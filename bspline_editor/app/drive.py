@@ -13,7 +13,9 @@ import time
 from PySide6 import QtCore, QtWidgets
 from PySide6.QtTest import QTest
 
-__all__ = ["viewport_point", "settle", "press", "move", "release", "drag", "pause", "click", "double_click", "wheel"]
+__all__ = [
+    "viewport_point", "settle", "press", "move", "release", "drag", "pause", "click", "double_click", "wheel", "wheel_over",
+]  # fmt: skip
 
 LEFT = QtCore.Qt.MouseButton.LeftButton
 NO_MODIFIER = QtCore.Qt.KeyboardModifier.NoModifier
@@ -137,6 +139,39 @@ def wheel(plot_widget, point: QtCore.QPoint, steps: int, modifiers=NO_MODIFIER) 
         False,
     )
     QtWidgets.QApplication.sendEvent(viewport, event)
+
+
+def wheel_over(widget, point: QtCore.QPoint, steps: int, modifiers=NO_MODIFIER):
+    """Turn the wheel by ``steps`` notches over ``point`` of ``widget`` (any widget, e.g. the side menu's
+    scroll area's viewport) as the mouse does; returns the widget that took the event (``None``: none did).
+
+    The event goes to the deepest widget under ``point`` and, while ignored, on to its parents, as Qt
+    passes on a wheel event from the mouse (``QApplication::notify``; an event sent from code goes to
+    its receiver only).
+    """
+    from PySide6 import QtGui
+
+    target = widget.childAt(point) or widget
+    pos = target.mapFrom(widget, point) if target is not widget else QtCore.QPoint(point)
+    while target is not None:
+        event = QtGui.QWheelEvent(
+            QtCore.QPointF(pos),
+            QtCore.QPointF(target.mapToGlobal(pos)),
+            QtCore.QPoint(0, 0),
+            QtCore.QPoint(0, 120 * int(steps)),
+            QtCore.Qt.MouseButton.NoButton,
+            modifiers,
+            QtCore.Qt.ScrollPhase.NoScrollPhase,
+            False,
+        )
+        handled = QtWidgets.QApplication.sendEvent(target, event)  # (False from a disabled widget: not taken)
+        if handled and event.isAccepted():
+            return target
+        if target.isWindow() or target.testAttribute(QtCore.Qt.WidgetAttribute.WA_NoMousePropagation):
+            return None
+        pos = target.mapToParent(pos)
+        target = target.parentWidget()
+    return None
 
 
 def drag(

@@ -4,7 +4,9 @@ A typed value is refused with a :class:`TypedValueError` whose message names the
 row and the rule it breaks, and the curve stays as it was:
 
 * the text must be one finite number (``1.25``, ``-3e-2``; a comma for the
-  decimal point, ``1,25``, is read too);
+  decimal point, ``1,25``, is read too, under any locale; a number with both a
+  comma and a dot, ``1,234.5``, is refused: which one is the decimal point?),
+  read to the last digit (no rounding to a few decimals);
 * a coordinate may not go beyond ``±MAX_COORDINATE`` (:mod:`.limits`);
 * a weight must lie in ``MIN_WEIGHT .. MAX_WEIGHT`` (the range of :mod:`.weights`);
 * a knot must follow the knot-drag rules (:func:`.knot_drag.knot_range`): it
@@ -34,6 +36,7 @@ __all__ = [
     "POINT_COLUMNS",
     "TypedValueError",
     "fixed_knot_message",
+    "number_text",
     "parse_number",
     "point_label",
     "typed_knot",
@@ -52,7 +55,9 @@ def parse_number(text) -> float:
     """``text`` as a finite float; ``ValueError`` saying what is wrong.
 
     Takes a number (from a spin-box editor) or text with surrounding blanks; a
-    single comma stands for the decimal point when there is no dot.
+    single comma stands for the decimal point when there is no dot. The same
+    rule reads the side menu's number boxes (:mod:`bspline_editor.app.window.number_box`),
+    whatever the locale: ``1,5`` and ``1.5`` are both 1.5 everywhere.
     """
     if isinstance(text, bool):
         raise ValueError(f"{text!r} is not a number")
@@ -63,13 +68,25 @@ def parse_number(text) -> float:
         if not raw:
             raise ValueError("the cell is empty: type a number")
         candidate = raw.replace(",", ".") if raw.count(",") == 1 and "." not in raw else raw
+        if "_" in candidate:  # Python's float() reads 1_5 as 15: not a number anyone types
+            raise ValueError(f"{raw!r} is not a number")
         try:
             value = float(candidate)
         except ValueError:
+            if "," in raw and "." in raw:
+                raise ValueError(
+                    f"{raw!r} is not a number: write it with one decimal point and no thousands separator, "
+                    "e.g. 1234.5 or 1234,5"
+                ) from None
             raise ValueError(f"{raw!r} is not a number") from None
     if not math.isfinite(value):
         raise ValueError(f"{value} is not a finite number")
     return value
+
+
+def number_text(value: float) -> str:
+    """How a number is shown for typing over: up to 12 significant digits, a dot for the decimal point."""
+    return f"{float(value):.12g}"
 
 
 def point_label(index: int, column: str) -> str:

@@ -5,11 +5,14 @@
 * ``weightSpin`` (:class:`WeightSpinBox`), the weight of the selected control
   point (click a point to select it). Disabled, with "no point selected", while
   no point is. A typed weight applies on Enter (or when the box loses the
-  focus), one undo step; a number outside :data:`MIN_WEIGHT` .. :data:`MAX_WEIGHT`,
-  or text that is no number, is refused with a message in the status bar and the
-  document stays as it was. The arrows, the wheel over the box and Page Up/Down
+  focus), one undo step. It is read as the tables read it (``1,5`` and ``1.5`` are
+  both 1.5 under any locale, every digit kept: :class:`~..window.number_box.NumberBox`);
+  a number outside :data:`MIN_WEIGHT` .. :data:`MAX_WEIGHT`, or text that is no
+  number, is refused with a message in the status bar and the document stays as it
+  was. The arrows, Page Up/Down and the wheel over the box while it has the focus
   multiply or divide the weight by 1.1 a step (10 steps a page); a run of them on
-  one point is one undo step (:mod:`.weight_steps`).
+  one point is one undo step (:mod:`.weight_steps`). Without the focus the wheel
+  scrolls the side menu (:func:`~..window.widgets.guard_wheel`).
 * Alt + wheel over a control point (:mod:`.weight_wheel`) selects it and scales
   its weight, live; the status bar shows ``w₃ = 1.21``.
 * ``weightLabelsToggle``: ``w=2.5`` beside every point whose weight is not 1
@@ -27,6 +30,7 @@ import shiboken6
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...document import Change
+from ...editing.typed_values import parse_number
 from ...editing.weights import (
     MAX_WEIGHT,
     MIN_WEIGHT,
@@ -36,6 +40,7 @@ from ...editing.weights import (
 )
 from ...notation import subscript
 from ..plots.weight_labels import WeightLabels
+from ..window.number_box import NumberBox
 from ..window.widgets import double_spin_box
 from .weight_steps import WeightSteps
 from .weight_wheel import WeightWheel
@@ -50,13 +55,27 @@ _STEP_KEYS = {QtCore.Qt.Key.Key_Up, QtCore.Qt.Key.Key_Down, QtCore.Qt.Key.Key_Pa
 _HISTORY_KEYS = (QtGui.QKeySequence.StandardKey.Undo, QtGui.QKeySequence.StandardKey.Redo)
 
 
-class WeightSpinBox(QtWidgets.QDoubleSpinBox):
-    """A spin box for a weight: its steps multiply (``stepRequested(steps)``: the owner applies ``1.1 ** steps``
-    to the exact weight and shows the result), text that is not a weight may be typed and is reported on Enter
-    (``refused(text)``), and Undo / Redo go to the window's history, not to the box's text."""
+class WeightSpinBox(NumberBox):
+    """A box for a weight: its steps multiply (``stepRequested(steps)``: the owner applies ``1.1 ** steps``
+    to the exact weight and shows the result), typed text is read as the tables read it (a comma or a dot, full
+    precision; :class:`NumberBox`) and text that is not a weight is refused on Enter with the reason in the status
+    bar, and Undo / Redo go to the window's history, not to the box's text."""
 
     stepRequested = QtCore.Signal(float)
-    refused = QtCore.Signal(str)
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.what = "Weight"
+
+    def problem(self, text: str) -> str | None:
+        if self._special(text):
+            return None
+        try:
+            value = parse_number(text)
+        except ValueError as exc:
+            advice = str(exc).partition(": ")[2]  # what the rule adds (how to write it), if anything
+            return f"a weight must be a number, got {text.strip()!r}" + (f": {advice}" if advice else "")
+        return weight_problem(value)
 
     def stepBy(self, steps: int) -> None:
         self.stepRequested.emit(float(steps))
@@ -70,16 +89,6 @@ class WeightSpinBox(QtWidgets.QDoubleSpinBox):
         if self.value() > MIN_WEIGHT:
             flags |= _S.StepDownEnabled
         return flags
-
-    def validate(self, text: str, pos: int):
-        state, text, pos = super().validate(text, pos)
-        if state == QtGui.QValidator.State.Invalid:  # let it be typed: Enter refuses it with a message
-            state = QtGui.QValidator.State.Intermediate
-        return state, text, pos
-
-    def fixup(self, text: str) -> str:
-        self.refused.emit(text)  # Enter or the focus leaving on text that is no weight: it is put back
-        return text
 
     def event(self, event) -> bool:
         if event.type() == QtCore.QEvent.Type.ShortcutOverride and any(event.matches(k) for k in _HISTORY_KEYS):
@@ -104,7 +113,7 @@ class WeightControls(QtWidgets.QGroupBox):
         self.name_label = QtWidgets.QLabel("w")
         row.addWidget(self.name_label)
         self.spin = double_spin_box(
-            "weightSpin", MIN_WEIGHT, MAX_WEIGHT, 4, 0.1, kind=WeightSpinBox,
+            "weightSpin", MIN_WEIGHT, MAX_WEIGHT, 0.1, kind=WeightSpinBox,
             tip=f"The weight w_i of the selected control point ({MIN_WEIGHT:g} to {MAX_WEIGHT:g}): "
             "C(t) = \u03a3 w_i p_i b_i(t) / \u03a3 w_i b_i(t). Type a weight and press Enter; the arrows and the wheel "
             "multiply or divide it by 1.1. Click a control point to select it.",
@@ -136,7 +145,6 @@ class WeightControls(QtWidgets.QGroupBox):
         self._index: int | None = None
         self.spin.valueChanged.connect(self._typed)
         self.spin.stepRequested.connect(self._stepped)
-        self.spin.refused.connect(self._refused)
         self.spin.editingFinished.connect(self._end_steps)
         self.labels_toggle.toggled.connect(labels.set_shown)
         self.basis_combo.currentIndexChanged.connect(self._basis_kind)
@@ -190,7 +198,7 @@ class WeightControls(QtWidgets.QGroupBox):
             w = float(curve.weights[i])
             spin.setSpecialValueText("")
             spin.setRange(MIN_WEIGHT, MAX_WEIGHT)
-            if spin.value() != round(w, spin.decimals()):
+            if spin.value() != w:
                 spin.setValue(w)
             spin.setEnabled(True)
             self._set_text(self.name_label, f"w{subscript(i)} of p{subscript(i)}")
@@ -235,11 +243,6 @@ class WeightControls(QtWidgets.QGroupBox):
     def _end_steps(self) -> None:
         if self.steps.source is self.spin and shiboken6.isValid(self.window):  # (not while the window is deleted)
             self.steps.finish()
-
-    def _refused(self, text: str) -> None:
-        value, ok = self.spin.locale().toDouble(text.strip())
-        problem = weight_problem(value) if ok else f"a weight must be a number, got {text.strip()!r}"
-        self._status(f"Weight refused: {problem or 'not a weight'}")
 
     def _basis_kind(self, index: int) -> None:
         rational = index == 0

@@ -63,7 +63,7 @@ class ImportPointsDialog(QtWidgets.QDialog):
         form.addRow("Control points", self.n_control_spin)
         size = data_size(self.points)
         self.tolerance_spin = double_spin_box(
-            "importToleranceSpin", 1e-6, 1e12, decimals=6, step=size * 1e-3,
+            "importToleranceSpin", 1e-6, 1e12, step=size * 1e-3, what="Tolerance",
             tip="The largest distance allowed between a data point and the curve (in the data's units)",
         )  # fmt: skip
         self.tolerance_spin.setValue(float(f"{size * 1e-3:.2g}"))

@@ -81,12 +81,14 @@ class BackgroundGroup(QtWidgets.QGroupBox):
         self.choose_button.setToolTip("Put a PNG or JPEG under the curve plot to trace (File ▸ Background image…)")
         form.addRow("", self.choose_button)
         lim = MAX_COORDINATE
-        self.x_spin = double_spin_box("backgroundX", -lim, lim, decimals=6, step=0.1, tip="x of the image's lower-left corner")
-        self.y_spin = double_spin_box("backgroundY", -lim, lim, decimals=6, step=0.1, tip="y of the image's lower-left corner")
+        self.x_spin = double_spin_box("backgroundX", -lim, lim, step=0.1, what="Background x", tip="x of the image's lower-left corner")
+        self.y_spin = double_spin_box("backgroundY", -lim, lim, step=0.1, what="Background y", tip="y of the image's lower-left corner")
         self.scale_spin = double_spin_box(
-            "backgroundScale", 1e-8, 1e8, decimals=8, step=0.001, tip="Curve units per pixel of the image file"
+            "backgroundScale", 1e-8, 1e8, step=0.001, what="Background scale", tip="Curve units per pixel of the image file"
         )
-        self.opacity_spin = double_spin_box("backgroundOpacity", 0.0, 1.0, decimals=2, step=0.05, tip="0: invisible, 1: opaque")
+        self.opacity_spin = double_spin_box(
+            "backgroundOpacity", 0.0, 1.0, step=0.05, what="Background opacity", tip="0: invisible, 1: opaque"
+        )
         self.opacity_slider = QtWidgets.QSlider(QtCore.Qt.Orientation.Horizontal)
         self.opacity_slider.setObjectName("backgroundOpacitySlider")
         self.opacity_slider.setRange(0, 100)

@@ -4,7 +4,11 @@ degree, open/closed, uniform knots, and read-only n, d and the knot vector.
 Its widgets send edits to the document and follow the document's curve (after
 an undo too); :meth:`SideMenu.add_group` lets other parts add their own groups.
 The groups sit in a scroll area, so a small screen scrolls the menu instead of
-cutting it off.
+cutting it off. The wheel scrolls it over the spin boxes, combo boxes and sliders
+too: they take the wheel only while they have the keyboard focus (a click or Tab
+gives it), so scrolling never changes the degree, a weight or the grid spacing
+that passes under the pointer (:func:`.widgets.guard_wheel`, applied to every
+group, :meth:`SideMenu.add_group` included).
 """
 
 from __future__ import annotations
@@ -16,7 +20,7 @@ from ...core import Curve
 from ...document import Change, Document
 from ...editing.structure import degree_range, drawing_with_degree, drawing_with_kind, drawing_with_uniform_knots
 from .cached_text import CachedPlainText
-from .widgets import spin_box
+from .widgets import guard_wheel_within, spin_box
 
 __all__ = ["SideMenu", "format_knots"]
 
@@ -119,6 +123,7 @@ class SideMenu(QtWidgets.QDockWidget):
         self.mouse_help.setWordWrap(True)
         self.mouse_help.setStyleSheet("color: #444;")
         self.layout_.addWidget(self.mouse_help)
+        guard_wheel_within(body)
 
         self.degree_spin.valueChanged.connect(self._degree_changed)
         self.closed_toggle.toggled.connect(self._closed_toggled)
@@ -130,8 +135,10 @@ class SideMenu(QtWidgets.QDockWidget):
 
     # -- public -------------------------------------------------------------
     def add_group(self, widget: QtWidgets.QWidget) -> None:
-        """Append a group (e.g. a ``QGroupBox``) below the others, above the stretch."""
+        """Append a group (e.g. a ``QGroupBox``) below the others, above the stretch; its boxes and sliders
+        take the wheel only while they have the focus (the wheel scrolls the menu)."""
         self.layout_.insertWidget(self.layout_.count() - 2, widget)
+        guard_wheel_within(widget)
 
     # -- widgets -> document ------------------------------------------------
     def _apply(self, make, label: str) -> None:

@@ -6,7 +6,9 @@ and both views hand their drags an :class:`~bspline_editor.editing.snapping.Snap
 a point drag puts the point on the grid, a knot drag puts the knot on a multiple
 of the knot step (within the knot rules). Shift during a point drag constrains it
 to horizontal or vertical, with or without snapping. The spacing and the step are
-kept in the user's settings.
+kept in the user's settings; they are typed as the tables' numbers are (a comma or
+a dot, every digit: :class:`~.number_box.NumberBox`), and a text that is no number
+in range is refused with the reason in the status bar.
 """
 
 from __future__ import annotations
@@ -53,10 +55,11 @@ class SnapControls(QtWidgets.QGroupBox):
         self.action.toggled.connect(self.check.setChecked)
         form.addRow("", self.check)
         self.grid_spin = double_spin_box(
-            "gridSpin", 1e-6, 1e6, decimals=6, step=0.05, tip="Grid spacing of the curve plot (curve units); point drags snap to it"
-        )
+            "gridSpin", 1e-6, 1e6, step=0.05, what="Grid spacing",
+            tip="Grid spacing of the curve plot (curve units); point drags snap to it",
+        )  # fmt: skip
         self.knot_step_spin = double_spin_box(
-            "knotStepSpin", 1e-6, 1e6, decimals=6, step=0.05, tip="Knot drags snap to multiples of this step"
+            "knotStepSpin", 1e-6, 1e6, step=0.05, what="Knot step", tip="Knot drags snap to multiples of this step"
         )
         self.grid_spin.setValue(_setting(settings, GRID_KEY, DEFAULT_GRID))
         self.knot_step_spin.setValue(_setting(settings, KNOT_STEP_KEY, DEFAULT_KNOT_STEP))
