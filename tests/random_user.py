@@ -6,7 +6,8 @@ knots and points (small, onto a neighbour, past the ends, far outside the view,
 Esc mid-drag), clicks, double-clicks, Ctrl+clicks, Delete, the degree typed or
 stepped, closed, uniform knots, insertion, elevation, runs of undo and redo,
 wheel zooms to extremes, pans, splitter moves (collapse included), window
-resizes, the mathematics toggles, image export, save and load, the exports to
+resizes, the mathematics toggles, the wheel over the side menu (it scrolls, and
+no box without the focus changes), image export, save and load, the exports to
 CAD (DXF spline, DXF polyline, SVG path) read back to the curve; the
 construction's rules (``random_construction.py``): de Boor's construction, the
 Bézier polygons and the blossom labels toggled, the levels shown, Animate t
