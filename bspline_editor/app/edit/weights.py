@@ -115,8 +115,8 @@ class WeightControls(QtWidgets.QGroupBox):
         self.spin = double_spin_box(
             "weightSpin", MIN_WEIGHT, MAX_WEIGHT, 0.1, kind=WeightSpinBox,
             tip=f"The weight w_i of the selected control point ({MIN_WEIGHT:g} to {MAX_WEIGHT:g}): "
-            "C(t) = \u03a3 w_i p_i b_i(t) / \u03a3 w_i b_i(t). Type a weight and press Enter; the arrows and the wheel "
-            "multiply or divide it by 1.1. Click a control point to select it.",
+            "C(t) = \u03a3 w_i p_i b_i(t) / \u03a3 w_i b_i(t). Type a weight (1.5 or 1,5) and press Enter; the arrows "
+            "and, while the box has the focus, the wheel multiply or divide it by 1.1. Click a control point to select it.",
         )  # fmt: skip
         row.addWidget(self.spin, 1)
         layout.addLayout(row)

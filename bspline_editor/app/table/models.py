@@ -21,7 +21,14 @@ from ...core import Curve
 from ...core.knots import merged_ranges
 from ...document import Change, Document
 from ...editing import movable_knot_mask
-from ...editing.typed_values import POINT_COLUMNS, TypedValueError, fixed_knot_message, typed_knot, typed_point_value
+from ...editing.typed_values import (
+    POINT_COLUMNS,
+    TypedValueError,
+    fixed_knot_message,
+    number_text,
+    typed_knot,
+    typed_point_value,
+)
 
 __all__ = ["CurveTableModel", "KnotsModel", "PointsModel", "format_value"]
 
@@ -42,7 +49,7 @@ _EDITABLE = _READ_ONLY | Qt.ItemFlag.ItemIsEditable
 
 def format_value(value: float) -> str:
     """How a cell shows a number: up to 12 significant digits (the editor starts from the exact value)."""
-    return f"{value:.12g}"
+    return number_text(value)
 
 
 class CurveTableModel(QtCore.QAbstractTableModel):

@@ -2,7 +2,7 @@
 
 Spin boxes apply a typed number once, on Enter or when the box loses focus,
 not at every keystroke (typing ``10`` must not apply ``1`` on the way); the
-arrows and the wheel still apply at once. That is Qt's ``keyboardTracking``
+arrows and the wheel (over a box with the focus) still apply at once. That is Qt's ``keyboardTracking``
 switched off, in one place for every spin box of the editor.
 
 A floating-point box is a :class:`~.number_box.NumberBox`: it reads typed
