@@ -107,7 +107,7 @@ def main(argv=None) -> int:
             return 2
 
     if args.render:
-        from .app.files.render import check_writable
+        from .app.render import check_writable
 
         try:
             check_writable(args.render)
@@ -122,7 +122,7 @@ def main(argv=None) -> int:
     app.setApplicationName("bspline-editor")
     window = make_window(args)
     if args.render:
-        from .app.files.render import DEFAULT_SIZE, render_window
+        from .app.render import DEFAULT_SIZE, render_window
 
         try:
             render_window(args.render, args.size or DEFAULT_SIZE, window)

@@ -76,7 +76,7 @@ def run_export(args: argparse.Namespace, make_window) -> int:
     if args.render:
         return _fail("--export and --render cannot be used together")
     from . import examples, io
-    from .app.files.render import check_writable
+    from .app.render import check_writable
     from .editing.limits import load_editable
 
     try:
@@ -109,7 +109,7 @@ def _export_png(args, make_window) -> int:
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6 import QtWidgets
 
-    from .app.files.render import DEFAULT_SIZE, render_window
+    from .app.render import DEFAULT_SIZE, render_window
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     app.setApplicationName("bspline-editor")

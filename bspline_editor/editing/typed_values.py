@@ -56,7 +56,7 @@ def parse_number(text) -> float:
 
     Takes a number (from a spin-box editor) or text with surrounding blanks; a
     single comma stands for the decimal point when there is no dot. The same
-    rule reads the side menu's number boxes (:mod:`bspline_editor.app.window.number_box`),
+    rule reads the side menu's number boxes (:mod:`bspline_editor.app.widgets.number_box`),
     whatever the locale: ``1,5`` and ``1.5`` are both 1.5 everywhere.
     """
     if isinstance(text, bool):

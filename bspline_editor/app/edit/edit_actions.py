@@ -11,7 +11,7 @@ from __future__ import annotations
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...document import Change
-from ..window.menus import add_action
+from ..widgets.menus import add_action
 
 __all__ = ["EditActions"]
 

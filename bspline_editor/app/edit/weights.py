@@ -40,8 +40,8 @@ from ...editing.weights import (
 )
 from ...notation import subscript
 from ..plots.weight_labels import WeightLabels
-from ..window.number_box import NumberBox
-from ..window.widgets import double_spin_box
+from ..widgets.number_box import NumberBox
+from ..widgets.boxes import double_spin_box
 from .weight_steps import WeightSteps
 from .weight_wheel import WeightWheel
 

@@ -19,7 +19,7 @@ from PySide6 import QtWidgets
 
 from ... import io
 from ...core.approximation import curve_size
-from ..window.menus import add_action
+from ..widgets.menus import add_action
 
 __all__ = ["CurveExportActions", "DXF_FILTER", "SVG_FILTER", "suggested_tolerance"]
 

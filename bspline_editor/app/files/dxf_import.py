@@ -17,7 +17,7 @@ from PySide6 import QtWidgets
 
 from ... import io
 from ...editing.limits import editable_problem
-from ..window.menus import add_action
+from ..widgets.menus import add_action
 
 __all__ = ["DxfImportActions", "describe_curve"]
 

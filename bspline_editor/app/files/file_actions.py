@@ -24,8 +24,8 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from ... import examples, io
 from ...core import Curve
 from ...editing.limits import load_editable
-from ..window.menus import add_action
-from ..window.window_state import default_settings
+from ..widgets.menus import add_action
+from ..widgets.settings import default_settings
 from .curve_export import CurveExportActions
 from .dxf_import import DxfImportActions
 from .image_export import ExportImageDialog, ExportImageRequest, export_image

@@ -29,7 +29,7 @@ from ...drawing import PARAMETRIZATIONS
 from ...editing.imported import IMPORT_METHODS, ImportChoice, import_fit, imported_drawing
 from ...editing.through_points import data_size
 from ..plots.markers import Markers
-from ..window.widgets import double_spin_box, spin_box
+from ..widgets.boxes import double_spin_box, spin_box
 
 __all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER"]
 

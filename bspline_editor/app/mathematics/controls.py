@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from PySide6 import QtCore, QtWidgets
 
-from ..window.widgets import spin_box
+from ..widgets.boxes import spin_box
 from .layer import MathLayer
 
 __all__ = ["MathControls"]

@@ -31,7 +31,7 @@ from ...drawing import Background
 from ...editing.gestures import Gesture
 from ...editing.limits import MAX_COORDINATE
 from ..plots.background import BackgroundImage, ImageError, ImageLoader, LoadedImage
-from .widgets import double_spin_box
+from ..widgets.boxes import double_spin_box
 
 __all__ = ["BackgroundGroup", "default_placement"]
 

@@ -25,7 +25,8 @@ from ..through_points import ThroughPointsMode
 from .background_group import BackgroundGroup
 from .side_menu import SideMenu
 from .snap_group import SnapControls
-from .window_state import WindowState, default_settings
+from ..widgets.settings import default_settings
+from .window_state import WindowState
 
 __all__ = ["MainWindow"]
 

@@ -20,7 +20,7 @@ from ...core import Curve
 from ...document import Change, Document
 from ...editing.structure import degree_range, drawing_with_degree, drawing_with_kind, drawing_with_uniform_knots
 from .cached_text import CachedPlainText
-from .widgets import guard_wheel_within, spin_box
+from ..widgets.boxes import guard_wheel_within, spin_box
 
 __all__ = ["SideMenu", "format_knots"]
 

@@ -17,7 +17,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...editing.snapping import Snapping
 from ..plots.grid import GridLines
-from .widgets import double_spin_box
+from ..widgets.boxes import double_spin_box
 
 __all__ = ["SnapControls", "DEFAULT_GRID", "DEFAULT_KNOT_STEP"]
 

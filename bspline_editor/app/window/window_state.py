@@ -11,16 +11,13 @@ from __future__ import annotations
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-__all__ = ["WindowState", "default_settings", "fitted_size", "PREFERRED_SIZE"]
+from ..widgets.settings import default_settings
+
+__all__ = ["WindowState", "fitted_size", "PREFERRED_SIZE"]
 
 PREFERRED_SIZE = (1400, 900)
 GEOMETRY_KEY = "window/geometry"
 STATE_KEY = "window/state"
-
-
-def default_settings() -> QtCore.QSettings:
-    """The user's ``bspline-editor`` settings (recent files, window layout)."""
-    return QtCore.QSettings("bspline-editor", "bspline-editor")
 
 
 def fitted_size(available: QtCore.QRect, preferred=PREFERRED_SIZE) -> QtCore.QSize:

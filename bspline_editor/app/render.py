@@ -47,7 +47,7 @@ def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
     """
     from PySide6 import QtCore, QtWidgets
 
-    from ..window.main_window import MainWindow
+    from .window.main_window import MainWindow
 
     check_writable(path)
     _quiet_offscreen_warnings()
@@ -73,7 +73,7 @@ def render_script(out: str, size, prepare) -> int:
 
     from PySide6 import QtCore, QtWidgets
 
-    from ..window.main_window import MainWindow
+    from .window.main_window import MainWindow
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     window = MainWindow()
