@@ -12,6 +12,7 @@ from PySide6 import QtCore, QtGui
 from PySide6.QtTest import QTest
 
 from bspline_editor import examples, io
+from bspline_editor.app.drive import settle
 from bspline_editor.app.files.file_actions import add_recent, title_for, with_document_extension
 from bspline_editor.core import Curve
 

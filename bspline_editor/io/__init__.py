@@ -31,6 +31,7 @@ from .dxf import export_dxf, import_dxf
 from .errors import DocumentError
 from .export_result import ExportResult
 from .files import MAX_BYTES
+from .files import NotRegularFileError, WriteError, output_target, write_atomic
 from .points_csv import export_points_csv, sample_parameters
 from .svg_path import export_svg
 from .points_text import load_points_text, parse_points_text
@@ -42,6 +43,8 @@ __all__ = [
     "FORMAT",
     "VERSION",
     "MAX_BYTES",
+    "NotRegularFileError",
+    "WriteError",
     "curve_from_dict",
     "curve_to_dict",
     "drawing_from_dict",
@@ -58,6 +61,8 @@ __all__ = [
     "loads_drawing",
     "load_points_text",
     "parse_points_text",
+    "output_target",
+    "write_atomic",
     "sample_parameters",
     "save",
     "save_drawing",

@@ -3,22 +3,23 @@
 The plots' scenes are rendered stacked top to bottom, each keeping its aspect,
 centred on white. A plot that has no room on screen (its splitter collapsed)
 has nothing to render: it is left out of "both", and asking for it alone is
-refused with a message that says how to get it back. The file is written to a
-temporary name in the same folder and renamed when complete, so a failure
-never leaves a partial or empty file behind.
+refused with a message that says how to get it back. The picture is made in
+memory and written by :func:`bspline_editor.io.write_atomic` (a temporary file
+in the same folder, renamed when complete), so a failure such as a full disk
+leaves the old file as it was, and a device or FIFO is never replaced.
 """
 
 from __future__ import annotations
 
 import contextlib
-
 import os
-import tempfile
 from dataclasses import dataclass
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-__all__ = ["ExportImageDialog", "ExportImageRequest", "IMAGE_PARTS", "export_image", "natural_size"]
+from ... import io
+
+__all__ = ["ExportImageDialog", "ExportImageRequest", "IMAGE_PARTS", "export_image", "natural_size", "png_bytes"]
 
 #: What ``export_image`` can draw: the basis plot above the curve plot, or one of them.
 IMAGE_PARTS = ("both", "basis", "curve")
@@ -104,29 +105,22 @@ def export_image(window, path: str, part: str = "both", size: tuple[int, int] | 
     if not (isinstance(width, int) and isinstance(height, int) and 16 <= width <= 20000 and 16 <= height <= 20000):
         raise ValueError(f"image size must be two integers between 16 and 20000 pixels, got {size!r}")
     path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(folder):
-        raise OSError(f"cannot write {path!r}: the folder {folder!r} does not exist")
-    svg = path.lower().endswith(".svg")
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".svg" if svg else ".png")
-    os.close(fd)
     try:
-        if svg:
-            _write_svg(widgets, tmp, width, height)
-        else:
-            _write_png(widgets, tmp, width, height)
-        os.replace(tmp, path)
-        tmp = None
-    finally:
-        if tmp is not None and os.path.exists(tmp):
-            os.unlink(tmp)
+        io.output_target(path)  # a device or FIFO is refused before anything is drawn
+        data = _svg_bytes(widgets, width, height) if path.lower().endswith(".svg") else _png_bytes(widgets, width, height)
+        io.write_atomic(path, data)
+    except OSError as exc:
+        kind = type(exc) if isinstance(exc, io.WriteError) else io.WriteError
+        raise kind(exc.errno, f"cannot write {path!r}: {exc}") from None
 
 
-def _write_svg(widgets, path: str, width: int, height: int) -> None:
+def _svg_bytes(widgets, width: int, height: int) -> bytes:
     from PySide6 import QtSvg
 
+    buffer = QtCore.QBuffer()
+    buffer.open(QtCore.QIODevice.OpenModeFlag.WriteOnly)
     generator = QtSvg.QSvgGenerator()
-    generator.setFileName(path)
+    generator.setOutputDevice(buffer)
     generator.setSize(QtCore.QSize(width, height))
     generator.setViewBox(QtCore.QRect(0, 0, width, height))
     generator.setTitle("B-spline editor export")
@@ -135,11 +129,22 @@ def _write_svg(widgets, path: str, width: int, height: int) -> None:
     painter.fillRect(QtCore.QRectF(0, 0, width, height), QtGui.QColor("white"))
     _paint_plots(painter, widgets, width, height)
     painter.end()
-    if os.path.getsize(path) == 0:
-        raise OSError(f"cannot write {path!r}: Qt could not write the SVG")
+    data = bytes(buffer.data())
+    if not data:
+        raise io.WriteError(None, "Qt could not make the SVG")
+    return data
 
 
-def _write_png(widgets, path: str, width: int, height: int) -> None:
+def png_bytes(image: QtGui.QImage) -> bytes:
+    """``image`` encoded as PNG, in memory (``OSError`` if Qt cannot encode it)."""
+    buffer = QtCore.QBuffer()
+    buffer.open(QtCore.QIODevice.OpenModeFlag.WriteOnly)
+    if not image.save(buffer, "PNG"):
+        raise io.WriteError(None, "Qt could not make the PNG")
+    return bytes(buffer.data())
+
+
+def _png_bytes(widgets, width: int, height: int) -> bytes:
     image = QtGui.QImage(width, height, QtGui.QImage.Format.Format_ARGB32)
     image.fill(QtGui.QColor("white"))
     painter = QtGui.QPainter(image)
@@ -147,8 +152,7 @@ def _write_png(widgets, path: str, width: int, height: int) -> None:
     painter.setRenderHint(QtGui.QPainter.RenderHint.TextAntialiasing, True)
     _paint_plots(painter, widgets, width, height)
     painter.end()
-    if not image.save(path, "PNG"):
-        raise OSError(f"cannot write {path!r}: Qt could not save the PNG")
+    return png_bytes(image)
 
 
 class ExportImageDialog(QtWidgets.QDialog):

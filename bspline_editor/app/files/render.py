@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 
+from ... import io
+
 __all__ = ["render_window", "render_script", "check_writable"]
 
 DEFAULT_SIZE = (1400, 900)
@@ -16,6 +18,11 @@ def check_writable(path: str) -> None:
         raise OSError("no output path given")
     if os.path.isdir(path):
         raise OSError(f"cannot write {path!r}: it is a directory")
+    try:
+        io.output_target(path)  # a device, FIFO or socket (or a link to one) is never replaced
+    except OSError as exc:
+        kind = type(exc) if isinstance(exc, io.WriteError) else io.WriteError
+        raise kind(exc.errno, f"cannot write {path!r}: {exc}") from None
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
         raise OSError(f"cannot write {path!r}: the folder {folder!r} does not exist")
@@ -43,7 +50,8 @@ def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
 
     Uses ``window`` if given, else a new :class:`MainWindow` on the page's
     example. Needs a ``QApplication``; the CLI runs it on Qt's offscreen
-    platform. Raises ``OSError`` when the file cannot be written.
+    platform. Raises ``OSError`` when the file cannot be written; the PNG is
+    made in memory and written with :func:`bspline_editor.io.write_atomic`.
     """
     from PySide6 import QtCore, QtWidgets
 
@@ -61,9 +69,13 @@ def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
     window.show()
     for _ in range(3):  # let layouts and the plots' view ranges settle
         app.processEvents()
-    image = window.grab()
-    if not image.save(os.fspath(path), "PNG"):
-        raise OSError(f"cannot write {os.fspath(path)!r}: Qt could not save the PNG")
+    from .image_export import png_bytes
+
+    path = os.fspath(path)
+    try:
+        io.write_atomic(path, png_bytes(window.grab()))  # a full disk leaves the old file as it was
+    except OSError as exc:
+        raise io.WriteError(exc.errno, f"cannot write {path!r}: {exc}") from None
 
 
 def render_script(out: str, size, prepare) -> int:
