@@ -1,6 +1,7 @@
 """``bspline-editor --export OUT [--tolerance T] [FILE]`` run as the real command, in a subprocess, with no screen."""
 
 import os
+import stat
 import subprocess
 import sys
 
@@ -15,12 +16,32 @@ from bspline_editor.__main__ import build_parser
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run(*args, timeout=120):
+def run(*args, timeout=120, **kwargs):
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
     env["PYTHONPATH"] = ROOT + os.pathsep + env.get("PYTHONPATH", "")
+    env["PYTHONDONTWRITEBYTECODE"] = "1"
     return subprocess.run(
-        [sys.executable, "-m", "bspline_editor", *args], capture_output=True, text=True, timeout=timeout, env=env, cwd=ROOT
+        [sys.executable, "-m", "bspline_editor", *args],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=env,
+        cwd=ROOT,
+        **kwargs,
     )
+
+
+def small_disk(limit=2048):
+    """For the child: no file grows past ``limit`` bytes (a full disk; writes past it fail with EFBIG)."""
+
+    def limit_files():
+        import resource
+        import signal
+
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, resource.getrlimit(resource.RLIMIT_FSIZE)[1]))
+
+    return limit_files
 
 
 @pytest.fixture
@@ -103,6 +124,42 @@ def test_an_unwritable_output_exits_2(tmp_path):
     (tmp_path / "taken.svg").mkdir()  # a folder where the file should go: unwritable even for root
     result = run("--export", str(tmp_path / "taken.svg"))
     assert result.returncode == 2 and "it is a directory" in result.stderr
+
+
+@pytest.mark.skipif(os.name != "posix", reason="RLIMIT_FSIZE")
+@pytest.mark.parametrize("name", ["wave.png", "wave.dxf", "wave.svg"])
+def test_a_full_disk_keeps_the_old_file_and_exits_2(tmp_path, document, name):
+    _, doc = document
+    out = tmp_path / name
+    old = bytes(range(256)) * 64
+    out.write_bytes(old)
+    result = run("--export", str(out), doc, preexec_fn=small_disk(256))
+    assert out.read_bytes() == old  # byte for byte
+    assert result.returncode == 2, result.stdout
+    assert f"cannot export {str(out)!r}" in result.stderr and "the old file is unchanged" in result.stderr
+    assert sorted(os.listdir(tmp_path)) == sorted([name, "wave.bspline.json"])  # no temporary file left
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="FIFOs")
+@pytest.mark.parametrize("name", ["out.png", "out.dxf", "out.csv"])
+def test_a_link_to_a_fifo_is_refused_and_untouched(tmp_path, name):
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    link = tmp_path / name
+    link.symlink_to(fifo)
+    result = run("--export", str(link), timeout=60)
+    assert result.returncode == 2
+    assert f"it is a symbolic link to {fifo}, a FIFO (named pipe), not a regular file; not replaced" in result.stderr
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode) and link.is_symlink()
+    assert sorted(os.listdir(tmp_path)) == sorted(["pipe", name])
+
+
+def test_a_250_character_name_is_written(tmp_path):
+    out = tmp_path / ("n" * 246 + ".dxf")
+    result = run("--export", str(out))
+    assert result.returncode == 0, result.stderr
+    assert io.import_dxf(out) == [examples.figure_6_7()]
+    assert os.listdir(tmp_path) == [out.name]
 
 
 def test_the_parser_documents_the_formats():
