@@ -6,8 +6,9 @@ an :class:`ExportResult`.
 
 Every reader refuses a bad file with a :class:`DocumentError` that names the
 problem and where it is; every writer writes a temporary file in the target's
-folder, flushes it and renames it over the target, so a crash never leaves a
-half-written file.
+folder, flushes it and renames it over the target (:func:`write_atomic`), so a crash
+or a full disk never leaves a half-written file, and none replaces a device, FIFO or
+folder (:class:`NotRegularFileError`).
 """
 
 from .document import (

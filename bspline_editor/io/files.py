@@ -174,7 +174,7 @@ def write_atomic(path, data: str | bytes) -> None:
         os.replace(tmp, path)
         tmp = None
     except OSError as exc:
-        raise WriteError(exc.errno, f"cannot write the file: {exc.strerror or exc}; {kept}") from None
+        raise WriteError(exc.errno, f"{exc.strerror or exc}; {kept}") from None
     finally:
         if tmp is not None:
             try:
