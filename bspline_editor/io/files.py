@@ -85,7 +85,7 @@ def output_target(path) -> Path:
     except OSError as exc:
         raise WriteError(exc.errno, f"cannot reach the file: {exc.strerror or exc}") from None
     if not stat.S_ISREG(mode):
-        kind = next((text for test, text in _KINDS if test(mode)), "not a regular file")
+        kind = next((text for test, text in _KINDS if test(mode)), "a special file")
         where = f"it is a symbolic link to {target}, {kind}" if os.path.islink(given) else f"it is {kind}"
         raise NotRegularFileError(None, f"{where}, not a regular file; not replaced")
     return Path(target)
