@@ -6,8 +6,9 @@ an :class:`ExportResult`.
 
 Every reader refuses a bad file with a :class:`DocumentError` that names the
 problem and where it is; every writer writes a temporary file in the target's
-folder, flushes it and renames it over the target, so a crash never leaves a
-half-written file.
+folder, flushes it and renames it over the target (:func:`write_atomic`), so a crash
+or a full disk never leaves a half-written file, and none replaces a device, FIFO or
+folder (:class:`NotRegularFileError`).
 """
 
 from .document import (
@@ -31,6 +32,7 @@ from .dxf import export_dxf, import_dxf
 from .errors import DocumentError
 from .export_result import ExportResult
 from .files import MAX_BYTES
+from .files import NotRegularFileError, WriteError, output_target, write_atomic
 from .points_csv import export_points_csv, sample_parameters
 from .svg_path import export_svg
 from .points_text import load_points_text, parse_points_text
@@ -42,6 +44,8 @@ __all__ = [
     "FORMAT",
     "VERSION",
     "MAX_BYTES",
+    "NotRegularFileError",
+    "WriteError",
     "curve_from_dict",
     "curve_to_dict",
     "drawing_from_dict",
@@ -58,6 +62,8 @@ __all__ = [
     "loads_drawing",
     "load_points_text",
     "parse_points_text",
+    "output_target",
+    "write_atomic",
     "sample_parameters",
     "save",
     "save_drawing",
