@@ -40,7 +40,7 @@ def _autosave_meta(path):
 def _window_writers(window):
     """The writers of pictures: File ▸ Export ▸ Image (PNG, SVG) and the window rendered (``--render``, ``--export x.png``)."""
     from bspline_editor.app.files.image_export import export_image
-    from bspline_editor.app.files.render import render_window
+    from bspline_editor.app.render import render_window
 
     return {
         "png image": (".png", lambda path: export_image(window, path, "both", (400, 300))),

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 
-from ... import io
+from .. import io
 
 __all__ = ["render_window", "render_script", "check_writable"]
 
@@ -69,7 +69,7 @@ def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
     window.show()
     for _ in range(3):  # let layouts and the plots' view ranges settle
         app.processEvents()
-    from .image_export import png_bytes
+    from .files.image_export import png_bytes
 
     path = os.fspath(path)
     try:
