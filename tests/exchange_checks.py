@@ -33,6 +33,43 @@ def random_curve(rng, degree: int, closed: bool, rational: bool, extra: int = 4,
     return Curve(points, degree, weights=weights)
 
 
+def periodic_knots(rng, n: int, d: int, repeat: float) -> np.ndarray:
+    """A closed curve's ``n + 2d + 1`` knots: random gaps, some of them 0 (knots up to ``d``-fold), the domain
+    starting anywhere in the periodic sequence (so a multiple seam knot's run may lie on either side of ``t_d``)."""
+    gaps = _runs(rng, n, d, repeat)
+    gaps[-1] = max(gaps[-1], 0.5)  # no run across the period's end
+    base = np.concatenate([[0.0], np.cumsum(gaps)[:-1]])
+    T = float(np.sum(gaps))
+    shift = int(rng.integers(0, n))
+    j = np.arange(shift, shift + n + 2 * d + 1)
+    return base[j % n] + (j // n) * T
+
+
+def _runs(rng, count: int, d: int, repeat: float) -> np.ndarray:
+    """``count`` positive gaps of which some (with probability ``repeat``) are 0, never ``d`` zeros in a row."""
+    gaps = rng.uniform(0.2, 2.0, count)
+    gaps[rng.random(count) < repeat] = 0.0
+    run = 0
+    for i in range(count):
+        run = run + 1 if gaps[i] == 0.0 else 0
+        if run >= d:
+            gaps[i], run = 1.0, 0
+    return gaps
+
+
+def open_knots(rng, n: int, d: int, repeat: float, clamped_ends: bool) -> np.ndarray:
+    """``n + d + 1`` sorted knots, some repeated (at most ``d``-fold; ``d + 1``-fold at clamped ends); every
+    control point acts on the domain ``[t_d, t_n]`` (``t_d < t_{d+1}``, ``t_{n-1} < t_n``)."""
+    inner = np.cumsum(np.concatenate([rng.uniform(0.2, 2.0, 1), _runs(rng, max(0, n - d - 2), d, repeat)]))[: n - d - 1]
+    b = (inner[-1] if inner.size else 0.0) + rng.uniform(0.2, 2.0)
+    if clamped_ends:
+        left, right = np.zeros(d), np.full(d, b)
+    else:
+        left = -np.cumsum(_runs(rng, d, d, repeat))[::-1]
+        right = b + np.cumsum(_runs(rng, d, d, repeat))
+    return np.concatenate([left, [0.0], inner, [b], right])
+
+
 def dense(curve: Curve, per_span: int = 400) -> np.ndarray:
     """Points of the curve at ``per_span`` parameters per span of the domain (ends included)."""
     lo, hi = curve.domain

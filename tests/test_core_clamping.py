@@ -1,5 +1,7 @@
 """core/clamping.py: the clamped form of open (any knots) and closed curves, rational or not, is the same curve."""
 
+import tracemalloc
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -7,9 +9,17 @@ from hypothesis import strategies as st
 
 from bspline_editor import examples
 from bspline_editor.core import Curve
-from bspline_editor.core.clamping import clamp_rows, clamped, closed_from_clamped, is_clamped
+from bspline_editor.core.clamping import (
+    clamp_rows,
+    clamped,
+    closed_from_clamped,
+    end_points,
+    is_clamped,
+    outer_knots,
+    with_outer_knots,
+)
 from bspline_editor.core.knots import clamped_uniform_knots, multiplicity
-from exchange_checks import random_curve, size_of
+from exchange_checks import open_knots, periodic_knots, random_curve, size_of
 
 
 def same_curve(a: Curve, b: Curve, rel=1e-13):
@@ -125,3 +135,85 @@ def test_no_closed_curve_when_the_ends_do_not_meet_or_the_knots_are_not_clamped(
 def test_not_a_curve_is_refused():
     with pytest.raises(ValueError, match="Curve"):
         clamped([[0, 0], [1, 1]])
+
+
+def assert_same_data(back: Curve, curve: Curve, rel=1e-12):
+    assert back is not None and back.closed == curve.closed and back.n == curve.n and back.degree == curve.degree
+    assert back.rational == curve.rational
+    assert np.array_equal(back.knots, curve.knots)
+    np.testing.assert_allclose(back.points, curve.points, rtol=0, atol=rel * size_of(curve))
+    np.testing.assert_allclose(back.weights, curve.weights, rtol=rel)
+
+
+@settings(max_examples=80, deadline=None)
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    degree=st.integers(1, 7),
+    rational=st.booleans(),
+    repeat=st.sampled_from([0.0, 0.3, 0.7]),
+    extra=st.sampled_from([0, 5, 40]),
+)
+def test_a_closed_curve_comes_back_from_its_clamped_form_and_outer_knots(seed, degree, rational, repeat, extra):
+    # solved near the seam alone (no points given): well conditioned, every basis function lies on the domain
+    rng = np.random.default_rng(seed)
+    n = degree + 1 + int(rng.integers(0, extra + 1))
+    knots = periodic_knots(rng, n, degree, repeat)
+    weights = rng.uniform(0.3, 3.0, n) if rational else None
+    curve = Curve(rng.normal(size=(n, 2)) * 10.0, degree, knots, closed=True, weights=weights)
+    assert_same_data(with_outer_knots(clamped(curve), *outer_knots(curve), closed=True), curve)
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), degree=st.integers(1, 7), rational=st.booleans(), clamped_ends=st.booleans())
+def test_an_open_curve_comes_back_with_its_end_points_given(seed, degree, rational, clamped_ends):
+    rng = np.random.default_rng(seed)
+    n = degree + 1 + int(rng.integers(0, 30))
+    weights = rng.uniform(0.3, 3.0, n) if rational else None
+    curve = Curve(rng.normal(size=(n, 2)), degree, open_knots(rng, n, degree, 0.3, clamped_ends), weights=weights)
+    c, ends = clamped(curve), end_points(curve)
+    back = with_outer_knots(c, *outer_knots(curve), False, points=curve.points[ends], weights=curve.weights[ends])
+    assert_same_data(back, curve, rel=0.0)  # the points given are taken as they are
+    # without them the end points are solved: the same curve (ill-conditioned at an unclamped end)
+    solved = with_outer_knots(c, *outer_knots(curve), False)
+    assert solved is not None and solved.n == curve.n and np.array_equal(solved.knots, curve.knots)
+    same_curve(curve, solved, rel=1e-10)
+
+
+def test_end_points_that_do_not_fit_are_solved_for():
+    curve = examples.circle()
+    c, ends = clamped(curve), end_points(curve)
+    moved = curve.points[ends] + 0.5  # stale: written for another curve
+    back = with_outer_knots(c, *outer_knots(curve), True, points=moved, weights=curve.weights[ends])
+    assert_same_data(back, curve, rel=1e-14)
+
+
+def test_outer_knots_that_make_no_curve_are_refused():
+    curve = examples.circle()
+    c = clamped(curve)
+    before, after = outer_knots(curve)
+    assert with_outer_knots(c, before[1:], after, True) is None  # too few knots for a closed curve of degree 2
+    assert with_outer_knots(c, before, after + 0.5, True) is None  # not at the domain's end
+    assert with_outer_knots(c, [-3.0, -1.0, 0.0], after, True) is None  # not periodic
+    assert with_outer_knots(c, before, [4.0, 4.0, 4.0, np.nan], True) is None
+    assert with_outer_knots(curve, before, after, True) is None  # not a clamped curve
+
+
+def test_a_point_that_does_not_act_on_the_domain_is_not_made_up():
+    # t_d = t_(d+1): b_0 vanishes on the domain, so no file can tell p_0
+    curve = Curve([[5, 5], [0, 0], [1, 2], [3, 1], [4, 0]], 2, [-1, 0, 0, 0, 1, 2, 2, 2])
+    assert with_outer_knots(clamped(curve), *outer_knots(curve), False) is None
+
+
+def test_a_huge_closed_curve_closes_again_in_linear_memory():
+    # 10^5 points: a dense n x n clamping matrix would need 80 GB; the local solve a few arrays of n rows
+    curve = examples.wave(100_000, 3, closed=True)
+    c = clamped(curve)
+    tracemalloc.start()
+    try:
+        back = closed_from_clamped(c)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert_same_data(back, curve, rel=1e-13)
+    assert peak < 200 * curve.n * 8, peak  # a few hundred bytes a point: O(n)
+    assert_same_data(with_outer_knots(c, *outer_knots(curve), True), curve, rel=1e-13)

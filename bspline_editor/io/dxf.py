@@ -15,7 +15,9 @@ is closed and 4 (rational) when its weights are not all equal, never 2
 (periodic). An open curve with clamped knots (every curve the editor makes unless
 its knots were typed) is written as it is, bit for bit; a closed curve becomes the
 open clamped curve whose first and last control points are its seam point, on the
-same domain, exact to rounding (knot insertion, convex combinations only).
+same domain, exact to rounding (knot insertion, convex combinations only). Any
+curve that is not clamped also gets the knots and end points that its clamped
+form leaves out, as the entity's XDATA (:mod:`.dxf_knots`).
 
 Why not the unrolled periodic vector with flag 2? ``ezdxf`` evaluates a spline's
 parameters right, but its flattening and its path conversion (what its drawing
@@ -38,9 +40,10 @@ points, knots and weights are taken exactly (no knots: clamped uniform ones; the
 ObjectARX periodic form with ``n + 1`` knots and flag 2 becomes a closed curve). A
 clamped spline with flag 1 (closed) whose ends meet becomes the smoothest closed
 curve whose clamped form it is
-(:func:`bspline_editor.core.clamping.closed_from_clamped`): a curve this module
-wrote comes back with its own points and knots, to rounding; a closed outline with a
-corner where its ends meet gets a ``d``-fold knot there. A
+(:func:`bspline_editor.core.clamping.closed_from_clamped`); a closed outline with a
+corner where its ends meet gets a ``d``-fold knot there. A curve this module wrote
+comes back as itself, its own points, knots and weights, from its XDATA when that
+still fits the spline (:func:`.dxf_knots.curve_back`). A
 spline given only by fit points is interpolated by
 :func:`bspline_editor.core.fitting.interpolation` (chordal parameters, closed when
 flag 1 is set); its end tangents are not used.
@@ -57,9 +60,10 @@ import numpy as np
 
 from ..core import Curve, clamped_uniform_knots
 from ..core.approximation import polyline_within
-from ..core.clamping import clamped, closed_from_clamped
+from ..core.clamping import clamped
 from ..core.fitting import interpolation
 from ..core.periodic import period_knots
+from .dxf_knots import curve_back, write_outer_knots
 from .errors import DocumentError
 from .export_result import ExportResult
 from .files import write_atomic
@@ -125,6 +129,7 @@ def export_dxf(curve: Curve, path, polyline_tolerance=None) -> ExportResult:
         spline.knots = c.knots.tolist()
         if curve.rational:
             spline.weights = c.weights.tolist()
+        write_outer_knots(doc, spline, curve)
         _write(doc, path)
         return ExportResult(path, "DXF spline", True, 0.0, None, c.n, f"control points, degree {c.degree}")
     approx = polyline_within(curve, polyline_tolerance)
@@ -219,10 +224,8 @@ def _from_control_points(name, label, spline, d: int) -> Curve:
         raise DocumentError(
             f"{name}: {label} has {knots.size} knots, but {n} control points of degree {d} need n + d + 1 = {n + d + 1}"
         )
-    curve = Curve(points, d, knots, weights=w)
-    if flags & CLOSED:  # closed and clamped, as we write it: closed again if the seam is smooth
-        return closed_from_clamped(curve) or curve
-    return curve
+    # clamped, as we write it: the curve's own knots again from the XDATA, or closed again if the seam is smooth
+    return curve_back(Curve(points, d, knots, weights=w), spline, bool(flags & CLOSED))
 
 
 def _from_fit_points(name, label, spline, d: int) -> Curve:
