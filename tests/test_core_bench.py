@@ -26,6 +26,7 @@ def test_quick_json_run_prints_the_headline_ratios_and_the_table():
     assert out["headline"]["n"] == 1000 and out["headline"]["degree"] == 3 and out["headline"]["samples"] == 10**5
     assert set(out["targets"]) == {"cold_vs_scipy", "warm_vs_scipy", "knot_move_vs_scipy"}
     assert isinstance(out["interpolate_10k_ms"], float) and out["interpolate_10k_ms"] > 0
+    assert isinstance(out["import_dxf_closed_10k_ms"], float) and out["import_dxf_closed_10k_ms"] > 0
     rows = out["table"]
     assert {(r["n"], r["degree"]) for r in rows} >= {(1000, 3)}
     for row in rows:

@@ -27,7 +27,8 @@ scipy. ``--json`` prints one JSON object whose keys ``cold_vs_scipy``,
 ``evaluate_random_vs_scipy`` are the median ratios for ``n = 1000``, degree 3,
 ``10^5`` samples (:data:`TARGETS` and :data:`EVALUATE_TARGETS`), plus the table,
 and ``interpolate_10k_ms``, the median time of interpolating ``10^4`` data points at
-degree 3 (:mod:`.fitting`). scipy is imported here only: the editor itself never imports it.
+degree 3 (:mod:`.fitting`), and ``import_dxf_closed_10k_ms``, the median time of
+importing a closed DXF spline of ``10^4`` control points (:mod:`.dxf_import`). scipy is imported here only: the editor itself never imports it.
 """
 
 from __future__ import annotations
@@ -271,10 +272,12 @@ def run(quick: bool = False, progress=None) -> dict:
     import scipy
 
     rational = bench_rational(HEADLINE["n"], HEADLINE["degree"], HEADLINE["samples"], QUICK_REPEATS if quick else 9)
+    from .dxf_import import import_closed_ms
     from .fitting import interpolate_10k_ms
 
     result = {
         "interpolate_10k_ms": round(interpolate_10k_ms(repeats=3 if quick else 7), 3),
+        "import_dxf_closed_10k_ms": round(import_closed_ms(repeats=2 if quick else 5), 3),
         "cold_vs_scipy": round(headline["cold"]["ratio"], 4),
         "warm_vs_scipy": round(headline["warm"]["ratio"], 4),
         "knot_move_vs_scipy": round(headline["knot_move"]["ratio"], 4),
@@ -332,6 +335,8 @@ def format_summary(result: dict) -> str:
     for key, ratio in result["rational_vs_nonrational"]["ratios"].items():
         lines.append(f"  {'rational/polynomial ' + key:<26} {ratio:>8.4f}   target <= 1.3")
     lines.append(f"  {'interpolate_10k_ms':<26} {result['interpolate_10k_ms']:>8.3f}   (10^4 data points, degree 3)")
+    ms = result["import_dxf_closed_10k_ms"]
+    lines.append(f"  {'import_dxf_closed_10k_ms':<26} {ms:>8.3f}   target <= 1000 (a closed DXF spline of 10^4 points)")
     m = result["machine"]
     lines.append(
         f"python {m['python']}, numpy {m['numpy']}, scipy {m['scipy']}, {m['cpus']} cpus; {result['seconds']} s"
