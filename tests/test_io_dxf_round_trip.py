@@ -1,5 +1,5 @@
 """io/dxf.py: every curve the editor writes as a DXF SPLINE comes back from the file as itself: its own points,
-knots and weights (to rounding), open or closed, rational or not, degrees 1 to 7, uniform or not, a closed
+knots and weights, bit for bit, open or closed, rational or not, degrees 1 to 7, uniform or not, a closed
 curve's seam knot multiple and anywhere in its run; without the editor's XDATA it comes back as the same curve."""
 
 import ezdxf
@@ -54,7 +54,9 @@ def round_trip(curve: Curve, path) -> Curve:
 @settings(max_examples=150, deadline=None)
 @given(curve=program_curves())
 def test_every_curve_the_editor_writes_comes_back_as_itself(tmp_path_factory, curve):
-    assert_itself(round_trip(curve, tmp_path_factory.mktemp("dxf") / "c.dxf"), curve)
+    back = round_trip(curve, tmp_path_factory.mktemp("dxf") / "c.dxf")
+    assert_itself(back, curve)
+    assert back == curve  # bit for bit: the file's rows are the curve's own, the XDATA holds the rest exactly
 
 
 def test_the_circle_comes_back_with_its_own_points_weights_and_knots(tmp_path):
@@ -62,7 +64,7 @@ def test_the_circle_comes_back_with_its_own_points_weights_and_knots(tmp_path):
     back = round_trip(circle, tmp_path / "circle.dxf")
     assert_itself(back, circle)
     assert back.points[0].tolist() == [1.0, 0.0] and back.weights[0] == 1.0
-    assert np.array_equal(back.knots, circle.knots)
+    assert back == circle
 
 
 def test_the_circle_numbered_from_a_corner_comes_back_so_too(tmp_path):

@@ -42,8 +42,8 @@ clamped spline with flag 1 (closed) whose ends meet becomes the smoothest closed
 curve whose clamped form it is
 (:func:`bspline_editor.core.clamping.closed_from_clamped`); a closed outline with a
 corner where its ends meet gets a ``d``-fold knot there. A curve this module wrote
-comes back as itself, its own points, knots and weights, from its XDATA when that
-still fits the spline (:func:`.dxf_knots.curve_back`). A
+comes back as itself, its own points, knots and weights bit for bit, from its XDATA
+when that still fits the spline (:func:`.dxf_knots.curve_back`). A
 spline given only by fit points is interpolated by
 :func:`bspline_editor.core.fitting.interpolation` (chordal parameters, closed when
 flag 1 is set); its end tangents are not used.
