@@ -14,8 +14,11 @@ __all__ = ["MAX_BYTES", "read_text", "write_atomic"]
 MAX_BYTES = 10 * 1024 * 1024
 
 
-def read_text(path, what: str = "document") -> str:
-    """The UTF-8 text of the file at ``path`` (at most :data:`MAX_BYTES`); any problem is a :class:`DocumentError` naming the file."""
+def read_text(path, what: str = "document", max_bytes: int | None = None) -> str:
+    """The UTF-8 text of the file at ``path`` (at most ``max_bytes``, by default :data:`MAX_BYTES`);
+    any problem is a :class:`DocumentError` naming the file and, for a file too large, the limit."""
+    limit = MAX_BYTES if max_bytes is None else max_bytes
+    megabytes = f"{limit / (1024 * 1024):g} MB"
     path = Path(path)
     name = str(path)
     try:
@@ -24,19 +27,18 @@ def read_text(path, what: str = "document") -> str:
         if not path.is_file():
             raise DocumentError(f"{name}: not a file")
         size = path.stat().st_size
-        if size > MAX_BYTES:
+        if size > limit:
             raise DocumentError(
-                f"{name}: the file is {size / 1e6:.1f} MB, larger than the {MAX_BYTES // (1024 * 1024)} MB "
-                f"a {what} may have"
+                f"{name}: the file is {size / 1e6:.1f} MB, larger than the {megabytes} a {what} may have"
             )
         with open(path, "rb") as f:
-            raw = f.read(MAX_BYTES + 1)
+            raw = f.read(limit + 1)
     except DocumentError:
         raise
     except OSError as exc:
         raise DocumentError(f"{name}: cannot read the file: {exc.strerror or exc}") from None
-    if len(raw) > MAX_BYTES:
-        raise DocumentError(f"{name}: the file is larger than the {MAX_BYTES // (1024 * 1024)} MB a {what} may have")
+    if len(raw) > limit:
+        raise DocumentError(f"{name}: the file is larger than the {megabytes} a {what} may have")
     try:
         text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
