@@ -64,6 +64,97 @@ def test_too_few_points_an_empty_a_missing_and_a_huge_file(tmp_path, monkeypatch
         load_points_text(tmp_path / "missing.txt")
     big = tmp_path / "big.txt"
     big.write_text("0,0\n1,1\n" * 10)
-    monkeypatch.setattr(io.files, "MAX_BYTES", 16)
+    monkeypatch.setattr(io.points_text, "MAX_POINTS_BYTES", 16)
     with pytest.raises(DocumentError, match="larger than"):
         load_points_text(big)
+
+
+def test_a_points_file_may_be_larger_than_a_document(tmp_path, monkeypatch):
+    # a points file has its own limit, far above a document's: 10^6 points of full precision fit in it
+    assert io.points_text.MAX_POINTS_BYTES >= 64 * 1024 * 1024 > io.MAX_BYTES
+    path = tmp_path / "many.txt"
+    path.write_text("0.125,0.25\n1.5,2.5\n" * 8)
+    monkeypatch.setattr(io.files, "MAX_BYTES", 16)
+    assert len(load_points_text(path)) == 16
+    monkeypatch.setattr(io.points_text, "MAX_POINTS_BYTES", 1024 * 1024)
+    path.write_text("0.125,0.25\n" * 100_000)
+    with pytest.raises(DocumentError, match=r"many.txt: the file is 1\.1 MB, larger than the 1 MB a points file"):
+        load_points_text(path)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        # a header with units, split at its commas only
+        ("Point,X [mm],Y [mm],Z [mm]\n1,10.0,0.0,0.0\n2,11.5,0.5,0.0\n", [[10.0, 0.0], [11.5, 0.5]]),
+        ("Point;X [mm];Y [mm];Z [mm]\n1;10,0000;0,0000;0,0000\n2;11,5000;0,5000;0,0000\n", [[10.0, 0.0], [11.5, 0.5]]),
+        ("nr\ty (m)\tx (m)\n1\t0.5\t2\n2\t1.5\t3\n", [[2.0, 0.5], [3.0, 1.5]]),
+        # three columns x y z without a header: x and y
+        ("10 0 0\n11 1 0.5\n12 2 1\n", [[10.0, 0.0], [11.0, 1.0], [12.0, 2.0]]),
+        ("10,0,0\n11,1,0.5\n", [[10.0, 0.0], [11.0, 1.0]]),
+        # quoted numbers
+        ('"x","y"\n"1.5","2"\n"3","-4e1"\n', [[1.5, 2.0], [3.0, -40.0]]),
+        ("'1.5' '2'\n'3' '4'\n", [[1.5, 2.0], [3.0, 4.0]]),
+        # decimal commas: with semicolons, tabs, spaces, quoted in a comma-separated row
+        ("10,0000;0,0000\n11,5000;-0,5000\n", [[10.0, 0.0], [11.5, -0.5]]),
+        ("10,5\t0,25\n11\t1\n", [[10.5, 0.25], [11.0, 1.0]]),
+        ("1,5 2,5\n3,5 4,5\n", [[1.5, 2.5], [3.5, 4.5]]),
+        ('"1,5","2,5"\n"3","4"\n', [[1.5, 2.5], [3.0, 4.0]]),
+    ],
+)
+def test_headers_with_units_xyz_rows_quotes_and_decimal_commas(text, expected):
+    assert parse_points_text(text).tolist() == expected
+
+
+@pytest.mark.parametrize(
+    "text, line, what",
+    [
+        ("0 0 0\n1 1\n", 2, "expected three numbers x, y, z"),
+        ("1 2 3 4\n5 6 7 8\n", 1, r"expected two numbers x, y \(or three: x, y, z\)"),
+        ("Point;X [mm];Y [mm]\n1;0,0;0,0\n2;1,0\n", 3, "expected 3 fields, as the header has"),
+        ("10,0;0,0\n1,2,3;4\n", 2, "'1,2,3' is not a number"),
+        ("x,y\n0,0\n" + "1,1\n" * 9000 + "2,zwei\n" + "3,3\n" * 9000, 9003, "'zwei' is not a number"),
+    ],
+)
+def test_the_new_rows_are_refused_naming_the_line_too(text, line, what):
+    with pytest.raises(DocumentError, match=f"pts.txt, line {line}: .*{what}"):
+        parse_points_text(text, "pts.txt")
+
+
+def test_every_point_keeps_its_line_number():
+    rows = io.parse_points_rows("# profile\nx;y\n0;0\n\n1;1  # one\n# gap\n2;2\n", "p.txt")
+    assert rows.points.tolist() == [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]
+    assert rows.lines.tolist() == [3, 5, 7] and rows.name == "p.txt"
+    assert not rows.lines.flags.writeable
+    irregular = "0,0\n" + "1;1\n" * 5000 + "2,2\n\n3,3\n"  # read in chunks and row by row
+    assert io.parse_points_rows(irregular).lines.tolist() == list(range(1, 5003)) + [5004]
+
+
+REGULAR = [
+    "0,0\n1.5,2\n-3e2,4\n",
+    "x, y\n0, 0\n1.5, 2\n\n# c\n-3e2, 4 # d\n",
+    "t,x,y\n0,1,2\n0.5,3,4\n",
+    "10,0000;0,0000\n11,5000;0,5000\n",
+    "Point;X [mm];Y [mm];Z [mm]\n1;10,0;0,0;0,0\n2;11,5;1;0\n",
+    '"1.5";"2"\n"3";4\n',
+    "0\t0\n1,5\t2\n",
+    "1 2 3\n4 5 6\n",
+    "0,0\nnan,1\n",
+    "0;0\n1;x\n",
+    "0 0\n1 ,2\n",
+    "0,0\n  \n1,1\n",
+]
+
+
+@pytest.mark.parametrize("text", REGULAR)
+def test_the_one_pass_reads_what_the_row_by_row_read_reads(text, monkeypatch):
+    def read(text):
+        try:
+            rows = io.parse_points_rows(text, "f")
+            return rows.points.tolist(), rows.lines.tolist()
+        except DocumentError as exc:
+            return str(exc)
+
+    fast = read(text)
+    monkeypatch.setattr(io.points_text, "_regular", lambda *args: None)
+    assert read(text) == fast

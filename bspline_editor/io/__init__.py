@@ -33,7 +33,14 @@ from .export_result import ExportResult
 from .files import MAX_BYTES
 from .points_csv import export_points_csv, sample_parameters
 from .svg_path import export_svg
-from .points_text import load_points_text, parse_points_text
+from .points_text import (
+    MAX_POINTS_BYTES,
+    PointRows,
+    load_points_rows,
+    load_points_text,
+    parse_points_rows,
+    parse_points_text,
+)
 
 __all__ = [
     "DocumentError",
@@ -42,6 +49,8 @@ __all__ = [
     "FORMAT",
     "VERSION",
     "MAX_BYTES",
+    "MAX_POINTS_BYTES",
+    "PointRows",
     "curve_from_dict",
     "curve_to_dict",
     "drawing_from_dict",
@@ -56,7 +65,9 @@ __all__ = [
     "load_drawing",
     "loads",
     "loads_drawing",
+    "load_points_rows",
     "load_points_text",
+    "parse_points_rows",
     "parse_points_text",
     "sample_parameters",
     "save",
