@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from bspline_editor.core import approximate, interpolate, interpolation, parameters
+from bspline_editor.core import EqualPointsError, approximate, interpolate, interpolation, parameters
 from oracles_core import raises
 
 NAN, INF = float("nan"), float("inf")
@@ -74,6 +74,21 @@ def test_equal_consecutive_points_name_the_index(fit, kind):
     bad[4] = bad[3]
     raises(lambda: fit(bad, parametrization=kind), "points 3 and 4 are equal", kind)
     raises(lambda: parameters(bad, kind), "points 3 and 4 are equal")
+
+
+@pytest.mark.parametrize("fit", fitters())
+def test_equal_points_are_named_in_plain_numbers_with_their_indices(fit):
+    bad = np.concatenate([Q, [[-0.7556, 4.8296], [1.0, 2.0]]])
+    bad[7] = bad[8]
+    with pytest.raises(EqualPointsError) as caught:
+        fit(bad)
+    message = str(caught.value)
+    assert "data points 7 and 8 are equal, (-0.7556, 4.8296):" in message and "np." not in message
+    assert caught.value.indices == (7, 8)
+    loop = np.concatenate([Q, Q[:1]])
+    with pytest.raises(EqualPointsError, match=r"equals the first, \(0\.0, 0\.0\)") as caught:
+        fit(loop, parametrization="uniform", closed=True)
+    assert caught.value.indices == (8, 0)
 
 
 def test_equal_consecutive_points_are_fine_with_uniform_parameters():

@@ -23,7 +23,7 @@ from .blossom import BlossomLabels, blossom, blossom_arguments, format_blossom
 from .bezier import BezierPieces, bezier_pieces, bezier_segments
 from .corner_cutting import CornerCutting, corner_cutting
 from .fitting import Fit, approximate, interpolate, interpolation
-from .parametrization import greville, parameters
+from .parametrization import EqualPointsError, greville, parameters
 from .sampling import LodSampler, sample_parameters
 from .span_sampler import SpanSampler
 
@@ -32,6 +32,7 @@ __all__ = [
     "BlossomLabels",
     "CornerCutting",
     "DeBoorConstruction",
+    "EqualPointsError",
     "bezier_pieces",
     "bezier_segments",
     "blossom",

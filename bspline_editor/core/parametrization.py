@@ -36,7 +36,9 @@ from .checks import check_point_array
 
 __all__ = [
     "KINDS",
+    "EqualPointsError",
     "check_data",
+    "plain_point",
     "parameters",
     "averaged_knots",
     "approximation_knots",
@@ -46,6 +48,19 @@ __all__ = [
 
 #: The parametrizations :func:`parameters` knows.
 KINDS = ("uniform", "chordal", "centripetal")
+
+
+class EqualPointsError(ValueError):
+    """Two data points that must differ are equal: ``indices``, their indices in the data."""
+
+    def __init__(self, message: str, indices: tuple[int, int]):
+        super().__init__(message)
+        self.indices = indices
+
+
+def plain_point(point) -> str:
+    """A point as plain numbers, ``(-0.7556, 4.8296)`` (each coordinate's shortest exact form)."""
+    return "(" + ", ".join(repr(float(v)) for v in point) + ")"
 
 
 def check_data(points) -> np.ndarray:
@@ -86,15 +101,17 @@ def parameters(points, kind: str = "centripetal", closed: bool = False) -> np.nd
     length = np.hypot(delta[:, 0], delta[:, 1])
     zero = np.flatnonzero(length == 0)
     if closed and length[-1] == 0:
-        raise ValueError(
-            f"the last data point {m - 1} equals the first, {tuple(p[0])}: a closed curve closes itself, "
-            f"leave the repeated point out"
+        raise EqualPointsError(
+            f"the last data point {m - 1} equals the first, {plain_point(p[0])}: a closed curve closes itself, "
+            f"leave the repeated point out",
+            (m - 1, 0),
         )
     if zero.size and kind != "uniform":
         k = int(zero[0])
-        raise ValueError(
-            f"data points {k} and {k + 1} are equal, {tuple(p[k])}: a {kind} parametrization "
-            f"needs a non-zero step between consecutive points"
+        raise EqualPointsError(
+            f"data points {k} and {k + 1} are equal, {plain_point(p[k])}: a {kind} parametrization "
+            f"needs a non-zero step between consecutive points",
+            (k, k + 1),
         )
     if kind == "uniform":
         steps = np.ones(len(length))
