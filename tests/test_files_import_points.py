@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from PySide6 import QtGui
 
-from bspline_editor.app.files.import_points import ImportPointsDialog, format_error
+from bspline_editor.app.files.import_points import POINTS_FILTER, ImportPointsDialog, format_error
 from bspline_editor.core import parameters
 from bspline_editor.editing.imported import ImportChoice
 
@@ -146,3 +146,73 @@ def test_a_cancelled_import_changes_nothing(window, tmp_path):
     imp.ask_import = lambda pts, name: None
     assert not imp.run()
     assert window.document.drawing is before
+
+
+def test_the_file_dialog_offers_xyz_point_lists():
+    first = POINTS_FILTER.split(";;")[0]
+    assert all(f"*.{ext}" in first for ext in ("txt", "csv", "dat", "xy", "xyz"))
+
+
+def repeating_file(tmp_path):
+    """``dup.txt``: a header, 10 points; points 7 and 8 (lines 9 and 10) and 8 and 9 (lines 10 and 12) are equal."""
+    points = uneven_data(10)
+    points[7] = points[8] = points[9] = (-0.7556, 4.8296)
+    lines = ["x;y"] + [f"{x!r};{y!r}" for x, y in points.tolist()]
+    lines.insert(10, "")  # a blank line between the repeats: lines are the file's, not the rows'
+    path = tmp_path / "dup.txt"
+    path.write_text("\n".join(lines) + "\n")
+    return str(path), points
+
+
+def test_repeated_points_are_offered_to_be_dropped_naming_their_lines(window, tmp_path):
+    path, points = repeating_file(tmp_path)
+    imp = importer(window)
+    imp.ask_points_path = lambda: path
+    questions, fitted = [], []
+    imp.ask_drop_repeats = lambda question: questions.append(question) or True
+    imp.ask_import = lambda pts, name: fitted.append(np.array(pts)) or ImportChoice("interpolate", 3, "centripetal")
+    assert imp.run()
+    assert len(questions) == 1
+    question = questions[0]
+    assert "Lines 9 and 10 of dup.txt hold the same point, (-0.7556, 4.8296)" in question and "np." not in question
+    assert question.endswith("Drop the 2 repeated points and fit?")
+    assert np.array_equal(fitted[0], points[:8]) and window.curve.n == 8
+    assert np.array_equal(window.document.fit.points, points[:8])
+    assert imp.lines.tolist() == [2, 3, 4, 5, 6, 7, 8, 9]
+
+
+def test_kept_repeats_are_named_by_their_lines_in_the_dialog_and_the_error(window, tmp_path, qtbot):
+    path, points = repeating_file(tmp_path)
+    imp = importer(window)
+    imp.ask_points_path = lambda: path
+    imp.ask_drop_repeats = lambda question: False
+    shown = []
+
+    def answer(pts, name):
+        dialog = ImportPointsDialog(pts, name, window, imp.lines)
+        qtbot.addWidget(dialog)
+        shown.append(dialog.message_label.text())
+        assert not dialog.ok_button.isEnabled()
+        return ImportChoice("interpolate", 3, "centripetal")  # as if OK were pressed anyway
+
+    imp.ask_import = answer
+    errors = []
+    window.file_actions.show_error = lambda title, message: errors.append((title, message))
+    before = window.document.drawing
+    assert not imp.run()
+    assert shown[0] == (
+        "Cannot fit: lines 9 and 10: data points 7 and 8 are equal, (-0.7556, 4.8296): "
+        "a centripetal parametrization needs a non-zero step between consecutive points"
+    )
+    assert errors[0][0] == "Cannot import points"
+    assert errors[0][1].startswith(f"{path}, lines 9 and 10: data points 7 and 8 are equal, (-0.7556, 4.8296)")
+    assert window.document.drawing is before
+
+
+def test_a_file_without_repeats_is_not_asked_about_them(window, tmp_path):
+    path = write_points(tmp_path / "ok.txt", uneven_data(10))
+    imp = importer(window)
+    imp.ask_points_path = lambda: path
+    imp.ask_drop_repeats = lambda question: pytest.fail(f"asked: {question}")
+    imp.ask_import = lambda pts, name: ImportChoice("interpolate", 3)
+    assert imp.run()

@@ -15,6 +15,12 @@ drawing the document takes:
 Both approximations give an ordinary curve, edited by its control points. A
 closed curve closes itself: a last point equal to the first is left out
 (:func:`closed_data`).
+
+A file often repeats a point on consecutive lines (a measurement taken twice).
+Chordal and centripetal parameters need a step between consecutive points, so
+:func:`repeated_points` finds the repeats, :func:`drop_repeats_question` asks
+whether to drop them (naming the file's lines) and :func:`fit_problem` names the
+lines of equal points in a fitting error.
 """
 
 from __future__ import annotations
@@ -23,11 +29,22 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core import Fit, approximate, interpolation
+from ..core import EqualPointsError, Fit, approximate, interpolation
+from ..core.parametrization import plain_point
 from ..drawing import Drawing
 from .through_points import refit
 
-__all__ = ["IMPORT_METHODS", "ImportChoice", "closed_data", "import_fit", "imported_drawing"]
+__all__ = [
+    "IMPORT_METHODS",
+    "ImportChoice",
+    "closed_data",
+    "drop_repeats",
+    "drop_repeats_question",
+    "fit_problem",
+    "import_fit",
+    "imported_drawing",
+    "repeated_points",
+]
 
 #: The ways to turn data points into a curve, as :attr:`ImportChoice.method` names them.
 IMPORT_METHODS = ("interpolate", "count", "tolerance")
@@ -81,3 +98,44 @@ def imported_drawing(drawing: Drawing, points, choice: ImportChoice, fit: Fit | 
         return refit(drawing, q, choice.parametrization, choice.degree, choice.closed)
     fit = import_fit(points, choice) if fit is None else fit
     return drawing.with_curve(fit.curve)
+
+
+def repeated_points(points) -> np.ndarray:
+    """The indices ``k`` of the points equal to the point before them (of a run of equal points all but the first)."""
+    p = np.asarray(points, dtype=float)
+    if len(p) < 2:
+        return np.empty(0, dtype=np.int64)
+    return np.flatnonzero((p[1:] == p[:-1]).all(axis=1)) + 1
+
+
+def drop_repeats(points, lines) -> tuple[np.ndarray, np.ndarray]:
+    """``points`` and their ``lines`` without the :func:`repeated_points`."""
+    keep = np.ones(len(points), dtype=bool)
+    keep[repeated_points(points)] = False
+    return np.asarray(points)[keep], np.asarray(lines)[keep]
+
+
+def drop_repeats_question(points, lines, name: str) -> str | None:
+    """The question whether to drop the :func:`repeated_points` of ``points`` (read from the
+    ``lines`` of file ``name``), naming the first repeat's lines; ``None`` when nothing repeats."""
+    repeats = repeated_points(points)
+    if not repeats.size:
+        return None
+    k, count = int(repeats[0]), len(repeats)
+    more = f", and {count - 1} more line{'s' if count > 2 else ''} repeat the point before" if count > 1 else ""
+    return (
+        f"Lines {lines[k - 1]} and {lines[k]} of {name} hold the same point, {plain_point(points[k])}{more}. "
+        f"Chordal and centripetal parameters need a step between consecutive points.\n\n"
+        f"Drop the {count} repeated point{'s' if count > 1 else ''} and fit?"
+    )
+
+
+def fit_problem(exc: ValueError, lines=None, name: str | None = None) -> str:
+    """What cannot be fitted, from ``exc``: for equal points with the file's ``lines`` named
+    (``lines[k]`` the line of point ``k``), after the file's ``name`` if given."""
+    where = name
+    if isinstance(exc, EqualPointsError) and lines is not None:
+        i, j = sorted(exc.indices)
+        at = f"lines {lines[i]} and {lines[j]}"
+        where = f"{name}, {at}" if name else at
+    return f"{where}: {exc}" if where else str(exc)

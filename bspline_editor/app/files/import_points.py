@@ -1,9 +1,10 @@
 """File > Import points...: a text file of ``x, y`` rows becomes a curve through or near them.
 
 :class:`PointsImport` asks for the file (``ask_points_path``) and, once the file
-has been read (:func:`bspline_editor.io.load_points_text`), how to fit it
-(``ask_import``: the :class:`ImportPointsDialog`). Tests and scripts answer both
-hooks by replacing the methods. The dialog offers interpolation, or a
+has been read (:func:`bspline_editor.io.load_points_rows`), whether to drop points
+repeated on consecutive lines (``ask_drop_repeats``, only if there are any) and how
+to fit it (``ask_import``: the :class:`ImportPointsDialog`). Tests and scripts answer
+the hooks by replacing the methods. The dialog offers interpolation, or a
 least-squares approximation by a number of control points or to a tolerance,
 with the degree, the parametrization and open or closed, and shows the fit's
 measured ``max_error`` and ``rms_error`` live as the options change
@@ -26,14 +27,22 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from ... import io
 from ...document import Change
 from ...drawing import PARAMETRIZATIONS
-from ...editing.imported import IMPORT_METHODS, ImportChoice, import_fit, imported_drawing
+from ...editing.imported import (
+    IMPORT_METHODS,
+    ImportChoice,
+    drop_repeats,
+    drop_repeats_question,
+    fit_problem,
+    import_fit,
+    imported_drawing,
+)
 from ...editing.through_points import data_size
 from ..plots.markers import Markers
 from ..window.widgets import double_spin_box, spin_box
 
 __all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER"]
 
-POINTS_FILTER = "Point lists (*.txt *.csv *.dat *.xy);;All files (*)"
+POINTS_FILTER = "Point lists (*.txt *.csv *.dat *.xy *.xyz);;All files (*)"
 METHOD_TEXTS = ("Interpolate (through every point)", "Approximate: number of control points", "Approximate: tolerance")
 IMPORTED_COLOUR = (130, 130, 130)
 
@@ -42,13 +51,15 @@ class ImportPointsDialog(QtWidgets.QDialog):
     """How to fit ``points`` (``(m, 2)``), with the errors of the fit shown live.
 
     ``fit`` is the current fit (``None`` while the options cannot be fitted:
-    ``problem`` says why, and OK is disabled); :meth:`choice` the options.
+    ``problem`` says why, naming the file's ``lines`` of equal points, and OK is disabled);
+    :meth:`choice` the options.
     """
 
-    def __init__(self, points, name: str = "points", parent=None):
+    def __init__(self, points, name: str = "points", parent=None, lines=None):
         super().__init__(parent)
         self.setWindowTitle("Import points")
         self.points = np.asarray(points, dtype=float)
+        self.lines = lines  # the file's line of each point, or None
         self.fit = None
         self.problem: str | None = None
         m = len(self.points)
@@ -127,7 +138,7 @@ class ImportPointsDialog(QtWidgets.QDialog):
         try:
             self.fit, self.problem = import_fit(self.points, choice), None
         except ValueError as exc:
-            self.fit, self.problem = None, str(exc)
+            self.fit, self.problem = None, fit_problem(exc, self.lines)
         fit = self.fit
         self.max_error_label.setText(format_error(fit.max_error) if fit else "–")
         self.rms_error_label.setText(format_error(fit.rms_error) if fit else "–")
@@ -150,6 +161,7 @@ class PointsImport(QtCore.QObject):
         self.document = window.document
         self.file_actions = file_actions
         self.points: np.ndarray | None = None  # the data of the last approximation, drawn as grey dots
+        self.lines: np.ndarray | None = None  # the file's line of each point being imported
         self.overlay = Markers("o", 4, brush=IMPORTED_COLOUR)
         self.overlay.setZValue(0.8)  # above the polygon, below the curve
         self.overlay.hide()
@@ -168,8 +180,12 @@ class PointsImport(QtCore.QObject):
         path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Import points", self.file_actions._folder(), POINTS_FILTER)
         return path or None
 
+    def ask_drop_repeats(self, question: str) -> bool:
+        answer = QtWidgets.QMessageBox.question(self.window, "Import points", question)
+        return answer == QtWidgets.QMessageBox.StandardButton.Yes
+
     def ask_import(self, points: np.ndarray, name: str) -> ImportChoice | None:
-        dialog = ImportPointsDialog(points, name, self.window)
+        dialog = ImportPointsDialog(points, name, self.window, self.lines)
         return dialog.choice() if dialog.exec() == QtWidgets.QDialog.DialogCode.Accepted else None
 
     # -- the action ---------------------------------------------------------
@@ -180,10 +196,15 @@ class PointsImport(QtCore.QObject):
             if not path:
                 return False
         try:
-            points = io.load_points_text(path)
+            rows = io.load_points_rows(path)
         except io.DocumentError as exc:
             self.file_actions.show_error("Cannot import points", str(exc))
             return False
+        points, lines = rows.points, rows.lines
+        question = drop_repeats_question(points, lines, os.path.basename(path))
+        if question is not None and self.ask_drop_repeats(question):
+            points, lines = drop_repeats(points, lines)
+        self.lines = lines
         choice = self.ask_import(points, path)
         if choice is None:
             return False
@@ -193,7 +214,7 @@ class PointsImport(QtCore.QObject):
             with self.window.through_points.leaving_on_purpose():  # new data, not an edit of the old ones
                 self.document.apply_drawing(drawing, f"Import {len(points)} points")
         except ValueError as exc:
-            self.file_actions.show_error("Cannot import points", f"{path}: {exc}")
+            self.file_actions.show_error("Cannot import points", fit_problem(exc, lines, path))
             return False
         self.set_points(None if choice.method == "interpolate" else points)
         self.window.curve_view.fit()
