@@ -8,7 +8,7 @@ import subprocess
 import sys
 
 import bspline_editor
-from bspline_editor.bench.fitting import data, interpolate_10k_ms
+from bspline_editor.bench.fitting import data, interpolate_10k_ms, parse_points_1m_ms, points_text
 
 ROOT = pathlib.Path(bspline_editor.__file__).parent.parent
 
@@ -24,7 +24,14 @@ def test_interpolate_10k_ms_returns_milliseconds():
     assert interpolate_10k_ms(closed=True, repeats=1) > 0
 
 
-def test_the_module_prints_both_figures_as_json_and_loads_no_scipy_or_qt():
+def test_the_points_file_of_the_benchmark_reads_back_as_its_data():
+    from bspline_editor.io import parse_points_text
+
+    assert parse_points_text(points_text(1000)).tolist() == data(1000).tolist()
+    assert parse_points_1m_ms(repeats=1, m=1000) > 0
+
+
+def test_the_module_prints_the_figures_as_json_and_loads_no_scipy_or_qt():
     code = (
         "import sys, json\n"
         "from bspline_editor.bench.fitting import main\n"
@@ -35,6 +42,6 @@ def test_the_module_prints_both_figures_as_json_and_loads_no_scipy_or_qt():
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
     figures, loaded = result.stdout.strip().splitlines()
     out = json.loads(figures)
-    assert set(out) == {"interpolate_10k_ms", "interpolate_10k_closed_ms"}
+    assert set(out) == {"interpolate_10k_ms", "interpolate_10k_closed_ms", "parse_points_1m_ms"}
     assert all(isinstance(v, float) and v > 0 for v in out.values())
     assert json.loads(loaded) == []

@@ -1,24 +1,37 @@
-"""The fitting benchmark: :func:`~bspline_editor.core.interpolate` of ``10^4`` points.
+"""The fitting benchmark: :func:`~bspline_editor.core.interpolate` of ``10^4`` points, and
+reading a points file of ``10^6``.
 
 ``interpolate_10k_ms()`` is the median wall time, in milliseconds, of interpolating
 ``10^4`` data points at degree 3 with centripetal parameters, open (the figure the
 bench JSON reports as ``interpolate_10k_ms``); ``interpolate_10k_ms(closed=True)``
 the same for a closed curve. The data are a fixed wavy loop, unevenly sampled, so
-the parameters and knots are non-uniform. ``python -m bspline_editor.bench.fitting``
-prints both as JSON. Pure numpy: no scipy, no Qt.
+the parameters and knots are non-uniform.
+
+``parse_points_1m_ms()`` is the median wall time of reading a text file of ``10^6``
+``x, y`` rows (a header, numbers in full precision, 40 MB) with
+:func:`~bspline_editor.io.load_points_rows`, as File > Import points reads it: the
+target is well under 5 s. Measured on the development machine (2 cores shared with
+other work at a load of 8, numpy 2.4): 3.0 to 3.2 s wall time and 1.0 s of CPU time,
+where the row-by-row read it replaces took 19.5 s wall and 6.4 s CPU under the same
+load.
+
+``python -m bspline_editor.bench.fitting`` prints the three as JSON. Pure numpy: no
+scipy, no Qt.
 """
 
 from __future__ import annotations
 
 import gc
 import json
+import os
 import statistics
 import sys
+import tempfile
 import time
 
 import numpy as np
 
-__all__ = ["data", "interpolate_10k_ms", "run", "main"]
+__all__ = ["data", "interpolate_10k_ms", "parse_points_1m_ms", "points_text", "run", "main"]
 
 
 def data(m: int = 10**4, seed: int = 10) -> np.ndarray:
@@ -49,11 +62,38 @@ def interpolate_10k_ms(closed: bool = False, repeats: int = 7) -> float:
     return 1e3 * statistics.median(times)
 
 
+def points_text(m: int = 10**6) -> str:
+    """A points file of :func:`data` ``(m)``: the header ``x, y`` and one ``x, y`` row per point, in full precision."""
+    return "x, y\n" + "".join(f"{x!r}, {y!r}\n" for x, y in data(m).tolist())
+
+
+def parse_points_1m_ms(repeats: int = 3, m: int = 10**6) -> float:
+    """Median milliseconds of :func:`~bspline_editor.io.load_points_rows` of a file of ``m`` rows."""
+    from ..io import load_points_rows
+
+    folder = tempfile.mkdtemp(prefix="bspline-bench-")
+    path = os.path.join(folder, "points.txt")
+    try:
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(points_text(m))
+        times = []
+        for _ in range(max(1, int(repeats))):
+            start = time.perf_counter()
+            rows = load_points_rows(path)
+            times.append(time.perf_counter() - start)
+            assert len(rows.points) == m
+    finally:
+        os.unlink(path)
+        os.rmdir(folder)
+    return 1e3 * statistics.median(times)
+
+
 def run(repeats: int = 7) -> dict:
-    """``{"interpolate_10k_ms": open, "interpolate_10k_closed_ms": closed}``."""
+    """``{"interpolate_10k_ms": open, "interpolate_10k_closed_ms": closed, "parse_points_1m_ms": read}``."""
     return {
         "interpolate_10k_ms": interpolate_10k_ms(False, repeats),
         "interpolate_10k_closed_ms": interpolate_10k_ms(True, repeats),
+        "parse_points_1m_ms": parse_points_1m_ms(1 if repeats < 7 else 3),
     }
 
 
