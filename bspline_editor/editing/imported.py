@@ -95,7 +95,7 @@ def imported_drawing(drawing: Drawing, points, choice: ImportChoice, fit: Fit | 
     """
     q = closed_data(points, choice.closed)
     if choice.method == "interpolate":
-        return refit(drawing, q, choice.parametrization, choice.degree, choice.closed)
+        return refit(drawing, q, choice.parametrization, choice.degree, choice.closed, fit=fit)
     fit = import_fit(points, choice) if fit is None else fit
     return drawing.with_curve(fit.curve)
 

@@ -66,15 +66,27 @@ def data_size(points) -> float:
     return float(np.max(np.ptp(p, axis=0))) or 1.0
 
 
-def refit(drawing: Drawing, points=None, parametrization=None, degree=None, closed=None) -> Drawing:
+def _is_interpolant(fit, points: np.ndarray, degree: int, closed: bool) -> bool:
+    """Whether ``fit`` is an interpolation of ``points`` at ``degree``, of that kind (``None``: no)."""
+    if fit is None or not fit.interpolates:
+        return False
+    curve = fit.curve
+    return curve.degree == degree and curve.closed == bool(closed) and curve.n == len(points) == len(fit.parameters)
+
+
+def refit(drawing: Drawing, points=None, parametrization=None, degree=None, closed=None, fit=None) -> Drawing:
     """``drawing`` in the mode with the interpolant of ``points`` (default: the drawing's data).
 
     ``parametrization``, ``degree`` and ``closed`` default to the drawing's (its data's
     parametrization, else centripetal; its curve's degree and kind). The background
-    stays. Raises ``ValueError`` for what :func:`~bspline_editor.core.interpolation`
-    refuses (too few points for the degree, equal consecutive points for chordal or
-    centripetal parameters, ...) and for an interpolant that misses its data by more
-    than :data:`ACCURACY` of the data's extent.
+    stays. ``fit``, if given, is the :func:`~bspline_editor.core.interpolation` of the same
+    points and options, computed already (an import's dialog has it; for ``10^6`` points
+    a second solve costs seconds); it is checked like a new one.
+
+    Raises ``ValueError`` for what :func:`~bspline_editor.core.interpolation` refuses
+    (too few points for the degree, equal consecutive points for chordal or centripetal
+    parameters, ...) and for an interpolant that misses its data by more than
+    :data:`ACCURACY` of the data's extent.
     """
     old = drawing.fit
     if points is None:
@@ -87,7 +99,8 @@ def refit(drawing: Drawing, points=None, parametrization=None, degree=None, clos
     closed = drawing.curve.closed if closed is None else closed
     data = ThroughPoints(points, parametrization)
     try:
-        fit = interpolation(data.points, degree, parametrization, closed)
+        if not _is_interpolant(fit, data.points, degree, closed):
+            fit = interpolation(data.points, degree, parametrization, closed)
     except ValueError as exc:
         if "singular" not in str(exc):
             raise
