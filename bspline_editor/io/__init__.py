@@ -35,7 +35,14 @@ from .files import MAX_BYTES
 from .files import NotRegularFileError, WriteError, output_target, write_atomic
 from .points_csv import export_points_csv, sample_parameters
 from .svg_path import export_svg
-from .points_text import load_points_text, parse_points_text
+from .points_text import (
+    MAX_POINTS_BYTES,
+    PointRows,
+    load_points_rows,
+    load_points_text,
+    parse_points_rows,
+    parse_points_text,
+)
 
 __all__ = [
     "DocumentError",
@@ -46,6 +53,8 @@ __all__ = [
     "MAX_BYTES",
     "NotRegularFileError",
     "WriteError",
+    "MAX_POINTS_BYTES",
+    "PointRows",
     "curve_from_dict",
     "curve_to_dict",
     "drawing_from_dict",
@@ -60,7 +69,9 @@ __all__ = [
     "load_drawing",
     "loads",
     "loads_drawing",
+    "load_points_rows",
     "load_points_text",
+    "parse_points_rows",
     "parse_points_text",
     "output_target",
     "write_atomic",
