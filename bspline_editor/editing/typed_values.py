@@ -21,11 +21,11 @@ a typed value beyond it is refused.
 
 from __future__ import annotations
 
-import math
 import numbers
 
 from ..core import Curve
 from ..notation import subscript
+from ..typed_numbers import number_text, parse_number
 from .knot_drag import drag_knot, knot_range
 from .limits import MAX_COORDINATE
 from .weights import MAX_WEIGHT, MIN_WEIGHT
@@ -49,44 +49,6 @@ POINT_COLUMNS = ("x", "y", "w")
 
 class TypedValueError(ValueError):
     """A typed value the editor refuses; the message names the row and the rule."""
-
-
-def parse_number(text) -> float:
-    """``text`` as a finite float; ``ValueError`` saying what is wrong.
-
-    Takes a number (from a spin-box editor) or text with surrounding blanks; a
-    single comma stands for the decimal point when there is no dot. The same
-    rule reads the side menu's number boxes (:mod:`bspline_editor.app.widgets.number_box`),
-    whatever the locale: ``1,5`` and ``1.5`` are both 1.5 everywhere.
-    """
-    if isinstance(text, bool):
-        raise ValueError(f"{text!r} is not a number")
-    if isinstance(text, numbers.Real):
-        value = float(text)
-    else:
-        raw = str(text).strip()
-        if not raw:
-            raise ValueError("the cell is empty: type a number")
-        candidate = raw.replace(",", ".") if raw.count(",") == 1 and "." not in raw else raw
-        if "_" in candidate:  # Python's float() reads 1_5 as 15: not a number anyone types
-            raise ValueError(f"{raw!r} is not a number")
-        try:
-            value = float(candidate)
-        except ValueError:
-            if "," in raw and "." in raw:
-                raise ValueError(
-                    f"{raw!r} is not a number: write it with one decimal point and no thousands separator, "
-                    "e.g. 1234.5 or 1234,5"
-                ) from None
-            raise ValueError(f"{raw!r} is not a number") from None
-    if not math.isfinite(value):
-        raise ValueError(f"{value} is not a finite number")
-    return value
-
-
-def number_text(value: float) -> str:
-    """How a number is shown for typing over: up to 12 significant digits, a dot for the decimal point."""
-    return f"{float(value):.12g}"
 
 
 def point_label(index: int, column: str) -> str:

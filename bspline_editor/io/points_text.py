@@ -12,7 +12,7 @@ and hand-written lists give::
   (a row with a semicolon is split at its semicolons, else one with a tab at its
   tabs, else one with a comma at its commas, else at its spaces); a number may
   be quoted (``"1.5"``);
-* a number is read as a typed table value is (:func:`~bspline_editor.editing.typed_values.parse_number`):
+* a number is read as a typed table value is (:func:`~bspline_editor.typed_numbers.parse_number`):
   a single comma without a dot is the decimal point (``10,0000;0,0000``, or
   ``1,5 2,5`` separated by spaces);
 * the first row may be a header (a row without numbers, e.g. ``x,y``); a header
@@ -46,6 +46,7 @@ import numpy as np
 
 from .errors import DocumentError
 from .files import read_text
+from ..typed_numbers import parse_number
 
 __all__ = [
     "MAX_POINTS_BYTES",
@@ -72,15 +73,9 @@ class PointRows:
     name: str = "points"
 
 
-def _parse_number():
-    from ..editing.typed_values import parse_number  # the table's rule; imported late: editing imports io
-
-    return parse_number
-
-
 def _is_number(text: str) -> bool:
     try:
-        _parse_number()(text)
+        parse_number(text)
     except ValueError as exc:
         return "finite" in str(exc)  # inf and nan are numbers, refused later with their line
     return True
@@ -184,7 +179,7 @@ def _regular(lines: list[str], start: int, stop: int, layout: _Layout):
 
 def _per_line(lines: list[str], start: int, stop: int, layout: _Layout, name: str):
     """``(points, line numbers)`` of ``lines[start:stop]``, row by row; a bad row is refused naming its line."""
-    number_of = _parse_number()
+    number_of = parse_number
     rows: list[tuple[float, float]] = []
     numbers: list[int] = []
     for number in range(start + 1, stop + 1):

@@ -6,13 +6,13 @@
   point (click a point to select it). Disabled, with "no point selected", while
   no point is. A typed weight applies on Enter (or when the box loses the
   focus), one undo step. It is read as the tables read it (``1,5`` and ``1.5`` are
-  both 1.5 under any locale, every digit kept: :class:`~..window.number_box.NumberBox`);
+  both 1.5 under any locale, every digit kept: :class:`~..widgets.number_box.NumberBox`);
   a number outside :data:`MIN_WEIGHT` .. :data:`MAX_WEIGHT`, or text that is no
   number, is refused with a message in the status bar and the document stays as it
   was. The arrows, Page Up/Down and the wheel over the box while it has the focus
   multiply or divide the weight by 1.1 a step (10 steps a page); a run of them on
   one point is one undo step (:mod:`.weight_steps`). Without the focus the wheel
-  scrolls the side menu (:func:`~..window.widgets.guard_wheel`).
+  scrolls the side menu (:func:`~..widgets.boxes.guard_wheel`).
 * Alt + wheel over a control point (:mod:`.weight_wheel`) selects it and scales
   its weight, live; the status bar shows ``w₃ = 1.21``.
 * ``weightLabelsToggle``: ``w=2.5`` beside every point whose weight is not 1
@@ -30,7 +30,7 @@ import shiboken6
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...document import Change
-from ...editing.typed_values import parse_number
+from ...typed_numbers import parse_number
 from ...editing.weights import (
     MAX_WEIGHT,
     MIN_WEIGHT,

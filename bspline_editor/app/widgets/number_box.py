@@ -4,7 +4,7 @@ Qt's ``QDoubleSpinBox`` reads typed text by the locale: under an English
 locale ``1,5`` is 15 (the comma a thousands separator), under a German one
 ``2.5`` is 25, without a word; and it rounds to a fixed number of decimals, so
 ``1.23456`` cannot be typed into a box of 4. :class:`NumberBox` reads typed text
-with :func:`bspline_editor.editing.typed_values.parse_number`, the rule of the
+with :func:`bspline_editor.typed_numbers.parse_number`, the rule of the
 points and knots tables: a comma or a dot for the decimal point, whatever the
 locale, a number with both refused, every digit kept. It shows its value as the
 tables do (:func:`~bspline_editor.editing.typed_values.number_text`, 12
@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from PySide6 import QtCore, QtGui, QtWidgets
 
-from ...editing.typed_values import number_text, parse_number
+from ...typed_numbers import number_text, parse_number
 
 __all__ = ["FULL_DECIMALS", "NumberBox"]
 
