@@ -116,12 +116,13 @@ def dxf_with(curves, path):
     return str(path)
 
 
-def test_import_one_spline_replaces_the_document(window, fa, tmp_path):
+def test_import_one_spline_replaces_the_document(window, fa, tmp_path, qtbot):
     curve = Curve([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], 3)
     path = dxf_with([curve], tmp_path / "one.dxf")
     fa.ask_import_path = lambda: path
     window.document.apply(window.curve.with_point(0, [0.5, 0.5]), "Move")  # unsaved work
-    fa.import_dxf_action.trigger()
+    fa.import_dxf_action.trigger()  # read in the background: the menu returns at once
+    qtbot.waitUntil(lambda: not fa.reader.busy)
     assert fa.asked == ["importing a DXF file"]  # asked about as Open does
     assert window.curve == curve
     assert not window.document.can_undo() and window.document.path is None

@@ -42,13 +42,14 @@ def test_the_menu_has_the_import_action_and_the_view_toggle(window):
     assert toggle is not None and toggle in window.view_menu.actions() and not toggle.isEnabled()
 
 
-def test_importing_to_interpolate_gives_the_through_points_mode(window, tmp_path):
+def test_importing_to_interpolate_gives_the_through_points_mode(window, tmp_path, qtbot):
     points = uneven_data()
     path = write_points(tmp_path / "profile.txt", points)
     imp = importer(window)
     imp.ask_points_path = lambda: path
     imp.ask_import = lambda pts, name: ImportChoice("interpolate", 3, "chordal")
-    window.file_actions.import_points_action.trigger()
+    window.file_actions.import_points_action.trigger()  # read in the background: the menu returns at once
+    qtbot.waitUntil(lambda: not window.file_actions.reader.busy)
     doc = window.document
     assert doc.fit is not None and np.array_equal(doc.fit.points, points) and doc.fit.parametrization == "chordal"
     assert window.curve.n == len(points) and window.curve.degree == 3

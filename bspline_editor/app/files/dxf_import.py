@@ -7,6 +7,13 @@ Importing asks about unsaved changes as File ▸ Open does and then replaces the
 document in one step (an untitled document: the DXF file is not a
 ``.bspline.json``). Any problem shows its message and leaves the open document
 as it was.
+
+The file is read and converted in a worker thread (:func:`read_dxf`, run by
+:class:`.background_read.BackgroundRead`, which FileActions shares with File ▸
+Import points as ``reader``): the window keeps answering, a progress dialog with
+Cancel shows when the read takes longer than a moment, and a cancelled import
+changes nothing. The document is changed only on the GUI thread, once the
+result is back.
 """
 
 from __future__ import annotations
@@ -18,8 +25,9 @@ from PySide6 import QtWidgets
 from ... import io
 from ...editing.limits import editable_problem
 from ..window.menus import add_action
+from .background_read import BackgroundRead
 
-__all__ = ["DxfImportActions", "describe_curve"]
+__all__ = ["DxfImportActions", "describe_curve", "read_dxf"]
 
 DXF_OPEN_FILTER = "DXF files (*.dxf);;All files (*)"
 
@@ -32,12 +40,26 @@ def describe_curve(index: int, curve) -> str:
     return f"{index + 1}: " + ", ".join(parts)
 
 
+def read_dxf(path: str, progress) -> tuple[list, list]:
+    """In the worker: the splines of the DXF file ``path`` and why the editor cannot take each (``None``: it can)."""
+    name = os.path.basename(path)
+    progress.stage(f"Reading {name}…")
+    curves = io.import_dxf(path)
+    problems = []
+    for i, curve in enumerate(curves):
+        progress.stage(f"Checking spline {i + 1} of {len(curves)} from {name}…", i + 1, len(curves))
+        problems.append(editable_problem(curve))
+    return curves, problems
+
+
 class DxfImportActions:
     """File ▸ Import DXF… (a mixin of FileActions)."""
 
     def _add_import_action(self, menu: QtWidgets.QMenu) -> None:
+        self.reader = BackgroundRead(self.window)
+        self.reader.ended.connect(self._reading_ended)
         self.import_dxf_action = add_action(
-            menu, self.window, "&Import DXF…", self.import_dxf, (), "Open a SPLINE of a DXF file as the curve"
+            menu, self.window, "&Import DXF…", lambda: self.import_dxf(wait=False), (), "Open a SPLINE of a DXF file as the curve"
         )
 
     # -- hooks (replace in tests and scripts) -------------------------------
@@ -53,29 +75,63 @@ class DxfImportActions:
         )
         return items.index(item) if ok and item in items else None
 
+    # -- reading in the background --------------------------------------------
+    def start_reading(self, title: str, path: str, work, on_done) -> bool:
+        """Run ``work(progress)`` in the worker (:class:`.background_read.BackgroundRead`); ``on_done(value, error)``
+        on the GUI thread. The import actions wait meanwhile; a cancel says so in the status bar."""
+        if self.reader.busy:
+            self.show_status("Another file is being read; cancel it or wait")
+            return False
+        for action in (self.import_dxf_action, self.import_points_action):
+            action.setEnabled(False)
+        name = os.path.basename(path)
+        self.reader.start(title, f"Reading {name}…", work, on_done, lambda: self.show_status(f"{title} of {name} cancelled"))
+        return True
+
+    def _reading_ended(self) -> None:
+        for action in (self.import_dxf_action, self.import_points_action):
+            action.setEnabled(True)
+
     # -- the action ---------------------------------------------------------
-    def import_dxf(self, path: str | None = None) -> bool:
-        """Replace the document by a spline of the DXF file ``path`` (asked for when ``None``)."""
+    def import_dxf(self, path: str | None = None, wait: bool = True) -> bool:
+        """Replace the document by a spline of the DXF file ``path`` (asked for when ``None``).
+
+        The file is read in a worker thread. With ``wait`` (scripts, tests) this returns when the import
+        ended, True if a curve was imported; without (the menu) it returns True once the read started.
+        """
         if not self.may_discard_changes("importing a DXF file"):
             return False
         if path is None:
             path = self.ask_import_path()
             if not path:
                 return False
-        try:
-            curves = io.import_dxf(path)
-        except io.DocumentError as exc:
-            self.show_error("Cannot import DXF", str(exc))
+        before = self.document.drawing
+        outcome = []
+        done = lambda value, error: outcome.append(self._dxf_read(path, before, value, error))
+        if not self.start_reading("Import DXF", path, lambda progress: read_dxf(path, progress), done):
             return False
+        if not wait:
+            return True
+        self.reader.wait()
+        return bool(outcome and outcome[0])
+
+    def _dxf_read(self, path: str, before, value, error) -> bool:
+        """On the GUI thread: the read ended with ``value`` (curves, problems) or ``error``; import the spline."""
+        if error is not None:
+            message = str(error) if isinstance(error, io.DocumentError) else f"{path}: {type(error).__name__}: {error}"
+            self.show_error("Cannot import DXF", message)
+            return False
+        if self.document.drawing is not before and not self.may_discard_changes("importing a DXF file"):
+            return False  # the curve was edited while the file was read
+        curves, problems = value
         index = 0
         if len(curves) > 1:
             index = self.ask_dxf_spline(curves)
             if index is None:
                 return False
         curve = curves[index]
-        problem = editable_problem(curve)
-        if problem:
-            self.show_error("Cannot import DXF", f"{path}: spline {index + 1}: {problem}")
+        if problems[index]:
+            self.show_error("Cannot import DXF", f"{path}: spline {index + 1}: {problems[index]}")
             return False
         self.document.replace(curve, None)
         of = f" {index + 1} of {len(curves)}" if len(curves) > 1 else ""

@@ -116,7 +116,7 @@ class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
         self._add_import_action(menu)
         self.points_import = PointsImport(window, self)
         self.import_points_action = action(
-            "&Import points…", self.points_import.run, [], "Read x, y rows from a text file: a curve through them or near them"
+            "&Import points…", lambda: self.points_import.run(wait=False), [], "Read x, y rows from a text file: a curve through them or near them"
         )
         menu.addSeparator()
         self.save_action = action("&Save", self.save, _standard_shortcuts(S.Save, "Ctrl+S"), "Save the document")

@@ -13,7 +13,9 @@ Interpolation puts the document in the through-points mode on the data.
 An approximation gives an ordinary curve, and the data stay drawn as small grey
 dots in the curve plot until View > Show imported points hides them. A file that
 cannot be read shows its :class:`~bspline_editor.io.DocumentError` (which names
-the line) and changes nothing.
+the line) and changes nothing. The file is read in a worker thread, as File ▸
+Import DXF… reads its file (:mod:`.background_read`): the window keeps answering,
+and Cancel in the progress dialog changes nothing.
 """
 
 from __future__ import annotations
@@ -31,11 +33,17 @@ from ...editing.through_points import data_size
 from ..plots.markers import Markers
 from ..window.widgets import double_spin_box, spin_box
 
-__all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER"]
+__all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER", "read_points"]
 
 POINTS_FILTER = "Point lists (*.txt *.csv *.dat *.xy);;All files (*)"
 METHOD_TEXTS = ("Interpolate (through every point)", "Approximate: number of control points", "Approximate: tolerance")
 IMPORTED_COLOUR = (130, 130, 130)
+
+
+def read_points(path: str, progress) -> np.ndarray:
+    """In the worker: the data points of the text file ``path`` (:func:`bspline_editor.io.load_points_text`)."""
+    progress.stage(f"Reading {os.path.basename(path)}…")
+    return io.load_points_text(path)
 
 
 class ImportPointsDialog(QtWidgets.QDialog):
@@ -173,16 +181,30 @@ class PointsImport(QtCore.QObject):
         return dialog.choice() if dialog.exec() == QtWidgets.QDialog.DialogCode.Accepted else None
 
     # -- the action ---------------------------------------------------------
-    def run(self, path: str | None = None) -> bool:
-        """Import the points file at ``path`` (asked for when ``None``); False if cancelled or refused."""
+    def run(self, path: str | None = None, wait: bool = True) -> bool:
+        """Import the points file at ``path`` (asked for when ``None``); False if cancelled or refused.
+
+        The file is read in a worker thread (``file_actions.reader``). With ``wait`` (scripts, tests) this
+        returns when the import ended; without (the menu) it returns True once the read started.
+        """
         if path is None:
             path = self.ask_points_path()
             if not path:
                 return False
-        try:
-            points = io.load_points_text(path)
-        except io.DocumentError as exc:
-            self.file_actions.show_error("Cannot import points", str(exc))
+        outcome = []
+        done = lambda value, error: outcome.append(self._read(path, value, error))
+        if not self.file_actions.start_reading("Import points", path, lambda progress: read_points(path, progress), done):
+            return False
+        if not wait:
+            return True
+        self.file_actions.reader.wait()
+        return bool(outcome and outcome[0])
+
+    def _read(self, path: str, points, error) -> bool:
+        """On the GUI thread: the file was read (``points``) or failed (``error``); ask how to fit, then fit."""
+        if error is not None:
+            message = str(error) if isinstance(error, io.DocumentError) else f"{path}: {type(error).__name__}: {error}"
+            self.file_actions.show_error("Cannot import points", message)
             return False
         choice = self.ask_import(points, path)
         if choice is None:
