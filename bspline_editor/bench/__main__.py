@@ -1,4 +1,5 @@
-"""``python -m bspline_editor.bench``: the core benchmark, or with ``--drag`` the window's drag benchmark."""
+"""``python -m bspline_editor.bench``: the core benchmark, or with ``--drag`` the window's drag benchmark, or
+with ``--import`` the import benchmark (the window's event loop while a large file is read)."""
 
 from __future__ import annotations
 
@@ -8,6 +9,10 @@ import sys
 def main(argv=None) -> int:
     """Dispatch: ``--drag`` goes to :func:`.drag.main` (imported lazily: it needs Qt), anything else to :func:`.core.main`."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    if "--import" in argv:
+        from . import import_read
+
+        return import_read.main([a for a in argv if a != "--import"])
     if "--drag" in argv:
         from . import drag
 

@@ -1,177 +1,167 @@
-"""Reading a file in a worker thread while the window keeps answering, with a progress dialog that cancels.
+"""Reading a file in the background while the window keeps answering, with a progress dialog that cancels.
 
-:class:`BackgroundRead` runs one *work* function at a time in a worker thread
-(``work(progress)``: pure reading and converting, no Qt object of the window is
-touched there) and hands its result back to the GUI thread through a queued
-signal; only there does the caller change the document. The work reports its
-stages with :meth:`Progress.stage` (a text, and ``done`` of ``total`` when it
-can count, a busy indicator when it cannot) and may call :meth:`Progress.check`
-between items to stop early after a cancel.
+:class:`BackgroundRead` runs one *reader* at a time, ``reader(path)``: a pure
+function at module level (it reads and converts, and touches no Qt object),
+e.g. :func:`bspline_editor.io.import_dxf`. Its result is handed back to the GUI
+thread through a queued signal, and only there does the caller change the
+document.
 
-A :class:`QtWidgets.QProgressDialog` shows the stage, but only when the work
-takes longer than a moment (its ``minimumDuration``). Its Cancel button (or
-:meth:`BackgroundRead.cancel`) ends the job at once for the window: the result,
-when it comes, is dropped, and the caller's ``on_cancel`` runs instead of
-``on_done``. A library call that cannot check the flag itself (``ezdxf``
-parsing a file) is interrupted too: :class:`Cancelled` is raised in the worker
-thread at its next Python instruction (CPython's ``PyThreadState_SetAsyncExc``),
-only while the thread is inside the work function.
+A small file (under ``process_bytes``, 2 MB: it reads in a fraction of a second)
+is read in a worker thread. A larger one is read in a worker *process*
+(:mod:`multiprocessing`, started fresh by ``spawn``): a thread would share
+Python's interpreter lock with the window, and a parser in pure Python
+(``ezdxf``) holding it, and the garbage collector walking or freeing the
+millions of objects of a parsed 60 MB file, stop the window's event loop for
+up to seconds. The process's answer comes back through a pipe; curves as their
+arrays (:meth:`bspline_editor.core.Curve.construct_fast` on this side, arrays
+read-only as the reader made them; :mod:`bspline_editor.io.child_read` is the
+process's side).
 
-While a worker runs, Python's interpreter is asked to switch threads more often
-(``sys.setswitchinterval``) and the cyclic garbage collector waits (it would
-walk the whole, growing, parsed file many times while holding the interpreter),
-so the GUI thread gets its turns; both are restored when the last worker ends.
+A :class:`QtWidgets.QProgressDialog` (a busy indicator: the readers cannot
+count) shows what is being read, but only when the read takes longer than a
+moment (its ``minimumDuration``). Its Cancel button (or
+:meth:`BackgroundRead.cancel`) ends the job at once for the window: a worker
+process is terminated, a worker thread's late result dropped, and the caller's
+``on_cancel`` runs instead of ``on_done``: nothing changes.
 """
 
 from __future__ import annotations
 
-import ctypes
-import gc
-import sys
+import multiprocessing
+import os
 import threading
-from typing import Callable
 
+import numpy as np
 from PySide6 import QtCore, QtWidgets
 
-__all__ = ["BackgroundRead", "Cancelled", "Progress"]
+from ...io.child_read import run_reader
+
+__all__ = ["BackgroundRead", "MINIMUM_DURATION_MS", "PROCESS_BYTES"]
 
 #: How long a read runs before its progress dialog shows (Qt's default is 4 s, too long for a frozen-looking wait).
 MINIMUM_DURATION_MS = 400
-#: The interpreter's thread switch interval while a worker runs (Python's default is 5 ms).
-SWITCH_INTERVAL_S = 0.0005
+#: Files from this size on are read in a worker process, smaller ones in a worker thread.
+PROCESS_BYTES = 2 * 1024 * 1024
 
 
-class Cancelled(BaseException):
-    """The user cancelled the read (a ``BaseException``: a reader's ``except Exception`` lets it through)."""
+# -- the worker process ------------------------------------------------------------------
+def _frozen(value):
+    """``value`` from the pipe with its arrays read-only again (pickle gives writable copies)."""
+    if isinstance(value, np.ndarray):
+        value.setflags(write=False)
+    elif isinstance(value, (list, tuple)):
+        for item in value:
+            _frozen(item)
+    return value
 
 
-class _Quiet:
-    """The interpreter settings for running workers, counted: set by the first, restored by the last."""
+class _ProcessJob:
+    """``reader(path)`` in a fresh process; ``deliver(value, error)`` from a waiting thread when it answered."""
 
-    def __init__(self):
-        self._lock = threading.Lock()
-        self._count = 0
-        self._saved: tuple[float, bool] | None = None
+    def __init__(self, reader, path: str, deliver):
+        context = multiprocessing.get_context("spawn")
+        self._receive, send = context.Pipe(duplex=False)
+        self._process = context.Process(target=run_reader, args=(send, reader, path), daemon=True, name="bspline-read")
+        self._process.start()
+        send.close()  # the child holds the sending end: its death ends the pipe
+        threading.Thread(target=self._wait, args=(deliver,), daemon=True, name="bspline-read-wait").start()
 
-    def enter(self) -> None:
-        with self._lock:
-            if self._count == 0:
-                self._saved = (sys.getswitchinterval(), gc.isenabled())
-                sys.setswitchinterval(SWITCH_INTERVAL_S)
-                gc.disable()
-            self._count += 1
-
-    def leave(self) -> None:
-        with self._lock:
-            self._count -= 1
-            if self._count == 0 and self._saved is not None:
-                interval, enabled = self._saved
-                sys.setswitchinterval(interval)
-                if enabled:
-                    gc.enable()
-
-
-_QUIET = _Quiet()
-
-
-def _raise_in(thread_id: int, exc_type) -> None:
-    """Raise ``exc_type`` in the thread ``thread_id`` at its next instruction (``None``: clear a pending one)."""
-    ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(thread_id), ctypes.py_object(exc_type) if exc_type else None)
-
-
-class Progress:
-    """What the work function is given: :meth:`stage` to report, :meth:`check` to stop after a cancel."""
-
-    def __init__(self, report: Callable[[str, int, int], None]):
-        self._report = report
-        self._cancel = threading.Event()
-        self._lock = threading.Lock()
-        self._thread_id: int | None = None  # set while the worker is inside the work function
-
-    @property
-    def cancelled(self) -> bool:
-        return self._cancel.is_set()
-
-    def check(self) -> None:
-        """Raise :class:`Cancelled` if the user cancelled."""
-        if self._cancel.is_set():
-            raise Cancelled()
-
-    def stage(self, text: str, done: int = 0, total: int = 0) -> None:
-        """Say what the work does now: ``done`` of ``total`` items (``total`` 0: it cannot count). Checks for a cancel."""
-        self.check()
-        self._report(text, int(done), int(total))
-
-    # -- used by BackgroundRead ------------------------------------------------------
-    def _cancel_now(self) -> None:
-        with self._lock:
-            self._cancel.set()
-            if self._thread_id is not None:
-                _raise_in(self._thread_id, Cancelled)
-
-    def _run(self, work):
-        with self._lock:
-            if self._cancel.is_set():
-                raise Cancelled()
-            self._thread_id = threading.get_ident()
+    def _wait(self, deliver) -> None:
         try:
-            return work(self)
+            value, error = self._receive.recv()  # blocks without holding the interpreter
+            value = _frozen(value)
+        except (EOFError, OSError):
+            self._process.join()
+            value, error = None, RuntimeError(f"the reading process ended without an answer (exit code {self._process.exitcode})")
+        except Exception as exc:  # noqa: BLE001 - an answer that cannot be read back
+            value, error = None, RuntimeError(f"the answer of the reading process cannot be read: {exc}")
         finally:
-            with self._lock:
-                self._thread_id = None
-                _raise_in(threading.get_ident(), None)  # a cancel that came too late to land stays out
+            self._receive.close()
+        self._process.join()
+        deliver(value, error)
+
+    def cancel(self) -> None:
+        self._process.terminate()
 
 
+class _ThreadJob:
+    """``reader(path)`` in a worker thread (a small file); a cancelled job's result is dropped by the caller."""
+
+    def __init__(self, reader, path: str, deliver):
+        threading.Thread(target=self._run, args=(reader, path, deliver), daemon=True, name="bspline-read").start()
+
+    @staticmethod
+    def _run(reader, path: str, deliver) -> None:
+        try:
+            value, error = reader(path), None
+        except Exception as exc:  # noqa: BLE001 - whatever the reader raises is said to the user
+            value, error = None, exc
+        deliver(value, error)
+
+    def cancel(self) -> None:
+        pass
+
+
+# -- the GUI side ------------------------------------------------------------------------
 class BackgroundRead(QtCore.QObject):
     """One read at a time for ``window``: :meth:`start`, then ``on_done`` or ``on_cancel`` on the GUI thread.
 
     ``busy`` is True from :meth:`start` until the job ended (done, failed or
-    cancelled); ``ended`` is emitted then. ``dialog`` is the current progress
-    dialog (``None`` between jobs); ``minimum_duration_ms`` how long a job runs
-    before it shows.
+    cancelled); ``ended`` is emitted then, after the caller's handler ran.
+    ``dialog`` is the job's progress dialog (``None`` between jobs),
+    ``minimum_duration_ms`` how long a job runs before it shows, ``process_bytes``
+    the file size from which a process reads, ``in_process`` whether the current
+    (or last) job's reader runs in one.
     """
 
     ended = QtCore.Signal()
-    _reported = QtCore.Signal(int, str, int, int)  # emitted in the worker, received on the GUI thread
-    _finished = QtCore.Signal(int, object, object)
+    _finished = QtCore.Signal(int, object, object)  # emitted in a worker thread, received on the GUI thread
 
-    def __init__(self, window: QtWidgets.QWidget, minimum_duration_ms: int = MINIMUM_DURATION_MS):
+    def __init__(self, window: QtWidgets.QWidget, minimum_duration_ms: int = MINIMUM_DURATION_MS, process_bytes: int = PROCESS_BYTES):
         super().__init__(window)
         self.window = window
         self.minimum_duration_ms = minimum_duration_ms
+        self.process_bytes = process_bytes
+        self.in_process = False
         self.dialog: QtWidgets.QProgressDialog | None = None
         self._token = 0
-        self._job: tuple | None = None  # (token, progress, on_done, on_cancel) of the running job
-        queued = QtCore.Qt.ConnectionType.QueuedConnection
-        self._reported.connect(self._on_report, queued)
-        self._finished.connect(self._on_finished, queued)
+        self._job: tuple | None = None  # (token, worker job, on_done, on_cancel)
+        self._finished.connect(self._on_finished, QtCore.Qt.ConnectionType.QueuedConnection)
 
     @property
     def busy(self) -> bool:
         return self._job is not None
 
-    def start(self, title: str, text: str, work, on_done, on_cancel=None) -> None:
-        """Run ``work(progress)`` in a worker thread; then ``on_done(value, error)`` (``error`` the exception it
-        raised, else ``None``) on the GUI thread, or ``on_cancel()`` if the user cancelled. ``text`` is the
-        dialog's first line."""
+    def start(self, title: str, text: str, reader, path: str, on_done, on_cancel=None) -> None:
+        """Run ``reader(path)`` in the background; then ``on_done(value, error)`` (``error`` what it raised, else
+        ``None``) on the GUI thread, or ``on_cancel()`` if the user cancelled. ``title`` and ``text`` are the
+        dialog's."""
         if self._job is not None:
             raise RuntimeError("a read is already running")
         self._token += 1
         token = self._token
-        progress = Progress(lambda t, d, n: self._emit(self._reported, token, t, d, n))
-        self._job = (token, progress, on_done, on_cancel)
+
+        def deliver(value, error):
+            try:
+                self._finished.emit(token, value, error)
+            except RuntimeError:  # the window went away while the file was read
+                pass
+
+        try:
+            size = os.path.getsize(path)
+        except OSError:
+            size = 0  # the reader says what is wrong with the path
+        self.in_process = size >= self.process_bytes
         self.dialog = self._make_dialog(title, text)
-        _QUIET.enter()
-        threading.Thread(target=self._run, args=(token, progress, work), daemon=True, name="background-read").start()
+        job = (_ProcessJob if self.in_process else _ThreadJob)(reader, path, deliver)
+        self._job = (token, job, on_done, on_cancel)
 
     def cancel(self) -> None:
         """Cancel the running job (what the dialog's Cancel button does): nothing of its result is used."""
         job = self._job
-        if job is None:
-            return
-        progress, on_cancel = job[1], job[3]
-        progress._cancel_now()
-        self._end(on_cancel)
+        if job is not None:
+            job[1].cancel()
+            self._end(job[3])
 
     def wait(self) -> None:
         """Process events until the running job ended (the window keeps answering; for scripts and tests)."""
@@ -185,32 +175,8 @@ class BackgroundRead(QtCore.QObject):
         finally:
             self.ended.disconnect(loop.quit)
 
-    # -- the worker thread -----------------------------------------------------------
-    def _run(self, token: int, progress: Progress, work) -> None:
-        value = error = None
-        try:
-            try:
-                value = progress._run(work)
-            except Cancelled:
-                return
-            except Exception as exc:  # noqa: BLE001 - handed to the GUI thread, which says what it was
-                error = exc
-            self._emit(self._finished, token, value, error)
-        except Cancelled:  # the cancel landed while handing over: the job is over for the window anyway
-            pass
-        finally:
-            _QUIET.leave()
-
-    @staticmethod
-    def _emit(signal, *args) -> None:
-        try:
-            signal.emit(*args)
-        except RuntimeError:  # the window went away while the file was read
-            pass
-
-    # -- the GUI thread --------------------------------------------------------------
     def _make_dialog(self, title: str, text: str) -> QtWidgets.QProgressDialog:
-        dialog = QtWidgets.QProgressDialog(text, "Cancel", 0, 0, self.window)
+        dialog = QtWidgets.QProgressDialog(text, "Cancel", 0, 0, self.window)  # 0 to 0: a busy indicator
         dialog.setObjectName("readProgressDialog")
         dialog.setWindowTitle(title)
         dialog.setWindowModality(QtCore.Qt.WindowModality.WindowModal)
@@ -220,17 +186,6 @@ class BackgroundRead(QtCore.QObject):
         dialog.canceled.connect(self.cancel)
         dialog.setValue(0)  # starts the clock of minimumDuration
         return dialog
-
-    @QtCore.Slot(int, str, int, int)
-    def _on_report(self, token: int, text: str, done: int, total: int) -> None:
-        if self._job is None or self._job[0] != token or self.dialog is None:
-            return
-        dialog = self.dialog
-        dialog.setLabelText(text)
-        if dialog.maximum() != max(total, 0):
-            dialog.setMaximum(max(total, 0))  # 0: a busy indicator
-        if 0 < done <= total:  # never the minimum again: that would restart the clock of minimumDuration
-            dialog.setValue(done)
 
     @QtCore.Slot(int, object, object)
     def _on_finished(self, token: int, value, error) -> None:

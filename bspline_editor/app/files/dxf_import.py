@@ -8,7 +8,7 @@ document in one step (an untitled document: the DXF file is not a
 ``.bspline.json``). Any problem shows its message and leaves the open document
 as it was.
 
-The file is read and converted in a worker thread (:func:`read_dxf`, run by
+The file is read and converted in the background (``read_dxf_file``, run by
 :class:`.background_read.BackgroundRead`, which FileActions shares with File ▸
 Import points as ``reader``): the window keeps answering, a progress dialog with
 Cancel shows when the read takes longer than a moment, and a cancelled import
@@ -27,7 +27,7 @@ from ...editing.limits import editable_problem
 from ..window.menus import add_action
 from .background_read import BackgroundRead
 
-__all__ = ["DxfImportActions", "describe_curve", "read_dxf"]
+__all__ = ["DxfImportActions", "describe_curve"]
 
 DXF_OPEN_FILTER = "DXF files (*.dxf);;All files (*)"
 
@@ -40,20 +40,11 @@ def describe_curve(index: int, curve) -> str:
     return f"{index + 1}: " + ", ".join(parts)
 
 
-def read_dxf(path: str, progress) -> tuple[list, list]:
-    """In the worker: the splines of the DXF file ``path`` and why the editor cannot take each (``None``: it can)."""
-    name = os.path.basename(path)
-    progress.stage(f"Reading {name}…")
-    curves = io.import_dxf(path)
-    problems = []
-    for i, curve in enumerate(curves):
-        progress.stage(f"Checking spline {i + 1} of {len(curves)} from {name}…", i + 1, len(curves))
-        problems.append(editable_problem(curve))
-    return curves, problems
-
-
 class DxfImportActions:
     """File ▸ Import DXF… (a mixin of FileActions)."""
+
+    #: What reads a DXF file in the background: a module-level function (it may run in another process).
+    read_dxf_file = staticmethod(io.import_dxf)
 
     def _add_import_action(self, menu: QtWidgets.QMenu) -> None:
         self.reader = BackgroundRead(self.window)
@@ -76,8 +67,8 @@ class DxfImportActions:
         return items.index(item) if ok and item in items else None
 
     # -- reading in the background --------------------------------------------
-    def start_reading(self, title: str, path: str, work, on_done) -> bool:
-        """Run ``work(progress)`` in the worker (:class:`.background_read.BackgroundRead`); ``on_done(value, error)``
+    def start_reading(self, title: str, path: str, reader, on_done) -> bool:
+        """Run ``reader(path)`` in the background (:class:`.background_read.BackgroundRead`); ``on_done(value, error)``
         on the GUI thread. The import actions wait meanwhile; a cancel says so in the status bar."""
         if self.reader.busy:
             self.show_status("Another file is being read; cancel it or wait")
@@ -85,7 +76,8 @@ class DxfImportActions:
         for action in (self.import_dxf_action, self.import_points_action):
             action.setEnabled(False)
         name = os.path.basename(path)
-        self.reader.start(title, f"Reading {name}…", work, on_done, lambda: self.show_status(f"{title} of {name} cancelled"))
+        cancelled = lambda: self.show_status(f"{title} of {name} cancelled: nothing changed")
+        self.reader.start(title, f"Reading {name}…", reader, path, on_done, cancelled)
         return True
 
     def _reading_ended(self) -> None:
@@ -96,7 +88,7 @@ class DxfImportActions:
     def import_dxf(self, path: str | None = None, wait: bool = True) -> bool:
         """Replace the document by a spline of the DXF file ``path`` (asked for when ``None``).
 
-        The file is read in a worker thread. With ``wait`` (scripts, tests) this returns when the import
+        The file is read in the background. With ``wait`` (scripts, tests) this returns when the import
         ended, True if a curve was imported; without (the menu) it returns True once the read started.
         """
         if not self.may_discard_changes("importing a DXF file"):
@@ -108,7 +100,7 @@ class DxfImportActions:
         before = self.document.drawing
         outcome = []
         done = lambda value, error: outcome.append(self._dxf_read(path, before, value, error))
-        if not self.start_reading("Import DXF", path, lambda progress: read_dxf(path, progress), done):
+        if not self.start_reading("Import DXF", path, self.read_dxf_file, done):
             return False
         if not wait:
             return True
@@ -123,15 +115,16 @@ class DxfImportActions:
             return False
         if self.document.drawing is not before and not self.may_discard_changes("importing a DXF file"):
             return False  # the curve was edited while the file was read
-        curves, problems = value
+        curves = value
         index = 0
         if len(curves) > 1:
             index = self.ask_dxf_spline(curves)
             if index is None:
                 return False
         curve = curves[index]
-        if problems[index]:
-            self.show_error("Cannot import DXF", f"{path}: spline {index + 1}: {problems[index]}")
+        problem = editable_problem(curve)
+        if problem:
+            self.show_error("Cannot import DXF", f"{path}: spline {index + 1}: {problem}")
             return False
         self.document.replace(curve, None)
         of = f" {index + 1} of {len(curves)}" if len(curves) > 1 else ""

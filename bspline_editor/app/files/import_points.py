@@ -13,7 +13,7 @@ Interpolation puts the document in the through-points mode on the data.
 An approximation gives an ordinary curve, and the data stay drawn as small grey
 dots in the curve plot until View > Show imported points hides them. A file that
 cannot be read shows its :class:`~bspline_editor.io.DocumentError` (which names
-the line) and changes nothing. The file is read in a worker thread, as File ▸
+the line) and changes nothing. The file is read in the background, as File ▸
 Import DXF… reads its file (:mod:`.background_read`): the window keeps answering,
 and Cancel in the progress dialog changes nothing.
 """
@@ -33,17 +33,11 @@ from ...editing.through_points import data_size
 from ..plots.markers import Markers
 from ..window.widgets import double_spin_box, spin_box
 
-__all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER", "read_points"]
+__all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER"]
 
 POINTS_FILTER = "Point lists (*.txt *.csv *.dat *.xy);;All files (*)"
 METHOD_TEXTS = ("Interpolate (through every point)", "Approximate: number of control points", "Approximate: tolerance")
 IMPORTED_COLOUR = (130, 130, 130)
-
-
-def read_points(path: str, progress) -> np.ndarray:
-    """In the worker: the data points of the text file ``path`` (:func:`bspline_editor.io.load_points_text`)."""
-    progress.stage(f"Reading {os.path.basename(path)}…")
-    return io.load_points_text(path)
 
 
 class ImportPointsDialog(QtWidgets.QDialog):
@@ -171,6 +165,9 @@ class PointsImport(QtCore.QObject):
         window.view_menu.addAction(self.show_action)
         self.document.subscribe(self._on_change)
 
+    #: What reads a points file in the background: a module-level function (it may run in another process).
+    read_points_file = staticmethod(io.load_points_text)
+
     # -- hooks (replace in tests and scripts) -------------------------------
     def ask_points_path(self) -> str | None:
         path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Import points", self.file_actions._folder(), POINTS_FILTER)
@@ -184,7 +181,7 @@ class PointsImport(QtCore.QObject):
     def run(self, path: str | None = None, wait: bool = True) -> bool:
         """Import the points file at ``path`` (asked for when ``None``); False if cancelled or refused.
 
-        The file is read in a worker thread (``file_actions.reader``). With ``wait`` (scripts, tests) this
+        The file is read in the background (``file_actions.reader``). With ``wait`` (scripts, tests) this
         returns when the import ended; without (the menu) it returns True once the read started.
         """
         if path is None:
@@ -193,7 +190,7 @@ class PointsImport(QtCore.QObject):
                 return False
         outcome = []
         done = lambda value, error: outcome.append(self._read(path, value, error))
-        if not self.file_actions.start_reading("Import points", path, lambda progress: read_points(path, progress), done):
+        if not self.file_actions.start_reading("Import points", path, self.read_points_file, done):
             return False
         if not wait:
             return True
