@@ -34,14 +34,21 @@ import threading
 import numpy as np
 from PySide6 import QtCore, QtWidgets
 
-from ...io.child_read import run_reader
+from ... import io
+from ...io.child_read import portable_error, run_reader
 
-__all__ = ["BackgroundRead", "MINIMUM_DURATION_MS", "PROCESS_BYTES"]
+__all__ = ["BackgroundRead", "MINIMUM_DURATION_MS", "PROCESS_BYTES", "error_message"]
 
 #: How long a read runs before its progress dialog shows (Qt's default is 4 s, too long for a frozen-looking wait).
 MINIMUM_DURATION_MS = 400
 #: Files from this size on are read in a worker process, smaller ones in a worker thread.
 PROCESS_BYTES = 2 * 1024 * 1024
+
+
+def error_message(path: str, error: BaseException) -> str:
+    """What to tell the user of a read that failed: a ``DocumentError`` names the file itself, anything else
+    (a ``ValueError`` of the core, a reader's bug as its type and text) follows the path."""
+    return str(error) if isinstance(error, io.DocumentError) else f"{path}: {error}"
 
 
 # -- the worker process ------------------------------------------------------------------
@@ -95,7 +102,7 @@ class _ThreadJob:
         try:
             value, error = reader(path), None
         except Exception as exc:  # noqa: BLE001 - whatever the reader raises is said to the user
-            value, error = None, exc
+            value, error = None, portable_error(exc)  # as a process would say it
         deliver(value, error)
 
     def cancel(self) -> None:

@@ -25,7 +25,7 @@ from PySide6 import QtWidgets
 from ... import io
 from ...editing.limits import editable_problem
 from ..window.menus import add_action
-from .background_read import BackgroundRead
+from .background_read import BackgroundRead, error_message
 
 __all__ = ["DxfImportActions", "describe_curve"]
 
@@ -110,8 +110,7 @@ class DxfImportActions:
     def _dxf_read(self, path: str, before, value, error) -> bool:
         """On the GUI thread: the read ended with ``value`` (curves, problems) or ``error``; import the spline."""
         if error is not None:
-            message = str(error) if isinstance(error, io.DocumentError) else f"{path}: {type(error).__name__}: {error}"
-            self.show_error("Cannot import DXF", message)
+            self.show_error("Cannot import DXF", error_message(path, error))
             return False
         if self.document.drawing is not before and not self.may_discard_changes("importing a DXF file"):
             return False  # the curve was edited while the file was read

@@ -24,6 +24,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from ... import examples, io
 from ...core import Curve
 from ...editing.limits import load_editable
+from ...io.quoting import readable
 from ..window.menus import add_action
 from ..window.window_state import default_settings
 from .curve_export import CurveExportActions
@@ -170,7 +171,10 @@ class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
         return path or None
 
     def show_error(self, title: str, message: str) -> None:
-        QtWidgets.QMessageBox.warning(self.window, title, message)
+        """A warning box with ``message`` cut to a readable size (:func:`bspline_editor.io.quoting.readable`), as plain text."""
+        box = QtWidgets.QMessageBox(QtWidgets.QMessageBox.Icon.Warning, title, readable(message), parent=self.window)
+        box.setTextFormat(QtCore.Qt.TextFormat.PlainText)  # a quoted "<b>" of a file is text, not markup
+        box.exec()
 
     def show_status(self, message: str) -> None:
         self.window.statusBar().showMessage(message, 8000)

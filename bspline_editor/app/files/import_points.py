@@ -32,6 +32,7 @@ from ...editing.imported import IMPORT_METHODS, ImportChoice, import_fit, import
 from ...editing.through_points import data_size
 from ..plots.markers import Markers
 from ..window.widgets import double_spin_box, spin_box
+from .background_read import error_message
 
 __all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER"]
 
@@ -200,8 +201,7 @@ class PointsImport(QtCore.QObject):
     def _read(self, path: str, points, error) -> bool:
         """On the GUI thread: the file was read (``points``) or failed (``error``); ask how to fit, then fit."""
         if error is not None:
-            message = str(error) if isinstance(error, io.DocumentError) else f"{path}: {type(error).__name__}: {error}"
-            self.file_actions.show_error("Cannot import points", message)
+            self.file_actions.show_error("Cannot import points", error_message(path, error))
             return False
         choice = self.ask_import(points, path)
         if choice is None:

@@ -1,0 +1,184 @@
+"""File ▸ Import DXF… and File ▸ Import points… read in the background, through the real window: the
+progress dialog shows while a read runs, its Cancel changes nothing (bit for bit), a finished read imports,
+in a worker thread (a small file) and in a worker process (a large one); and the messages about a file stay
+readable (a long line quoted short, many entity kinds listed a few with a count)."""
+
+import functools
+import multiprocessing
+
+import numpy as np
+import pytest
+from PySide6 import QtCore, QtWidgets
+from PySide6.QtTest import QTest
+
+from bspline_editor import io
+from bspline_editor.core import Curve
+from bspline_editor.editing.imported import ImportChoice
+from gated_reading import after_gate, dies, fails, open_gate
+from random_rules import same_bits
+from test_files_curve_exchange import dxf_with
+
+PATHS = {"thread": 1 << 40, "process": 0}  # the reader's process_bytes: every file in a thread, or in a process
+
+
+@pytest.fixture(params=sorted(PATHS))
+def fa(request, window):
+    fa = window.file_actions
+    fa.errors = []
+    fa.show_error = lambda title, message: fa.errors.append((title, message))
+    fa.ask_save_changes = lambda doing: "discard"
+    fa.reader.process_bytes = PATHS[request.param]
+    fa.path_kind = request.param
+    return fa
+
+
+def gated(fa, tmp_path, reader):
+    gate = str(tmp_path / "gate")
+    return gate, functools.partial(after_gate, gate, reader)
+
+
+def shown_dialog(fa, qtbot) -> QtWidgets.QProgressDialog:
+    """The progress dialog, once it shows (after its minimum duration)."""
+    qtbot.waitUntil(lambda: fa.reader.dialog is not None and fa.reader.dialog.isVisible(), timeout=20000)
+    return fa.reader.dialog
+
+
+def click_cancel(dialog) -> None:
+    button = dialog.findChild(QtWidgets.QPushButton)
+    assert button.text() == "Cancel"
+    QTest.mouseClick(button, QtCore.Qt.MouseButton.LeftButton)
+
+
+def state(window):
+    doc = window.document
+    return doc.drawing, doc.curve.points.tobytes(), doc.curve.knots.tobytes(), doc.can_undo(), doc.modified, doc.path
+
+
+def test_a_dxf_import_shows_its_progress_and_cancel_changes_nothing(window, fa, tmp_path, qtbot):
+    path = dxf_with([Curve([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], 3)], tmp_path / "big.dxf")
+    gate, fa.read_dxf_file = gated(fa, tmp_path, io.import_dxf)
+    window.document.apply(window.curve.with_point(0, [0.5, 0.5]), "Move")  # unsaved work, kept on cancel
+    before = state(window)
+    fa.ask_import_path = lambda: path
+    fa.import_dxf_action.trigger()
+    assert fa.reader.busy and fa.reader.in_process == (fa.path_kind == "process")
+    dialog = shown_dialog(fa, qtbot)
+    assert dialog.windowTitle() == "Import DXF" and dialog.labelText() == "Reading big.dxf…"
+    assert not fa.import_dxf_action.isEnabled() and not fa.import_points_action.isEnabled()
+    click_cancel(dialog)
+    assert not fa.reader.busy and fa.reader.dialog is None and not dialog.isVisible()
+    assert state(window) == before
+    assert "Import DXF of big.dxf cancelled" in window.statusBar().currentMessage()
+    assert fa.import_dxf_action.isEnabled() and fa.import_points_action.isEnabled()
+    open_gate(gate)  # a thread's late result is dropped; a process was ended
+    qtbot.waitUntil(lambda: not multiprocessing.active_children(), timeout=20000)
+    assert fa.import_dxf(path)  # the gate is open: the next import reads at once
+    qtbot.waitUntil(lambda: not fa.reader.busy)
+    assert window.curve.n == 5 and not fa.errors
+
+
+def test_a_dxf_import_that_finishes_replaces_the_document(window, fa, tmp_path, qtbot):
+    curve = Curve([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], 3, weights=[1, 2, 1, 0.5, 1])
+    path = dxf_with([curve], tmp_path / "big.dxf")
+    gate, fa.read_dxf_file = gated(fa, tmp_path, io.import_dxf)
+    fa.ask_import_path = lambda: path
+    fa.import_dxf_action.trigger()
+    shown_dialog(fa, qtbot)
+    open_gate(gate)
+    qtbot.waitUntil(lambda: not fa.reader.busy, timeout=20000)
+    (expected,) = io.import_dxf(path)
+    assert same_bits(window.curve, expected) and window.curve == expected
+    assert not window.curve.points.flags.writeable and not window.curve.knots.flags.writeable
+    assert not window.document.can_undo() and window.document.path is None
+    assert "Imported spline from big.dxf" in window.statusBar().currentMessage() and not fa.errors
+
+
+def test_a_points_import_cancelled_and_finished(window, fa, tmp_path, qtbot):
+    a = np.linspace(0.0, 6.0, 40)
+    points = np.column_stack([a, np.sin(a)])
+    path = tmp_path / "big.txt"
+    path.write_text("x, y\n" + "\n".join(f"{x!r}, {y!r}" for x, y in points.tolist()) + "\n")
+    imp = fa.points_import
+    gate, imp.read_points_file = gated(fa, tmp_path, io.load_points_text)
+    imp.ask_points_path = lambda: str(path)
+    given = []
+    imp.ask_import = lambda pts, name: given.append(pts) or ImportChoice("count", 3, n_control=10)
+    before = state(window)
+    fa.import_points_action.trigger()
+    dialog = shown_dialog(fa, qtbot)
+    assert dialog.windowTitle() == "Import points" and dialog.labelText() == "Reading big.txt…"
+    click_cancel(dialog)
+    assert state(window) == before and not given
+    assert "Import points of big.txt cancelled" in window.statusBar().currentMessage()
+    open_gate(gate)
+    qtbot.waitUntil(lambda: not multiprocessing.active_children(), timeout=20000)
+    fa.import_points_action.trigger()
+    qtbot.waitUntil(lambda: not fa.reader.busy, timeout=20000)
+    (read,) = given
+    assert np.array_equal(read, points) and not read.flags.writeable
+    assert window.curve.n == 10 and window.document.undo_label() == "Import 40 points" and not fa.errors
+
+
+def test_a_reader_that_fails_or_dies_is_a_message_and_changes_nothing(window, fa, tmp_path, qtbot):
+    path = dxf_with([Curve([[0, 0], [1, 1], [2, 0]], 2)], tmp_path / "one.dxf")
+    before = state(window)
+    fa.read_dxf_file = fails
+    assert not fa.import_dxf(path)
+    assert fa.errors[-1] == ("Cannot import DXF", f'{path}: KeyError: "a reader\'s bug"')
+    if fa.path_kind == "process":
+        fa.read_dxf_file = dies
+        assert not fa.import_dxf(path)
+        assert "ended without an answer (exit code 3)" in fa.errors[-1][1]
+    assert state(window) == before
+
+
+# -- readable messages ---------------------------------------------------------------------------
+def message_box_of(qtbot, action):
+    """Run ``action`` (which shows a modal message box through the real ``show_error``); the box's text and size."""
+    seen = {}
+
+    def look():
+        box = QtWidgets.QApplication.activeModalWidget()
+        if not isinstance(box, QtWidgets.QMessageBox):
+            QtCore.QTimer.singleShot(10, look)  # not up yet: look again at the next turns
+            return
+        seen.update(text=box.text(), size=box.sizeHint(), title=box.windowTitle())
+        box.done(0)
+
+    QtCore.QTimer.singleShot(0, look)
+    action()
+    qtbot.waitUntil(lambda: "text" in seen, timeout=20000)
+    return seen
+
+
+def test_a_long_line_is_quoted_short(make_window, tmp_path, qtbot):
+    window = make_window()
+    fa = window.file_actions
+    path = tmp_path / "long.txt"
+    path.write_text("x, y\n0, 0\n1, 1\n" + "2.5 " * 50_000 + "\n3, 3\n")  # a 200 kB line
+    screen = window.screen().availableGeometry()
+    before = state(window)
+    seen = message_box_of(qtbot, lambda: fa.points_import.run(str(path)))
+    assert seen["title"] == "Cannot import points" and "line 4" in seen["text"]
+    assert len(seen["text"]) < 400 and "…" in seen["text"]
+    assert seen["size"].height() <= screen.height() and seen["size"].width() <= screen.width()
+    assert state(window) == before
+
+
+def test_many_entity_kinds_are_listed_a_few_with_a_count(make_window, tmp_path, qtbot):
+    window = make_window()
+    fa = window.file_actions
+    body = "".join(f"0\nKIND{i}\n5\n{i + 256:X}\n8\n0\n" for i in range(3000))
+    path = tmp_path / "kinds.dxf"
+    path.write_text("0\nSECTION\n2\nHEADER\n9\n$ACADVER\n1\nAC1015\n0\nENDSEC\n0\nSECTION\n2\nENTITIES\n" + body + "0\nENDSEC\n0\nEOF\n")
+    screen = window.screen().availableGeometry()
+    seen = message_box_of(qtbot, lambda: fa.import_dxf(str(path)))
+    assert seen["title"] == "Cannot import DXF" and "no SPLINE entity" in seen["text"]
+    assert seen["text"].count("KIND") <= 5 and "and 2995 more" in seen["text"]
+    assert seen["size"].height() <= screen.height() and seen["size"].width() <= screen.width()
+
+
+def test_a_message_is_plain_text(make_window, qtbot):
+    window = make_window()
+    seen = message_box_of(qtbot, lambda: window.file_actions.show_error("Cannot open", "f.txt: got '<b>x</b>'"))
+    assert seen["text"] == "f.txt: got '<b>x</b>'"
