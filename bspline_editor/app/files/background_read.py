@@ -27,6 +27,8 @@ process is terminated, a worker thread's late result dropped, and the caller's
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import multiprocessing
 import os
 import threading
@@ -62,6 +64,25 @@ def _frozen(value):
     return value
 
 
+_COLLECTOR_LOCK = threading.Lock()
+
+
+@contextlib.contextmanager
+def _collector_paused():
+    """The cyclic garbage collector waits meanwhile: unpickling thousands of curves would start a full collection
+    of the window's whole heap in this thread, which holds the interpreter (and stops the window) for 0.1 to 0.3 s.
+    What is unpickled has no cycles; the collector's next regular run sees it."""
+    with _COLLECTOR_LOCK:
+        enabled = gc.isenabled()
+        gc.disable()
+    try:
+        yield
+    finally:
+        with _COLLECTOR_LOCK:
+            if enabled:
+                gc.enable()
+
+
 class _ProcessJob:
     """``reader(path)`` in a fresh process; ``deliver(value, error)`` from a waiting thread when it answered."""
 
@@ -75,8 +96,9 @@ class _ProcessJob:
 
     def _wait(self, deliver) -> None:
         try:
-            value, error = self._receive.recv()  # blocks without holding the interpreter
-            value = _frozen(value)
+            with _collector_paused():
+                value, error = self._receive.recv()  # waits without holding the interpreter
+                value = _frozen(value)
         except (EOFError, OSError):
             self._process.join()
             value, error = None, RuntimeError(f"the reading process ended without an answer (exit code {self._process.exitcode})")
