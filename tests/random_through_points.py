@@ -183,6 +183,7 @@ class ThroughPointsRules(Rules):
             tolerance=float(10 ** rng.uniform(-4, 0)) if method == "tolerance" else None,
         )
         self._path, self._choice = path, choice
-        self.window.file_actions.import_points_action.trigger()
+        self.window.file_actions.import_points_action.trigger()  # read in the background
+        self.user.qtbot.waitUntil(lambda: not self.window.file_actions.reader.busy, timeout=30000)
         drive.pause(5)
         return f"{m} points{' (malformed)' if bad else ''}, {method} d={degree}: n = {self.window.curve.n}"

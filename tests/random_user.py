@@ -17,7 +17,9 @@ typed (good and bad text), rows selected, snapping toggled and drags with it
 on, Shift-drags, a background image set, moved and cleared; and the weights'
 rules (``random_weights.py``): weights typed into ``weightSpin`` (bad ones too)
 or stepped by its arrows, Alt + wheel over a point (Esc now and then), the
-weight labels, the basis kind, the circle example.
+weight labels, the basis kind, the circle example; and large imports
+(``random_imports.py``): File ▸ Import DXF… of many splines finished, and
+imports cancelled in their progress dialog.
 
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
@@ -56,6 +58,7 @@ from plot_checks import drawn_curve_error_px
 from random_construction import ConstructionRules, check_construction
 from random_files import FileRules
 from random_gestures import GestureRules
+from random_imports import ImportRules
 from random_precise import PreciseRules, check_precise
 from random_rules import MAX_DEGREE, MAX_POINTS, NONE, Key, same_bits
 from random_structure import StructureRules
@@ -110,7 +113,7 @@ class RandomUser:
         w.file_actions.show_error = lambda title, message: self.note(f"error shown: {title}: {message[:80]}")
         # the order of the families fixes the sequence a seed replays: append, never reorder
         self.gestures = GestureRules.register(self)
-        for family in (StructureRules, ViewRules, FileRules, ThroughPointsRules, ConstructionRules, PreciseRules, WeightRules):
+        for family in (StructureRules, ViewRules, FileRules, ThroughPointsRules, ConstructionRules, PreciseRules, WeightRules, ImportRules):
             family.register(self)
 
     # -- running ----------------------------------------------------------------

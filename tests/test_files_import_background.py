@@ -119,6 +119,23 @@ def test_a_points_import_cancelled_and_finished(window, fa, tmp_path, qtbot):
     assert window.curve.n == 10 and window.document.undo_label() == "Import 40 points" and not fa.errors
 
 
+@pytest.mark.parametrize("cancel", [True, False])
+def test_after_the_dialog_the_window_has_the_keyboard_again(make_window, tmp_path, qtbot, cancel):
+    window = make_window(active=True)
+    fa = window.file_actions
+    path = dxf_with([Curve([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], 3)], tmp_path / "big.dxf")
+    gate, fa.read_dxf_file = gated(fa, tmp_path, io.import_dxf)
+    fa.ask_import_path = lambda: path
+    fa.import_dxf_action.trigger()
+    dialog = shown_dialog(fa, qtbot)
+    qtbot.waitUntil(dialog.isActiveWindow)
+    if cancel:
+        click_cancel(dialog)
+    open_gate(gate)
+    qtbot.waitUntil(lambda: not fa.reader.busy)
+    qtbot.waitUntil(window.isActiveWindow)  # Esc, Delete and the shortcuts reach the editor again
+
+
 def test_a_reader_that_fails_or_dies_is_a_message_and_changes_nothing(window, fa, tmp_path, qtbot):
     path = dxf_with([Curve([[0, 0], [1, 1], [2, 0]], 2)], tmp_path / "one.dxf")
     before = state(window)
@@ -142,7 +159,7 @@ def message_box_of(qtbot, action):
         if not isinstance(box, QtWidgets.QMessageBox):
             QtCore.QTimer.singleShot(10, look)  # not up yet: look again at the next turns
             return
-        seen.update(text=box.text(), size=box.sizeHint(), title=box.windowTitle())
+        seen.update(text=box.text(), size=box.sizeHint(), title=box.windowTitle(), format=box.textFormat())
         box.done(0)
 
     QtCore.QTimer.singleShot(0, look)
@@ -180,5 +197,6 @@ def test_many_entity_kinds_are_listed_a_few_with_a_count(make_window, tmp_path, 
 
 def test_a_message_is_plain_text(make_window, qtbot):
     window = make_window()
-    seen = message_box_of(qtbot, lambda: window.file_actions.show_error("Cannot open", "f.txt: got '<b>x</b>'"))
-    assert seen["text"] == "f.txt: got '<b>x</b>'"
+    message = "<b>x</b> is not a number, line 3 of f.txt"  # a message that quotes a file first: never markup
+    seen = message_box_of(qtbot, lambda: window.file_actions.show_error("Cannot open", message))
+    assert seen["text"] == message and seen["format"] == QtCore.Qt.TextFormat.PlainText

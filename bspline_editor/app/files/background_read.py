@@ -229,8 +229,11 @@ class BackgroundRead(QtCore.QObject):
         dialog, self.dialog = self.dialog, None
         if dialog is not None:
             dialog.canceled.disconnect(self.cancel)
+            active = dialog.isActiveWindow() or dialog.wasCanceled()  # its Cancel button has hidden it already
             dialog.hide()
             dialog.deleteLater()
+            if active:  # the keyboard goes back to the window (not every platform does it for a dialog)
+                self.window.activateWindow()
         try:
             if then is not None:
                 then()
