@@ -50,11 +50,12 @@ def write_big_dxf(path: str, splines: int, points: int, degree: int = 3, seed: i
 
 
 def write_points_text(path: str, m: int, seed: int = 2) -> int:
-    """Write ``m`` points ``x, y`` (a noisy circle), one a line; returns the file's size."""
+    """Write ``m`` points ``x,y`` (a noisy circle of radius 900, whole numbers: 10^6 points stay under the
+    10 MB a points file may have), one a line; returns the file's size."""
     rng = np.random.default_rng(seed)
     a = np.sort(rng.uniform(0.0, 2 * np.pi, m))
-    xy = np.column_stack([np.cos(a), np.sin(a)]) * (3.0 + rng.uniform(-0.1, 0.1, (m, 1)))
-    np.savetxt(path, xy, fmt="%.17g", delimiter=", ", header="x, y", comments="")
+    xy = np.column_stack([np.cos(a), np.sin(a)]) * (900.0 + rng.uniform(-30.0, 30.0, (m, 1)))
+    np.savetxt(path, xy, fmt="%.0f", delimiter=",", header="x,y", comments="")
     return os.path.getsize(path)
 
 

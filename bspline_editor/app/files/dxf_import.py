@@ -49,6 +49,7 @@ class DxfImportActions:
     def _add_import_action(self, menu: QtWidgets.QMenu) -> None:
         self.reader = BackgroundRead(self.window)
         self.reader.ended.connect(self._reading_ended)
+        self.closing.connect(lambda clean: self.reader.cancel())  # a worker process ends with the window
         self.import_dxf_action = add_action(
             menu, self.window, "&Import DXF…", lambda: self.import_dxf(wait=False), (), "Open a SPLINE of a DXF file as the curve"
         )
