@@ -31,6 +31,7 @@ import contextlib
 import gc
 import multiprocessing
 import os
+import pickle
 import threading
 
 import numpy as np
@@ -96,8 +97,9 @@ class _ProcessJob:
 
     def _wait(self, deliver) -> None:
         try:
+            answer = self._receive.recv_bytes()  # waits without holding the interpreter
             with _collector_paused():
-                value, error = self._receive.recv()  # waits without holding the interpreter
+                value, error = pickle.loads(answer)
                 value = _frozen(value)
         except (EOFError, OSError):
             self._process.join()
