@@ -200,3 +200,11 @@ def test_a_message_is_plain_text(make_window, qtbot):
     message = "<b>x</b> is not a number, line 3 of f.txt"  # a message that quotes a file first: never markup
     seen = message_box_of(qtbot, lambda: window.file_actions.show_error("Cannot open", message))
     assert seen["text"] == message and seen["format"] == QtCore.Qt.TextFormat.PlainText
+
+
+def test_the_worker_process_loads_no_qt():
+    """The process that reads a large file imports only the reading side (fast to start, no window toolkit)."""
+    from test_core_no_qt import modules_loaded_by
+
+    loaded = modules_loaded_by("import bspline_editor.io.child_read, bspline_editor.io")
+    assert not {"PySide6", "shiboken6", "pyqtgraph"} & set(loaded)
