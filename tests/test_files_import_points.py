@@ -147,3 +147,32 @@ def test_a_cancelled_import_changes_nothing(window, tmp_path):
     imp.ask_import = lambda pts, name: None
     assert not imp.run()
     assert window.document.drawing is before
+
+
+@pytest.mark.parametrize("method", [1, 2])  # approximate by a number of control points, to a tolerance
+def test_the_dialog_s_fit_is_imported_not_fitted_again(window, tmp_path, qtbot, monkeypatch, method):
+    """OK in the real dialog imports the fit it measured: with 10^6 points a fit takes seconds."""
+    from PySide6 import QtCore, QtWidgets
+
+    from bspline_editor.app.files import import_points
+
+    calls = []
+    real = import_points.import_fit
+    monkeypatch.setattr(import_points, "import_fit", lambda pts, choice: calls.append(choice) or real(pts, choice))
+    path = write_points(tmp_path / "p.txt", uneven_data(80))
+    imp = importer(window)
+    imp.ask_points_path = lambda: path
+    shown = {}
+
+    def accept():
+        dialog = QtWidgets.QApplication.activeModalWidget()
+        if not isinstance(dialog, ImportPointsDialog):
+            QtCore.QTimer.singleShot(10, accept)  # not up yet
+            return
+        dialog.method_combo.setCurrentIndex(method)
+        shown.update(n=dialog.fit.n_control, calls=len(calls))
+        dialog.ok_button.click()
+
+    QtCore.QTimer.singleShot(0, accept)
+    assert imp.run()
+    assert len(calls) == shown["calls"] and window.curve.n == shown["n"]  # no fit after OK

@@ -153,6 +153,7 @@ class PointsImport(QtCore.QObject):
         self.document = window.document
         self.file_actions = file_actions
         self.points: np.ndarray | None = None  # the data of the last approximation, drawn as grey dots
+        self._dialog_fit = None  # (points, choice, fit) the import dialog accepted
         self.overlay = Markers("o", 4, brush=IMPORTED_COLOUR)
         self.overlay.setZValue(0.8)  # above the polygon, below the curve
         self.overlay.hide()
@@ -176,7 +177,10 @@ class PointsImport(QtCore.QObject):
 
     def ask_import(self, points: np.ndarray, name: str) -> ImportChoice | None:
         dialog = ImportPointsDialog(points, name, self.window)
-        return dialog.choice() if dialog.exec() == QtWidgets.QDialog.DialogCode.Accepted else None
+        if dialog.exec() != QtWidgets.QDialog.DialogCode.Accepted:
+            return None
+        self._dialog_fit = (points, dialog.choice(), dialog.fit)  # measured already: the import does not fit again
+        return dialog.choice()
 
     # -- the action ---------------------------------------------------------
     def run(self, path: str | None = None, wait: bool = True) -> bool:
@@ -203,11 +207,16 @@ class PointsImport(QtCore.QObject):
         if error is not None:
             self.file_actions.show_error("Cannot import points", error_message(path, error))
             return False
+        self._dialog_fit = None
         choice = self.ask_import(points, path)
+        known, self._dialog_fit = self._dialog_fit, None
         if choice is None:
             return False
         try:
-            fit = import_fit(points, choice)
+            if known is not None and known[0] is points and known[1] == choice and known[2] is not None:
+                fit = known[2]  # the dialog's fit of these points with these options (10^6 points: seconds saved)
+            else:
+                fit = import_fit(points, choice)
             drawing = imported_drawing(self.document.drawing, points, choice, fit)
             with self.window.through_points.leaving_on_purpose():  # new data, not an edit of the old ones
                 self.document.apply_drawing(drawing, f"Import {len(points)} points")
