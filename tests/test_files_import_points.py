@@ -42,13 +42,14 @@ def test_the_menu_has_the_import_action_and_the_view_toggle(window):
     assert toggle is not None and toggle in window.view_menu.actions() and not toggle.isEnabled()
 
 
-def test_importing_to_interpolate_gives_the_through_points_mode(window, tmp_path):
+def test_importing_to_interpolate_gives_the_through_points_mode(window, tmp_path, qtbot):
     points = uneven_data()
     path = write_points(tmp_path / "profile.txt", points)
     imp = importer(window)
     imp.ask_points_path = lambda: path
     imp.ask_import = lambda pts, name: ImportChoice("interpolate", 3, "chordal")
-    window.file_actions.import_points_action.trigger()
+    window.file_actions.import_points_action.trigger()  # read in the background: the menu returns at once
+    qtbot.waitUntil(lambda: not window.file_actions.reader.busy)
     doc = window.document
     assert doc.fit is not None and np.array_equal(doc.fit.points, points) and doc.fit.parametrization == "chordal"
     assert window.curve.n == len(points) and window.curve.degree == 3
@@ -216,3 +217,32 @@ def test_a_file_without_repeats_is_not_asked_about_them(window, tmp_path):
     imp.ask_drop_repeats = lambda question: pytest.fail(f"asked: {question}")
     imp.ask_import = lambda pts, name: ImportChoice("interpolate", 3)
     assert imp.run()
+
+
+@pytest.mark.parametrize("method", [1, 2])  # approximate by a number of control points, to a tolerance
+def test_the_dialog_s_fit_is_imported_not_fitted_again(window, tmp_path, qtbot, monkeypatch, method):
+    """OK in the real dialog imports the fit it measured: with 10^6 points a fit takes seconds."""
+    from PySide6 import QtCore, QtWidgets
+
+    from bspline_editor.app.files import import_points
+
+    calls = []
+    real = import_points.import_fit
+    monkeypatch.setattr(import_points, "import_fit", lambda pts, choice: calls.append(choice) or real(pts, choice))
+    path = write_points(tmp_path / "p.txt", uneven_data(80))
+    imp = importer(window)
+    imp.ask_points_path = lambda: path
+    shown = {}
+
+    def accept():
+        dialog = QtWidgets.QApplication.activeModalWidget()
+        if not isinstance(dialog, ImportPointsDialog):
+            QtCore.QTimer.singleShot(10, accept)  # not up yet
+            return
+        dialog.method_combo.setCurrentIndex(method)
+        shown.update(n=dialog.fit.n_control, calls=len(calls))
+        dialog.ok_button.click()
+
+    QtCore.QTimer.singleShot(0, accept)
+    assert imp.run()
+    assert len(calls) == shown["calls"] and window.curve.n == shown["n"]  # no fit after OK

@@ -72,6 +72,13 @@ class PointRows:
     lines: np.ndarray
     name: str = "points"
 
+    def __post_init__(self):
+        for array in (self.points, self.lines):
+            array.setflags(write=False)
+
+    def __reduce__(self):  # read-only again when it comes back from a worker process
+        return PointRows, (self.points, self.lines, self.name)
+
 
 def _is_number(text: str) -> bool:
     try:
@@ -239,8 +246,6 @@ def parse_points_rows(text: str, name: str = "points") -> PointRows:
         points, numbers = whole
     if len(points) < 2:
         raise DocumentError(f"{name}: a curve needs at least two data points, the file has {len(points)}")
-    points.setflags(write=False)
-    numbers.setflags(write=False)
     return PointRows(points, numbers, name)
 
 

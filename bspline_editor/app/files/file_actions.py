@@ -24,6 +24,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from ... import examples, io
 from ...core import Curve
 from ...editing.limits import load_editable
+from ...io.quoting import readable
 from ..widgets.menus import add_action
 from ..widgets.settings import default_settings
 from .curve_export import CurveExportActions
@@ -116,7 +117,7 @@ class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
         self._add_import_action(menu)
         self.points_import = PointsImport(window, self)
         self.import_points_action = action(
-            "&Import points…", self.points_import.run, [], "Read x, y rows from a text file: a curve through them or near them"
+            "&Import points…", lambda: self.points_import.run(wait=False), [], "Read x, y rows from a text file: a curve through them or near them"
         )
         menu.addSeparator()
         self.save_action = action("&Save", self.save, _standard_shortcuts(S.Save, "Ctrl+S"), "Save the document")
@@ -170,7 +171,10 @@ class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
         return path or None
 
     def show_error(self, title: str, message: str) -> None:
-        QtWidgets.QMessageBox.warning(self.window, title, message)
+        """A warning box with ``message`` cut to a readable size (:func:`bspline_editor.io.quoting.readable`), as plain text."""
+        box = QtWidgets.QMessageBox(QtWidgets.QMessageBox.Icon.Warning, title, readable(message), parent=self.window)
+        box.setTextFormat(QtCore.Qt.TextFormat.PlainText)  # a quoted "<b>" of a file is text, not markup
+        box.exec()
 
     def show_status(self, message: str) -> None:
         self.window.statusBar().showMessage(message, 8000)

@@ -14,7 +14,9 @@ Interpolation puts the document in the through-points mode on the data.
 An approximation gives an ordinary curve, and the data stay drawn as small grey
 dots in the curve plot until View > Show imported points hides them. A file that
 cannot be read shows its :class:`~bspline_editor.io.DocumentError` (which names
-the line) and changes nothing.
+the line) and changes nothing. The file is read in the background, as File ▸
+Import DXF… reads its file (:mod:`.background_read`): the window keeps answering,
+and Cancel in the progress dialog changes nothing.
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ from ...editing.imported import (
 from ...editing.through_points import data_size
 from ..plots.markers import Markers
 from ..widgets.boxes import double_spin_box, spin_box
+from .background_read import error_message
 
 __all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER"]
 
@@ -162,6 +165,7 @@ class PointsImport(QtCore.QObject):
         self.file_actions = file_actions
         self.points: np.ndarray | None = None  # the data of the last approximation, drawn as grey dots
         self.lines: np.ndarray | None = None  # the file's line of each point being imported
+        self._dialog_fit = None  # (points, choice, fit) the import dialog accepted
         self.overlay = Markers("o", 4, brush=IMPORTED_COLOUR)
         self.overlay.setZValue(0.8)  # above the polygon, below the curve
         self.overlay.hide()
@@ -175,6 +179,9 @@ class PointsImport(QtCore.QObject):
         window.view_menu.addAction(self.show_action)
         self.document.subscribe(self._on_change)
 
+    #: What reads a points file in the background: a module-level function (it may run in another process).
+    read_points_file = staticmethod(io.load_points_rows)
+
     # -- hooks (replace in tests and scripts) -------------------------------
     def ask_points_path(self) -> str | None:
         path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Import points", self.file_actions._folder(), POINTS_FILTER)
@@ -186,30 +193,52 @@ class PointsImport(QtCore.QObject):
 
     def ask_import(self, points: np.ndarray, name: str) -> ImportChoice | None:
         dialog = ImportPointsDialog(points, name, self.window, self.lines)
-        return dialog.choice() if dialog.exec() == QtWidgets.QDialog.DialogCode.Accepted else None
+        if dialog.exec() != QtWidgets.QDialog.DialogCode.Accepted:
+            return None
+        self._dialog_fit = (points, dialog.choice(), dialog.fit)  # measured already: the import does not fit again
+        return dialog.choice()
 
     # -- the action ---------------------------------------------------------
-    def run(self, path: str | None = None) -> bool:
-        """Import the points file at ``path`` (asked for when ``None``); False if cancelled or refused."""
+    def run(self, path: str | None = None, wait: bool = True) -> bool:
+        """Import the points file at ``path`` (asked for when ``None``); False if cancelled or refused.
+
+        The file is read in the background (``file_actions.reader``). With ``wait`` (scripts, tests) this
+        returns when the import ended; without (the menu) it returns True once the read started.
+        """
         if path is None:
             path = self.ask_points_path()
             if not path:
                 return False
-        try:
-            rows = io.load_points_rows(path)
-        except io.DocumentError as exc:
-            self.file_actions.show_error("Cannot import points", str(exc))
+        outcome = []
+        done = lambda value, error: outcome.append(self._read(path, value, error))
+        if not self.file_actions.start_reading("Import points", path, self.read_points_file, done):
+            return False
+        if not wait:
+            return True
+        self.file_actions.reader.wait()
+        return bool(outcome and outcome[0])
+
+    def _read(self, path: str, rows, error) -> bool:
+        """On the GUI thread: the file was read (``rows``: :class:`~bspline_editor.io.PointRows`) or failed
+        (``error``); offer to drop repeated points, ask how to fit, then fit."""
+        if error is not None:
+            self.file_actions.show_error("Cannot import points", error_message(path, error))
             return False
         points, lines = rows.points, rows.lines
         question = drop_repeats_question(points, lines, os.path.basename(path))
         if question is not None and self.ask_drop_repeats(question):
             points, lines = drop_repeats(points, lines)
         self.lines = lines
+        self._dialog_fit = None
         choice = self.ask_import(points, path)
+        known, self._dialog_fit = self._dialog_fit, None
         if choice is None:
             return False
         try:
-            fit = import_fit(points, choice)
+            if known is not None and known[0] is points and known[1] == choice and known[2] is not None:
+                fit = known[2]  # the dialog's fit of these points with these options (10^6 points: seconds saved)
+            else:
+                fit = import_fit(points, choice)
             drawing = imported_drawing(self.document.drawing, points, choice, fit)
             with self.window.through_points.leaving_on_purpose():  # new data, not an edit of the old ones
                 self.document.apply_drawing(drawing, f"Import {len(points)} points")
