@@ -330,7 +330,7 @@ def test_files_that_are_not_dxf(tmp_path):
 
 
 def test_a_file_too_large_is_refused_before_it_is_read(tmp_path, monkeypatch):
-    import bspline_editor.io.dxf as dxf
+    import bspline_editor.io.dxf_read as dxf
 
     path = tmp_path / "big.dxf"
     io.export_dxf(examples.figure_6_7(), path)

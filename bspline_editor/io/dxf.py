@@ -33,17 +33,9 @@ are written in the shortest form that reads back as the same double (Python's
 ``repr``), so they read back exactly. Drawing units
 are left unset (``$INSUNITS`` 0): coordinates are the curve's own.
 
-**What is read.** :func:`import_dxf` takes every SPLINE of the model space. Control
-points, knots and weights are taken exactly (no knots: clamped uniform ones; the
-ObjectARX periodic form with ``n + 1`` knots and flag 2 becomes a closed curve). A
-clamped spline with flag 1 (closed) whose ends meet becomes the smoothest closed
-curve whose clamped form it is
-(:func:`bspline_editor.core.clamping.closed_from_clamped`): a curve this module
-wrote comes back with its own points and knots, to rounding; a closed outline with a
-corner where its ends meet gets a ``d``-fold knot there. A
-spline given only by fit points is interpolated by
-:func:`bspline_editor.core.fitting.interpolation` (chordal parameters, closed when
-flag 1 is set); its end tangents are not used.
+**What is read.** :func:`import_dxf` (from :mod:`.dxf_read`) takes every SPLINE of
+the model space, read as the program that wrote it draws it: a curve this module
+wrote comes back with its own points and knots, to rounding.
 """
 
 from __future__ import annotations
@@ -51,32 +43,19 @@ from __future__ import annotations
 import io as _io
 import math
 import os
-from pathlib import Path
 
 import numpy as np
 
-from ..core import Curve, clamped_uniform_knots
+from ..core import Curve
 from ..core.approximation import polyline_within
-from ..core.clamping import clamped, closed_from_clamped
-from ..core.fitting import interpolation
-from ..core.periodic import period_knots
-from .errors import DocumentError
+from ..core.clamping import clamped
+from .dxf_read import CLOSED, MAX_DXF_BYTES, PERIODIC, RATIONAL, ImportedSplines, _ezdxf, import_dxf
 from .export_result import ExportResult
 from .files import write_atomic
 
-__all__ = ["MAX_DXF_BYTES", "export_dxf", "import_dxf", "knot_tolerance"]
-
-#: No DXF file larger than this is read (CAD files are larger than documents).
-MAX_DXF_BYTES = 64 * 1024 * 1024
-
-CLOSED, PERIODIC, RATIONAL = 1, 2, 4
-_BINARY_SENTINEL = b"AutoCAD Binary DXF"
-
-
-def _ezdxf():
-    import ezdxf
-
-    return ezdxf
+__all__ = [
+    "CLOSED", "MAX_DXF_BYTES", "PERIODIC", "RATIONAL", "ImportedSplines", "export_dxf", "import_dxf", "knot_tolerance",
+]
 
 
 def knot_tolerance(knots) -> float:
@@ -133,143 +112,3 @@ def export_dxf(curve: Curve, path, polyline_tolerance=None) -> ExportResult:
     return ExportResult(
         path, "DXF polyline", False, approx.max_deviation, approx.tolerance, len(approx.points), "vertices"
     )
-
-
-# -- reading ------------------------------------------------------------------------------
-
-
-def _check_file(path) -> str:
-    """The file's name, after refusing a missing, oversized, empty or truncated file."""
-    p = Path(path)
-    name = str(p)
-    try:
-        if not p.exists():
-            raise DocumentError(f"{name}: no such file")
-        if not p.is_file():
-            raise DocumentError(f"{name}: not a file")
-        size = p.stat().st_size
-        if size > MAX_DXF_BYTES:
-            raise DocumentError(
-                f"{name}: the file is {size / 1e6:.1f} MB, larger than the {MAX_DXF_BYTES // (1024 * 1024)} MB "
-                "a DXF file may have here"
-            )
-        with open(p, "rb") as f:
-            head = f.read(64)
-            f.seek(max(0, size - 256))
-            tail = f.read()
-    except DocumentError:
-        raise
-    except OSError as exc:
-        raise DocumentError(f"{name}: cannot read the file: {exc.strerror or exc}") from None
-    if not head.strip():
-        raise DocumentError(f"{name}: the file is empty")
-    if not head.startswith(_BINARY_SENTINEL):
-        blank = b" \t\r\x00\x1a"  # some writers pad the end with NULs or a DOS end-of-file byte
-        lines = [line.strip(blank) for line in tail.split(b"\n") if line.strip(blank)]
-        if lines[-2:] != [b"0", b"EOF"]:
-            raise DocumentError(
-                f"{name}: not a complete DXF file: it does not end with the end-of-file marker "
-                "(group 0 'EOF'); it may be truncated, or not DXF at all"
-            )
-    return name
-
-
-def _read_document(path):
-    name = _check_file(path)
-    ezdxf = _ezdxf()
-    try:
-        return name, ezdxf.readfile(path)
-    except ezdxf.DXFError as exc:
-        raise DocumentError(f"{name}: not a valid DXF file: {exc}") from None
-    except OSError as exc:
-        raise DocumentError(f"{name}: cannot read the file: {exc.strerror or exc}") from None
-    except Exception as exc:  # a third-party parser on any input: whatever it raises is a bad file
-        raise DocumentError(f"{name}: not a readable DXF file ({type(exc).__name__}: {exc})") from None
-
-
-def _planar(name: str, label: str, xyz: np.ndarray, what: str) -> np.ndarray:
-    """The ``(m, 2)`` xy coordinates of points that lie in one plane ``z = const``; else ``DocumentError``."""
-    if not np.all(np.isfinite(xyz)):
-        raise DocumentError(f"{name}: {label}: its {what} are not all finite numbers")
-    z = xyz[:, 2]
-    extent = float(np.ptp(xyz[:, :2], axis=0).max()) if len(xyz) > 1 else 0.0
-    if np.ptp(z) > 1e-9 * max(extent, 1.0):
-        raise DocumentError(
-            f"{name}: {label} is not a curve in the xy plane: its {what} have z from {z.min():.6g} to {z.max():.6g}"
-        )
-    return np.ascontiguousarray(xyz[:, :2])
-
-
-def _from_control_points(name, label, spline, d: int) -> Curve:
-    points = _planar(name, label, np.asarray(spline.control_points, dtype=float).reshape(-1, 3), "control points")
-    n = len(points)
-    knots = np.asarray(spline.knots, dtype=float)
-    weights = np.asarray(spline.weights, dtype=float)
-    if weights.size and weights.size != n:
-        raise DocumentError(f"{name}: {label} has {weights.size} weights for {n} control points")
-    w = weights if weights.size else None
-    flags = int(spline.dxf.flags)
-    if n < d + 1:
-        raise DocumentError(f"{name}: {label} has {n} control points, fewer than degree {d} + 1")
-    if knots.size == 0:
-        return Curve(points, d, clamped_uniform_knots(n, d), weights=w)
-    if knots.size == n + 1 and flags & PERIODIC:
-        return Curve(points, d, period_knots(knots, d), closed=True, weights=w)
-    if knots.size != n + d + 1:
-        raise DocumentError(
-            f"{name}: {label} has {knots.size} knots, but {n} control points of degree {d} need n + d + 1 = {n + d + 1}"
-        )
-    curve = Curve(points, d, knots, weights=w)
-    if flags & CLOSED:  # closed and clamped, as we write it: closed again if the seam is smooth
-        return closed_from_clamped(curve) or curve
-    return curve
-
-
-def _from_fit_points(name, label, spline, d: int) -> Curve:
-    points = _planar(name, label, np.asarray(spline.fit_points, dtype=float).reshape(-1, 3), "fit points")
-    closed = bool(int(spline.dxf.flags) & CLOSED)
-    if closed and len(points) > 1 and np.array_equal(points[0], points[-1]):
-        points = points[:-1]
-    if len(points) < 2:
-        raise DocumentError(f"{name}: {label} has {len(points)} fit point(s); a curve needs at least 2")
-    degree = min(d, len(points) - 1)
-    return interpolation(points, degree, "chordal", closed=closed).curve
-
-
-def _spline_curve(name: str, index: int, spline) -> Curve:
-    handle = spline.dxf.get("handle", "?")
-    label = f"SPLINE {index + 1} (handle {handle})"
-    d = int(spline.dxf.get("degree", 3))
-    if d < 1:
-        raise DocumentError(f"{name}: {label} has degree {d}; a curve needs degree 1 or more")
-    try:
-        if len(spline.control_points):
-            return _from_control_points(name, label, spline, d)
-        if len(spline.fit_points):
-            return _from_fit_points(name, label, spline, d)
-    except ValueError as exc:
-        if isinstance(exc, DocumentError):
-            raise
-        raise DocumentError(f"{name}: {label}: {exc}") from None
-    raise DocumentError(f"{name}: {label} has neither control points nor fit points")
-
-
-def import_dxf(path) -> list[Curve]:
-    """Every SPLINE of the model space of the DXF file ``path`` as a :class:`Curve`, in file order.
-
-    Refused with a :class:`DocumentError` naming the problem: a missing or
-    unreadable file, one over :data:`MAX_DXF_BYTES`, one that is not DXF or is
-    truncated, no SPLINE in the model space, or a spline that is not a valid
-    planar curve (wrong numbers of knots or weights, decreasing knots, weights
-    not positive, points not in one plane ``z = const``).
-    """
-    name, doc = _read_document(path)
-    msp = doc.modelspace()
-    splines = list(msp.query("SPLINE"))
-    if not splines:
-        found: dict[str, int] = {}
-        for entity in msp:
-            found[entity.dxftype()] = found.get(entity.dxftype(), 0) + 1
-        what = ", ".join(f"{count} {kind}" for kind, count in sorted(found.items())) or "nothing"
-        raise DocumentError(f"{name}: no SPLINE entity in the model space (it holds {what})")
-    return [_spline_curve(name, i, s) for i, s in enumerate(splines)]
