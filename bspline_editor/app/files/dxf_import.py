@@ -5,8 +5,9 @@ file is read by :func:`bspline_editor.io.import_dxf`; with several splines the
 user picks one (``ask_dxf_spline``, a small list of degree and control points).
 Importing asks about unsaved changes as File ▸ Open does and then replaces the
 document in one step (an untitled document: the DXF file is not a
-``.bspline.json``). Any problem shows its message and leaves the open document
-as it was.
+``.bspline.json``). The status bar says what was imported, and how a spline
+whose form the file leaves uncertain was read (the import's note). Any problem
+shows its message and leaves the open document as it was.
 """
 
 from __future__ import annotations
@@ -79,7 +80,9 @@ class DxfImportActions:
             return False
         self.document.replace(curve, None)
         of = f" {index + 1} of {len(curves)}" if len(curves) > 1 else ""
+        notes = getattr(curves, "notes", ())  # how an uncertain form was read (io.dxf_read.ImportedSplines)
+        note = f". {notes[index]}" if index < len(notes) and notes[index] else ""
         self.show_status(
-            f"Imported spline{of} from {os.path.basename(path)}: degree {curve.degree}, {curve.n} control points"
+            f"Imported spline{of} from {os.path.basename(path)}: degree {curve.degree}, {curve.n} control points{note}"
         )
         return True

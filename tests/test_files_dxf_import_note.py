@@ -1,0 +1,51 @@
+"""File ▸ Import DXF… through the real window: the status bar says how a spline whose closed form the file
+leaves to the reader was read (the import's note), and says nothing more for an ordinary spline."""
+
+import ezdxf
+
+from bspline_editor.io.dxf import CLOSED
+
+
+def closed_spline_file(path, knots, flags):
+    doc = ezdxf.new("R2010")
+    s = doc.modelspace().add_spline()
+    s.dxf.degree = 3
+    s.dxf.flags = flags
+    s.control_points = [(0, 0, 0), (4, -1, 0), (7, 1, 0), (6, 5, 0), (2, 6, 0), (-1, 3, 0)]
+    s.knots = knots
+    doc.saveas(path)
+    return str(path)
+
+
+def status(window) -> str:
+    return window.statusBar().currentMessage()
+
+
+def import_answered(window, path, qtbot):
+    fa = window.file_actions
+    fa.ask_save_changes = lambda doing: "discard"
+    fa.errors = []
+    fa.show_error = lambda title, message: fa.errors.append((title, message))
+    fa.import_dxf(path)
+    qtbot.waitUntil(lambda: "Imported spline" in status(window) or bool(fa.errors))
+    assert not fa.errors
+
+
+def test_a_librecad_closed_spline_says_how_it_was_closed(window, qtbot, tmp_path):
+    knots = [0, 0, 0, 0, 1 / 3, 2 / 3, 1, 1, 1, 1]  # as LibreCAD writes them
+    import_answered(window, closed_spline_file(tmp_path / "lc.dxf", knots, 11), qtbot)
+    assert window.curve.closed
+    assert "closed as LibreCAD draws it" in status(window)
+
+
+def test_an_uncertain_closed_flag_says_the_spline_is_open(window, qtbot, tmp_path):
+    knots = [0, 0, 0, 0, 0.1, 0.5, 1, 1, 1, 1]
+    import_answered(window, closed_spline_file(tmp_path / "odd.dxf", knots, CLOSED), qtbot)
+    assert not window.curve.closed
+    assert "imported open" in status(window)
+
+
+def test_an_ordinary_spline_has_no_note(window, qtbot, tmp_path):
+    knots = [0, 0, 0, 0, 1 / 3, 2 / 3, 1, 1, 1, 1]
+    import_answered(window, closed_spline_file(tmp_path / "open.dxf", knots, 8), qtbot)
+    assert status(window).endswith("degree 3, 6 control points")
