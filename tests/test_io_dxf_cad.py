@@ -9,7 +9,6 @@
 * blanks before the first group: read.
 """
 
-import io as _io
 from pathlib import Path
 
 import ezdxf
@@ -186,6 +185,12 @@ def test_a_closed_spline_as_librecad_writes_it_is_closed_as_librecad_draws_it(tm
     assert "LibreCAD" in curves.notes[0]
 
 
+def test_librecad_knots_written_with_six_digits_are_still_uniform(tmp_path):
+    knots = [float(f"{k:.6g}") for k in librecad_knots(len(HEXAGON), 3)]
+    (curve,) = io.import_dxf(dxf_file(tmp_path / "lc6.dxf", librecad_spline(HEXAGON, 3, knots=knots)))
+    assert curve == Curve(HEXAGON, 3, closed=True)
+
+
 def test_a_closed_flag_with_open_ends_and_uneven_knots_is_imported_open_with_a_note(tmp_path):
     knots = [0, 0, 0, 0, 0.1, 0.5, 1, 1, 1, 1]  # not LibreCAD's: the closed form is not known
     path = dxf_file(tmp_path / "odd.dxf", librecad_spline(HEXAGON, 3, knots=knots, flags=CLOSED))
@@ -298,3 +303,13 @@ def test_a_file_of_many_blanks_is_empty(tmp_path):
     path.write_bytes(b" \n\t\r\n" * 40_000)
     with pytest.raises(io.DocumentError, match="empty"):
         io.import_dxf(path)
+
+
+def test_a_header_less_file_that_cannot_be_read_as_r2000_is_refused_for_its_missing_header(tmp_path, monkeypatch):
+    import bspline_editor.io.dxf_read as dxf_read
+
+    bare = tmp_path / "bare.dxf"
+    bare.write_text(entities_only(dxf_file(tmp_path / "full.dxf", two_splines)))
+    monkeypatch.setattr(dxf_read, "_R2000_HEADER", "  0\nSECTION\n  2\nHEADER\n")  # a header ezdxf refuses
+    with pytest.raises(io.DocumentError, match="has no HEADER section, and DXF R12 has no SPLINE"):
+        io.import_dxf(bare)

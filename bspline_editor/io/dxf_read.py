@@ -152,7 +152,10 @@ def _read_document(path):
         has_header = _HEADER_SECTION.search(text) is not None
         if not has_header and re.search(r"^[ \t]*SPLINE[ \t]*$", text, re.M):
             # ezdxf takes a file without a header for R12 and drops every group R12 lacks: read it as R2000
-            return name, ezdxf.read(_io.StringIO(_R2000_HEADER + text))
+            try:
+                return name, ezdxf.read(_io.StringIO(_R2000_HEADER + text))
+            except ezdxf.DXFError:
+                pass  # read as it is, below: its own error, or its SPLINEs refused
         doc = ezdxf.read(_io.StringIO(text))
     except ezdxf.DXFError as exc:
         lacks = "" if has_header else " (the file has no HEADER section)"
@@ -162,9 +165,9 @@ def _read_document(path):
     except Exception as exc:  # a third-party parser on any input: whatever it raises is a bad file
         raise DocumentError(f"{name}: not a readable DXF file ({type(exc).__name__}: {exc})") from None
     if doc.dxfversion == _R12 and _has_splines(doc):
+        why = f"its header gives DXF version R12 ({_R12})" if has_header else "the file has no HEADER section"
         raise DocumentError(
-            f"{name}: its header gives DXF version R12 ({_R12}), which has no SPLINE entity: "
-            "the splines' degree and flags cannot be read"
+            f"{name}: {why}, and DXF R12 has no SPLINE entity: the splines' degree and flags cannot be read"
         )
     return name, doc
 
@@ -191,10 +194,10 @@ def _ends_meet(points: np.ndarray) -> bool:
 
 
 def _uniform_inside(curve: Curve) -> bool:
-    """True when the knots of the domain are evenly spaced (to rounding of the written decimals)."""
+    """True when the knots of the domain are evenly spaced, to the rounding of knots written with 6 digits."""
     d, n = curve.degree, curve.n
     steps = np.diff(curve.knots[d : n + 1])
-    return bool(np.all(steps > 0) and np.ptp(steps) <= 1e-9 * (curve.knots[n] - curve.knots[d]))
+    return bool(np.all(steps > 0) and np.ptp(steps) <= 1e-5 * (curve.knots[n] - curve.knots[d]))
 
 
 def _closed_clamped(label: str, curve: Curve) -> tuple[Curve, str]:
