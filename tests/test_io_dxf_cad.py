@@ -210,14 +210,23 @@ def test_a_closed_spline_whose_ends_meet_is_closed_from_its_clamped_form(tmp_pat
 
 
 @needs_samples
-def test_the_qcad_sample_is_drawn_as_ezdxf_draws_it():
-    curves = io.import_dxf(QCAD)
-    entities = list(ezdxf.readfile(QCAD).modelspace().query("SPLINE"))
-    assert len(curves) == len(entities) == 8
+@pytest.mark.parametrize(
+    "sample,count",
+    [
+        (QCAD.name, 8),  # open and closed (flags 11, ends meeting), degrees 1 to 5
+        ("skymakerolof-squircle2-AC1018-rational-periodic-quadratic.dxf", 1),  # AutoCAD's periodic form
+        ("inkscape-dxf_outlines-R14.dxf", 19),
+    ],
+)
+def test_the_samples_are_drawn_as_ezdxf_draws_them(sample, count):
+    path = SAMPLES / sample
+    curves = io.import_dxf(path)
+    entities = list(ezdxf.readfile(path).modelspace().query("SPLINE"))
+    assert len(curves) == len(entities) == count
     for curve, entity in zip(curves, entities):
         assert curve.closed == bool(entity.dxf.flags & CLOSED)  # the closed ones meet at their ends
         assert distance_to_tool(curve, entity.construction_tool()) <= 1e-12
-    assert curves.notes == ("",) * 8
+    assert curves.notes == ("",) * count
 
 
 def test_an_ordinary_import_has_no_notes(tmp_path):
