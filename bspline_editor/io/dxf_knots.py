@@ -25,9 +25,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..core import Curve
-from ..core.clamping import closed_from_clamped, end_points, is_clamped, outer_knots, with_outer_knots
+from ..core.clamping import end_points, is_clamped, outer_knots, with_outer_knots
 
-__all__ = ["APPID", "write_outer_knots", "read_outer_knots", "curve_back"]
+__all__ = ["APPID", "own_curve", "read_outer_knots", "write_outer_knots"]
 
 #: The XDATA application name of the outer knots.
 APPID = "BSPLINE_EDITOR"
@@ -83,16 +83,12 @@ def read_outer_knots(spline) -> tuple[np.ndarray, ...] | None:
     return parts[0], parts[1], points.reshape(-1, 2), weights
 
 
-def curve_back(curve: Curve, spline, closed: bool) -> Curve:
-    """The curve a clamped SPLINE read as ``curve`` stands for: with its outer knots, if it carries them and they fit;
-    else closed again by :func:`~bspline_editor.core.clamping.closed_from_clamped` when ``closed``; else ``curve``."""
+def own_curve(curve: Curve, spline, closed: bool) -> Curve | None:
+    """The curve this editor wrote as the clamped SPLINE read as ``curve``: with its outer knots and end points,
+    if the spline carries them (:func:`write_outer_knots`) and they still fit it; else ``None``."""
     outer = read_outer_knots(spline)
-    if outer is not None:
-        before, after, *ends = outer
-        points, weights = ends if ends else (None, None)
-        own = with_outer_knots(curve, before, after, closed=closed, points=points, weights=weights)
-        if own is not None:
-            return own
-    if closed:
-        return closed_from_clamped(curve) or curve
-    return curve
+    if outer is None:
+        return None
+    before, after, *ends = outer
+    points, weights = ends if ends else (None, None)
+    return with_outer_knots(curve, before, after, closed=closed, points=points, weights=weights)
