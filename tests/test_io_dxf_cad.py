@@ -21,7 +21,11 @@ from bspline_editor.core import Curve
 from bspline_editor.io.dxf import CLOSED, PERIODIC
 from exchange_checks import size_of
 
-SAMPLES = Path("/work/shared/cad-samples")
+# the DXF files other programs wrote: shared/ beside the checkout (as CI lays it out), or the workplace's
+SAMPLES = next(
+    (p for p in (Path(__file__).resolve().parents[2] / "shared" / "cad-samples", Path("/work/shared/cad-samples")) if p.is_dir()),
+    Path("/work/shared/cad-samples"),
+)
 BLOCKS = SAMPLES / "skymakerolof-entities-AC1024-splines-in-blocks.dxf"  # written by AutoCAD (AC1024)
 QCAD = SAMPLES / "qcad-AC1027-explode-splines-deg1-5.dxf"
 needs_samples = pytest.mark.skipif(not BLOCKS.exists() or not QCAD.exists(), reason="CAD samples not present")
