@@ -123,14 +123,13 @@ def double_click(plot_widget, point: QtCore.QPoint, wait_ms: float = 15.0) -> No
     pause(wait_ms)
 
 
-def wheel(plot_widget, point: QtCore.QPoint, steps: int, modifiers=NO_MODIFIER) -> None:
-    """Turn the wheel by ``steps`` notches (positive: away from the user, zoom in) over ``point``."""
+def _wheel_event(widget, point: QtCore.QPoint, steps: int, modifiers):
+    """The event of ``steps`` notches of the wheel over ``point`` of ``widget``, as the mouse sends it."""
     from PySide6 import QtGui
 
-    viewport = plot_widget.viewport()
-    event = QtGui.QWheelEvent(
+    return QtGui.QWheelEvent(
         QtCore.QPointF(point),
-        QtCore.QPointF(viewport.mapToGlobal(point)),
+        QtCore.QPointF(widget.mapToGlobal(point)),
         QtCore.QPoint(0, 0),
         QtCore.QPoint(0, 120 * int(steps)),
         QtCore.Qt.MouseButton.NoButton,
@@ -138,7 +137,12 @@ def wheel(plot_widget, point: QtCore.QPoint, steps: int, modifiers=NO_MODIFIER) 
         QtCore.Qt.ScrollPhase.NoScrollPhase,
         False,
     )
-    QtWidgets.QApplication.sendEvent(viewport, event)
+
+
+def wheel(plot_widget, point: QtCore.QPoint, steps: int, modifiers=NO_MODIFIER) -> None:
+    """Turn the wheel by ``steps`` notches (positive: away from the user, zoom in) over ``point``."""
+    viewport = plot_widget.viewport()
+    QtWidgets.QApplication.sendEvent(viewport, _wheel_event(viewport, point, steps, modifiers))
 
 
 def wheel_over(widget, point: QtCore.QPoint, steps: int, modifiers=NO_MODIFIER):
@@ -149,21 +153,10 @@ def wheel_over(widget, point: QtCore.QPoint, steps: int, modifiers=NO_MODIFIER):
     passes on a wheel event from the mouse (``QApplication::notify``; an event sent from code goes to
     its receiver only).
     """
-    from PySide6 import QtGui
-
     target = widget.childAt(point) or widget
     pos = target.mapFrom(widget, point) if target is not widget else QtCore.QPoint(point)
     while target is not None:
-        event = QtGui.QWheelEvent(
-            QtCore.QPointF(pos),
-            QtCore.QPointF(target.mapToGlobal(pos)),
-            QtCore.QPoint(0, 0),
-            QtCore.QPoint(0, 120 * int(steps)),
-            QtCore.Qt.MouseButton.NoButton,
-            modifiers,
-            QtCore.Qt.ScrollPhase.NoScrollPhase,
-            False,
-        )
+        event = _wheel_event(target, pos, steps, modifiers)
         handled = QtWidgets.QApplication.sendEvent(target, event)  # (False from a disabled widget: not taken)
         if handled and event.isAccepted():
             return target

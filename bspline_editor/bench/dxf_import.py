@@ -12,13 +12,12 @@ as one from another program (the seam solved for by ``closed_from_clamped``).
 
 from __future__ import annotations
 
-import gc
 import json
 import os
-import statistics
 import sys
 import tempfile
-import time
+
+from .timing import median_ms
 
 __all__ = ["TARGET_MS", "import_closed_ms", "main"]
 
@@ -51,18 +50,7 @@ def import_closed_ms(n: int = 10_000, repeats: int = 5, xdata: bool = True) -> f
         (curve,) = io.import_dxf(path)  # warm-up, and the work is what it should be
         if not (curve.closed and curve.n == n):
             raise AssertionError(f"the closed spline came back with closed={curve.closed}, n={curve.n}")
-        times = []
-        enabled = gc.isenabled()
-        gc.disable()
-        try:
-            for _ in range(max(1, int(repeats))):
-                start = time.perf_counter()
-                io.import_dxf(path)
-                times.append(time.perf_counter() - start)
-        finally:
-            if enabled:
-                gc.enable()
-    return 1e3 * statistics.median(times)
+        return median_ms(lambda: io.import_dxf(path), repeats)
 
 
 def main(argv=None) -> int:

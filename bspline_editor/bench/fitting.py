@@ -21,15 +21,14 @@ scipy, no Qt.
 
 from __future__ import annotations
 
-import gc
 import json
 import os
-import statistics
 import sys
 import tempfile
-import time
 
 import numpy as np
+
+from .timing import median_ms
 
 __all__ = ["data", "interpolate_10k_ms", "parse_points_1m_ms", "points_text", "run", "main"]
 
@@ -48,18 +47,7 @@ def interpolate_10k_ms(closed: bool = False, repeats: int = 7) -> float:
 
     points = data()
     interpolate(points, 3, "centripetal", closed)  # warm-up
-    times = []
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        for _ in range(max(1, int(repeats))):
-            start = time.perf_counter()
-            interpolate(points, 3, "centripetal", closed)
-            times.append(time.perf_counter() - start)
-    finally:
-        if enabled:
-            gc.enable()
-    return 1e3 * statistics.median(times)
+    return median_ms(lambda: interpolate(points, 3, "centripetal", closed), repeats)
 
 
 def points_text(m: int = 10**6) -> str:
@@ -76,16 +64,12 @@ def parse_points_1m_ms(repeats: int = 3, m: int = 10**6) -> float:
     try:
         with open(path, "w", encoding="utf-8") as f:
             f.write(points_text(m))
-        times = []
-        for _ in range(max(1, int(repeats))):
-            start = time.perf_counter()
-            rows = load_points_rows(path)
-            times.append(time.perf_counter() - start)
-            assert len(rows.points) == m
+        if len(load_points_rows(path).points) != m:  # the work is what it should be
+            raise AssertionError(f"the file of {m} rows did not read as {m} points")
+        return median_ms(lambda: load_points_rows(path), repeats)
     finally:
         os.unlink(path)
         os.rmdir(folder)
-    return 1e3 * statistics.median(times)
 
 
 def run(repeats: int = 7) -> dict:
