@@ -62,7 +62,7 @@ class CurveChange:
             return LAYOUT_CHANGE
         knots = _NONE if old.knots is new.knots else frozen(np.flatnonzero(old.knots != new.knots))
         points = _NONE if old.points is new.points else frozen(moved_rows(old.points, new.points))
-        same_weights = old._weights is new._weights  # noqa: SLF001 - both None (all ones) or one shared array
+        same_weights = old.given_weights is new.given_weights  # both None (all ones) or one shared array
         weights = _NONE if same_weights else frozen(np.flatnonzero(old.weights != new.weights))
         return cls(False, knots, points, weights)
 

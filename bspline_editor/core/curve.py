@@ -163,10 +163,11 @@ class Curve(ShapeEditing):
     @property
     def weights(self) -> np.ndarray:
         """The ``(n,)`` weights ``w_i`` (all ones when none were given)."""
-        if self._weights is None:
-            ones = np.ones(self.n)
-            ones.setflags(write=False)
-            return ones
+        return self._weights if self._weights is not None else frozen(np.ones(self.n))
+
+    @property
+    def given_weights(self) -> np.ndarray | None:
+        """The weights the curve was made with, ``None`` when none were given (all ones)."""
         return self._weights
 
     @property

@@ -56,30 +56,30 @@ class ShapeEditing:
     # -- the rows the operations transform, and the curves they make --
     def _edit_rows(self) -> np.ndarray:
         """The ``n`` rows a shape operation transforms: the points, or a rational curve's homogeneous rows."""
-        if not self._rational:
-            return self._points
-        return homogeneous(self._points, self.weights, weight_scale(self.weights))
+        if not self.rational:
+            return self.points
+        return homogeneous(self.points, self.weights, weight_scale(self.weights))
 
     def _edited(self, knots: np.ndarray, rows: np.ndarray, degree: int | None = None) :
         """The curve of a shape operation's result rows (valid by construction: nothing re-checked but new weights)."""
-        degree = self._degree if degree is None else degree
-        if not self._rational:
-            weights = None if self._weights is None else np.full(len(rows), self._weights[0])
-            return type(self).construct_fast(rows, degree, knots, self._closed, weights=weights)
+        degree = self.degree if degree is None else degree
+        if not self.rational:
+            weights = None if self.given_weights is None else np.full(len(rows), self.given_weights[0])
+            return type(self).construct_fast(rows, degree, knots, self.closed, weights=weights)
         w = rows[:, 2]
         if not np.all(np.isfinite(w) & (w > 0)):
             i = int(np.argmin(np.isfinite(w) & (w > 0)))
             raise ValueError(f"the result would have weight {i} = {w[i] / weight_scale(self.weights)}, not positive")
         points = rows[:, :2] / w[:, None]
-        return type(self).construct_fast(points, degree, knots, self._closed, weights=w / weight_scale(self.weights))
+        return type(self).construct_fast(points, degree, knots, self.closed, weights=w / weight_scale(self.weights))
 
     def _point_rows(self) -> np.ndarray:
         """Rows that carry each point with its weight, for operations that insert or delete whole points."""
-        if self._weights is None:
-            return self._points
-        return np.column_stack([self._points, self._weights])
+        if self.given_weights is None:
+            return self.points
+        return np.column_stack([self.points, self.given_weights])
 
     def _from_point_rows(self, knots: np.ndarray, rows: np.ndarray) :
         if rows.shape[1] == 2:
-            return type(self).construct_fast(rows, self._degree, knots, self._closed)
-        return type(self).construct_fast(rows[:, :2].copy(), self._degree, knots, self._closed, weights=rows[:, 2].copy())
+            return type(self).construct_fast(rows, self.degree, knots, self.closed)
+        return type(self).construct_fast(rows[:, :2].copy(), self.degree, knots, self.closed, weights=rows[:, 2].copy())

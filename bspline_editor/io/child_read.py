@@ -21,7 +21,7 @@ __all__ = ["portable_error", "run_reader"]
 
 
 def _curve_parts(curve: Curve):
-    weights = curve._weights  # None when the reader gave none: the curve comes back as it was made
+    weights = curve.given_weights  # None when the reader gave none: the curve comes back as it was made
     return Curve.construct_fast, (np.asarray(curve.points), curve.degree, np.asarray(curve.knots), curve.closed, None, weights)
 
 
