@@ -35,7 +35,8 @@ def suggested_tolerance(curve) -> float:
 
 
 class CurveExportActions:
-    """The Export submenu's actions and the curve exports (a mixin of FileActions)."""
+    """The Export submenu's actions and the curve exports (a mixin of FileActions).
+    It uses only what :class:`.host.FileHost` declares of the object it is part of."""
 
     #: The :class:`~bspline_editor.io.ExportResult` of the last DXF or SVG export (``None`` before one).
     last_export = None

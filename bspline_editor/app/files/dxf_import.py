@@ -42,7 +42,8 @@ def describe_curve(index: int, curve) -> str:
 
 
 class DxfImportActions:
-    """File ▸ Import DXF… (a mixin of FileActions)."""
+    """File ▸ Import DXF… (a mixin of FileActions). It uses only what :class:`.host.FileHost`
+    declares of the object it is part of."""
 
     #: What reads a DXF file in the background: a module-level function (it may run in another process).
     read_dxf_file = staticmethod(io.import_dxf)
