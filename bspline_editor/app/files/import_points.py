@@ -3,16 +3,14 @@
 :class:`PointsImport` asks for the file (``ask_points_path``) and, once the file
 has been read (:func:`bspline_editor.io.load_points_rows`), whether to drop points
 repeated on consecutive lines (``ask_drop_repeats``, only if there are any) and how
-to fit it (``ask_import``: the :class:`ImportPointsDialog`). Tests and scripts answer
-the hooks by replacing the methods. The dialog offers interpolation, or a
-least-squares approximation by a number of control points or to a tolerance,
-with the degree, the parametrization and open or closed, and shows the fit's
-measured ``max_error`` and ``rms_error`` live as the options change
-(:mod:`bspline_editor.editing.imported` does the fitting).
+to fit it (``ask_import``: the :class:`~.import_dialog.ImportPointsDialog`, which
+fits many points in the background). Tests and scripts answer the hooks by
+replacing the methods (:mod:`bspline_editor.editing.imported` does the fitting).
 
 Interpolation puts the document in the through-points mode on the data.
 An approximation gives an ordinary curve, and the data stay drawn as small grey
-dots in the curve plot until View > Show imported points hides them. A file that
+dots in the curve plot until View > Show imported points hides them (at most
+one dot a pixel is drawn: :class:`~bspline_editor.app.plots.dense_dots.DenseDots`). A file that
 cannot be read shows its :class:`~bspline_editor.io.DocumentError` (which names
 the line) and changes nothing. The file is read in the background, as File ▸
 Import DXF… reads its file (:mod:`.background_read`): the window keeps answering,
@@ -28,9 +26,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from ... import io
 from ...document import Change
-from ...drawing import PARAMETRIZATIONS
 from ...editing.imported import (
-    IMPORT_METHODS,
     ImportChoice,
     drop_repeats,
     drop_repeats_question,
@@ -38,120 +34,14 @@ from ...editing.imported import (
     import_fit,
     imported_drawing,
 )
-from ...editing.through_points import data_size
-from ..plots.markers import Markers
-from ..widgets.boxes import double_spin_box, spin_box
+from ..plots.dense_dots import DenseDots
 from .background_read import error_message
+from .import_dialog import ImportPointsDialog, format_error
 
-__all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER"]
+__all__ = ["ImportPointsDialog", "PointsImport", "POINTS_FILTER", "format_error"]
 
 POINTS_FILTER = "Point lists (*.txt *.csv *.dat *.xy *.xyz);;All files (*)"
-METHOD_TEXTS = ("Interpolate (through every point)", "Approximate: number of control points", "Approximate: tolerance")
 IMPORTED_COLOUR = (130, 130, 130)
-
-
-class ImportPointsDialog(QtWidgets.QDialog):
-    """How to fit ``points`` (``(m, 2)``), with the errors of the fit shown live.
-
-    ``fit`` is the current fit (``None`` while the options cannot be fitted:
-    ``problem`` says why, naming the file's ``lines`` of equal points, and OK is disabled);
-    :meth:`choice` the options.
-    """
-
-    def __init__(self, points, name: str = "points", parent=None, lines=None):
-        super().__init__(parent)
-        self.setWindowTitle("Import points")
-        self.points = np.asarray(points, dtype=float)
-        self.lines = lines  # the file's line of each point, or None
-        self.fit = None
-        self.problem: str | None = None
-        m = len(self.points)
-        form = QtWidgets.QFormLayout(self)
-        form.addRow(QtWidgets.QLabel(f"{m} points from {os.path.basename(name)}"))
-        self.method_combo = QtWidgets.QComboBox()
-        self.method_combo.setObjectName("importMethodCombo")
-        self.method_combo.addItems(list(METHOD_TEXTS))
-        form.addRow("Curve", self.method_combo)
-        self.n_control_spin = spin_box("importControlSpin", 2, max(2, m), "Number of control points of the approximation")
-        self.n_control_spin.setValue(max(2, min(m, max(4, m // 4))))
-        form.addRow("Control points", self.n_control_spin)
-        size = data_size(self.points)
-        self.tolerance_spin = double_spin_box(
-            "importToleranceSpin", 1e-6, 1e12, step=size * 1e-3, what="Tolerance",
-            tip="The largest distance allowed between a data point and the curve (in the data's units)",
-        )  # fmt: skip
-        self.tolerance_spin.setValue(float(f"{size * 1e-3:.2g}"))
-        form.addRow("Tolerance", self.tolerance_spin)
-        self.degree_spin = spin_box("importDegreeSpin", 1, max(1, min(m - 1, 9)), "Polynomial degree d")
-        self.degree_spin.setValue(min(3, max(1, m - 1)))
-        form.addRow("Degree d", self.degree_spin)
-        self.parametrization_combo = QtWidgets.QComboBox()
-        self.parametrization_combo.setObjectName("importParametrizationCombo")
-        self.parametrization_combo.addItems(list(PARAMETRIZATIONS))
-        self.parametrization_combo.setCurrentText("centripetal")
-        form.addRow("Parameters", self.parametrization_combo)
-        self.closed_toggle = QtWidgets.QCheckBox("Closed")
-        self.closed_toggle.setObjectName("importClosedToggle")
-        self.closed_toggle.setChecked(m > 2 and bool(np.array_equal(self.points[0], self.points[-1])))
-        form.addRow("", self.closed_toggle)
-        self.max_error_label = QtWidgets.QLabel()
-        self.max_error_label.setObjectName("maxErrorLabel")
-        self.rms_error_label = QtWidgets.QLabel()
-        self.rms_error_label.setObjectName("rmsErrorLabel")
-        self.message_label = QtWidgets.QLabel()
-        self.message_label.setObjectName("fitMessageLabel")
-        self.message_label.setWordWrap(True)
-        form.addRow("max error", self.max_error_label)
-        form.addRow("rms error", self.rms_error_label)
-        form.addRow(self.message_label)
-        buttons = QtWidgets.QDialogButtonBox(
-            QtWidgets.QDialogButtonBox.StandardButton.Ok | QtWidgets.QDialogButtonBox.StandardButton.Cancel
-        )
-        buttons.accepted.connect(self.accept)
-        buttons.rejected.connect(self.reject)
-        self.ok_button = buttons.button(QtWidgets.QDialogButtonBox.StandardButton.Ok)
-        form.addRow(buttons)
-        for signal in (
-            self.method_combo.currentIndexChanged,
-            self.n_control_spin.valueChanged,
-            self.tolerance_spin.valueChanged,
-            self.degree_spin.valueChanged,
-            self.parametrization_combo.currentIndexChanged,
-            self.closed_toggle.toggled,
-        ):
-            signal.connect(self.update_fit)
-        self.update_fit()
-
-    def choice(self) -> ImportChoice:
-        method = IMPORT_METHODS[self.method_combo.currentIndex()]
-        return ImportChoice(
-            method,
-            self.degree_spin.value(),
-            self.parametrization_combo.currentText(),
-            self.closed_toggle.isChecked(),
-            n_control=self.n_control_spin.value() if method == "count" else None,
-            tolerance=self.tolerance_spin.value() if method == "tolerance" else None,
-        )
-
-    def update_fit(self, *args) -> None:
-        """Fit with the current options and show the measured errors (or what is wrong)."""
-        choice = self.choice()
-        self.n_control_spin.setEnabled(choice.method == "count")
-        self.tolerance_spin.setEnabled(choice.method == "tolerance")
-        try:
-            self.fit, self.problem = import_fit(self.points, choice), None
-        except ValueError as exc:
-            self.fit, self.problem = None, fit_problem(exc, self.lines)
-        fit = self.fit
-        self.max_error_label.setText(format_error(fit.max_error) if fit else "–")
-        self.rms_error_label.setText(format_error(fit.rms_error) if fit else "–")
-        self.message_label.setText(fit.message if fit else f"Cannot fit: {self.problem}")
-        self.ok_button.setEnabled(fit is not None)
-
-
-def format_error(value: float) -> str:
-    """An error as the dialog shows it: four significant digits."""
-    return f"{value:.4g}"
 
 
 class PointsImport(QtCore.QObject):
@@ -166,7 +56,7 @@ class PointsImport(QtCore.QObject):
         self.points: np.ndarray | None = None  # the data of the last approximation, drawn as grey dots
         self.lines: np.ndarray | None = None  # the file's line of each point being imported
         self._dialog_fit = None  # (points, choice, fit) the import dialog accepted
-        self.overlay = Markers("o", 4, brush=IMPORTED_COLOUR)
+        self.overlay = DenseDots("o", 4, brush=IMPORTED_COLOUR)  # 10^6 of them: at most one per pixel drawn
         self.overlay.setZValue(0.8)  # above the polygon, below the curve
         self.overlay.hide()
         window.curve_view.add_item(self.overlay, ignore_bounds=True)

@@ -185,9 +185,8 @@ class Markers(PaddedBounds):
         else:
             dx = tr.m11() * self._x + tr.m21() * self._y + tr.m31()
             dy = tr.m12() * self._x + tr.m22() * self._y + tr.m32()
-            margin = self.size
-            seen = (dx > -margin) & (dx < widget.width() + margin) & (dy > -margin) & (dy < widget.height() + margin)
-            if not seen.all():
+            seen = self._on_screen(dx, dy, widget.width(), widget.height(), dpr)
+            if seen is not None:
                 dx, dy = dx[seen], dy[seen]
             fragments = self._fragment_array(dx, dy, dpr)
             self._fragments = (key, fragments)
@@ -197,6 +196,13 @@ class Markers(PaddedBounds):
         painter.resetTransform()
         self._draw_fragments(painter, fragments, dpr)
         painter.restore()
+
+    def _on_screen(self, dx, dy, width: int, height: int, dpr: float) -> np.ndarray | None:
+        """Which markers at device positions ``(dx, dy)`` to draw in a widget ``width`` by ``height``: those in it
+        and a margin, as indices (``None``: all)."""
+        margin = self.size
+        seen = (dx > -margin) & (dx < width + margin) & (dy > -margin) & (dy < height + margin)
+        return None if seen.all() else np.flatnonzero(seen)
 
     def _fragment_array(self, dx, dy, dpr: float) -> np.ndarray:
         """``QPainter::PixmapFragment``s: x, y, sx, sy, sw, sh, scaleX, scaleY, rotation, opacity."""

@@ -1,0 +1,92 @@
+"""The Import points dialog's fit, computed in a worker thread: the window keeps answering meanwhile.
+
+A fit of 10^6 points takes seconds (a least-squares approximation by 500
+control points about 1.5 s, an interpolation 25 s). :class:`FitWorker` runs
+:func:`bspline_editor.editing.imported.import_fit` in a daemon thread (numpy
+releases Python's interpreter lock in its large array operations, so the
+event loop keeps turning) and hands the result back to the GUI thread through
+a queued signal.
+
+Only the latest request counts: at most one fit runs; a request made while it
+runs waits as the *pending* one, and a newer request replaces it (options
+changed three times while a fit runs start one more fit, not three). A result
+of a request that was superseded or cancelled is dropped: ``ready`` is emitted
+for the latest request only. A running fit cannot be interrupted (numpy
+cannot be); :meth:`FitWorker.cancel` makes its result be dropped. The thread is
+a daemon (not a ``QThreadPool`` task) so that quitting the editor does not wait
+for a fit nobody will see.
+"""
+
+from __future__ import annotations
+
+import threading
+
+from PySide6 import QtCore
+
+from ...editing.imported import import_fit
+
+__all__ = ["FitWorker"]
+
+
+class FitWorker(QtCore.QObject):
+    """Fits ``points`` with an :class:`~bspline_editor.editing.imported.ImportChoice` in the background.
+
+    :meth:`request` asks for a fit; ``ready(fit, error)`` is emitted on the GUI
+    thread with the latest request's :class:`~bspline_editor.core.Fit` (``error``
+    ``None``) or the ``ValueError`` it raised (``fit`` ``None``). ``busy`` is True
+    from a request until its answer was emitted or it was cancelled.
+    """
+
+    ready = QtCore.Signal(object, object)
+    _finished = QtCore.Signal(int, object, object)  # emitted in the worker thread, received on the GUI thread
+
+    def __init__(self, parent=None, fit=import_fit):
+        super().__init__(parent)
+        self.fit_function = fit
+        self._latest = 0  # the token of the latest request
+        self._running: int | None = None  # the token of the fit running in the thread
+        self._pending: tuple | None = None  # (token, points, choice) to run when the running fit ends
+        self._finished.connect(self._on_finished, QtCore.Qt.ConnectionType.QueuedConnection)
+
+    @property
+    def busy(self) -> bool:
+        """True while the latest request has not been answered (nor cancelled)."""
+        return self._latest != 0 and (self._running == self._latest or self._pending is not None)
+
+    def request(self, points, choice) -> None:
+        """Fit ``points`` with ``choice``; an earlier request not yet answered is superseded."""
+        self._latest += 1
+        job = (self._latest, points, choice)
+        if self._running is None:
+            self._start(job)
+        else:
+            self._pending = job  # replaces an older pending request: it never runs
+
+    def cancel(self) -> None:
+        """Drop every request: no ``ready`` comes for them (a running fit ends unseen)."""
+        self._pending = None
+        self._latest += 1  # no running fit's token equals it any more
+
+    def _start(self, job) -> None:
+        token, points, choice = job
+        self._running = token
+        threading.Thread(target=self._run, args=job, daemon=True, name="bspline-fit").start()
+
+    def _run(self, token: int, points, choice) -> None:
+        try:
+            fit, error = self.fit_function(points, choice), None
+        except Exception as exc:  # noqa: BLE001 - a ValueError names what cannot be fitted; the dialog says it
+            fit, error = None, exc
+        try:
+            self._finished.emit(token, fit, error)
+        except RuntimeError:  # the dialog went away while the fit ran
+            pass
+
+    @QtCore.Slot(int, object, object)
+    def _on_finished(self, token: int, fit, error) -> None:
+        self._running = None
+        job, self._pending = self._pending, None
+        if job is not None:
+            self._start(job)  # a newer request waited: the finished fit is stale
+        elif token == self._latest:
+            self.ready.emit(fit, error)
