@@ -40,9 +40,9 @@ class FitWorker(QtCore.QObject):
     ready = QtCore.Signal(object, object)
     _finished = QtCore.Signal(int, object, object)  # emitted in the worker thread, received on the GUI thread
 
-    def __init__(self, parent=None, fit=import_fit):
+    def __init__(self, parent=None, fit=None):
         super().__init__(parent)
-        self.fit_function = fit
+        self.fit_function = import_fit if fit is None else fit  # (looked up now: tests may replace the module's)
         self._latest = 0  # the token of the latest request
         self._running: int | None = None  # the token of the fit running in the thread
         self._pending: tuple | None = None  # (token, points, choice) to run when the running fit ends
