@@ -1,5 +1,6 @@
 """``python -m bspline_editor.bench``: the core benchmark, or with ``--drag`` the window's drag benchmark, or
-with ``--import`` the import benchmark (the window's event loop while a large file is read)."""
+with ``--import`` the import benchmark (the window's event loop while a large file is read), or with
+``--import-points`` File ▸ Import points… of a large file end to end."""
 
 from __future__ import annotations
 
@@ -9,6 +10,10 @@ import sys
 def main(argv=None) -> int:
     """Dispatch: ``--drag`` goes to :func:`.drag.main` (imported lazily: it needs Qt), anything else to :func:`.core.main`."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    if "--import-points" in argv:
+        from . import import_points_end_to_end
+
+        return import_points_end_to_end.main([a for a in argv if a != "--import-points"])
     if "--import" in argv:
         from . import import_read
 
