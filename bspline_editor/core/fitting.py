@@ -141,6 +141,22 @@ def _interpolating_points(q, u, knots, d, closed):
     return centre + np.roll(x, shift, axis=0)
 
 
+def _normal_band(index, weight, unknowns: int, d: int):
+    """The band of the normal matrix ``B^T B`` (P&T §9.4.1, eq. 9.66) of ``unknowns > 2 d + 1`` free control points.
+
+    Data point ``k`` adds ``weight[k, a] * weight[k, b]`` at row ``index[k, a]``, offset ``b - a``: consecutive
+    basis functions are consecutive columns (for a closed curve modulo the count, and the offsets stay within
+    ``-d .. d`` as the count exceeds ``2 d + 1``); a weight of 0 (a fixed end) adds nothing. One ``bincount`` of
+    ``m`` entries per pair ``(a, b)``: no ``(m, d+1, d+1)`` arrays, and the interpreter lock is let go between them.
+    Returns ``(band, d, d)`` as :func:`~.banded.band_from_entries` stores it.
+    """
+    band = np.zeros((unknowns, 2 * d + 1))
+    for a in range(d + 1):
+        for b in range(d + 1):
+            band[:, b - a + d] += np.bincount(index[:, a], weight[:, a] * weight[:, b], minlength=unknowns)
+    return band, d, d
+
+
 def _least_squares_points(q, u, knots, n, d, closed):
     """The control points of the least-squares fit: the banded SPD normal equations (P&T §9.4.1)."""
     spans, values = basis(knots, d, u)
@@ -159,12 +175,15 @@ def _least_squares_points(q, u, knots, n, d, closed):
     keep = (free >= 0) & (free < unknowns)
     weight = np.where(keep, values, 0.0)
     index = np.where(keep, free, 0)
-    if unknowns:
+    if unknowns > 2 * d + 1:
+        band, lower, upper = _normal_band(index, weight, unknowns, d)
+    elif unknowns:
         pairs = keep[:, :, None] & keep[:, None, :]  # (B^T B)_{ij} = sum_k b_i(u_k) b_j(u_k), free i, j
         rows = np.broadcast_to(index[:, :, None], pairs.shape)[pairs]
         columns = np.broadcast_to(index[:, None, :], pairs.shape)[pairs]
         products = (weight[:, :, None] * weight[:, None, :])[pairs]
         band, lower, upper = band_from_entries(rows, columns, products, unknowns, cyclic=closed)
+    if unknowns:
         rhs = np.stack([np.bincount(index.ravel(), (weight * r[:, c, None]).ravel(), unknowns) for c in (0, 1)], 1)
         x = solve_banded(band, lower, upper, rhs, cyclic=closed)
     else:
