@@ -86,12 +86,14 @@ def test_options_changed_while_fitting_show_only_the_latest_fit(window, qtbot, m
     shown = []
     dialog.worker.ready.connect(lambda fit, error: shown.append(fit.n_control))
     qtbot.waitUntil(lambda: len(fits.started) == 1)
-    dialog.n_control_spin.setValue(40)
-    dialog.n_control_spin.setValue(30)  # supersedes 40 before it ran
+    dialog.n_control_spin.setValue(40)  # starts beside the first fit
+    qtbot.waitUntil(lambda: len(fits.started) == 2)
+    dialog.n_control_spin.setValue(35)  # waits for one of the two to end
+    dialog.n_control_spin.setValue(30)  # supersedes 35 before it ran
     assert dialog.fitting and dialog.fit is None and not dialog.ok_button.isEnabled()
     fits.gate.set()
     qtbot.waitUntil(lambda: dialog.fit is not None, timeout=60_000)
-    assert [c.n_control for c in fits.started] == [LARGE_CONTROL, 30]  # 40 never fitted
+    assert [c.n_control for c in fits.started] == [LARGE_CONTROL, 40, 30]  # 35 never fitted
     assert shown == [30] and dialog.fit.n_control == 30 and dialog.ok_button.isEnabled()
 
 

@@ -1,18 +1,20 @@
 """The Import points dialog's fit, computed in a worker thread: the window keeps answering meanwhile.
 
 A fit of 10^6 points takes seconds (a least-squares approximation by 500
-control points about 1.5 s, an interpolation 25 s). :class:`FitWorker` runs
+control points about 1 s, an interpolation 25 s). :class:`FitWorker` runs
 :func:`bspline_editor.editing.imported.import_fit` in a daemon thread (numpy
 releases Python's interpreter lock in its large array operations, so the
 event loop keeps turning) and hands the result back to the GUI thread through
 a queued signal.
 
-Only the latest request counts: at most one fit runs; a request made while it
-runs waits as the *pending* one, and a newer request replaces it (options
-changed three times while a fit runs start one more fit, not three). A result
-of a request that was superseded or cancelled is dropped: ``ready`` is emitted
-for the latest request only. A running fit cannot be interrupted (numpy
-cannot be); :meth:`FitWorker.cancel` makes its result be dropped. The thread is
+Only the latest request counts. A running fit cannot be interrupted (numpy
+cannot be), so a new request starts at once beside it (the user who leaves a
+25 s interpolation for an approximation does not wait for the interpolation),
+but at most :data:`RUNNING` fits run at a time: a request made while they run
+waits as the *pending* one, and a newer request replaces it (options changed
+ten times in a row start a few fits, not ten). A result of a request that was
+superseded or cancelled is dropped: ``ready`` is emitted for the latest
+request only, and :meth:`FitWorker.cancel` drops them all. The thread is
 a daemon (not a ``QThreadPool`` task) so that quitting the editor does not wait
 for a fit nobody will see.
 """
@@ -25,7 +27,10 @@ from PySide6 import QtCore
 
 from ...editing.imported import import_fit
 
-__all__ = ["FitWorker"]
+__all__ = ["FitWorker", "RUNNING"]
+
+#: At most this many fits run at once (one may be stale, still running unseen; the machine may have two cores).
+RUNNING = 2
 
 
 class FitWorker(QtCore.QObject):
@@ -44,20 +49,21 @@ class FitWorker(QtCore.QObject):
         super().__init__(parent)
         self.fit_function = import_fit if fit is None else fit  # (looked up now: tests may replace the module's)
         self._latest = 0  # the token of the latest request
-        self._running: int | None = None  # the token of the fit running in the thread
+        self._running: set[int] = set()  # the tokens of the fits running in threads
         self._pending: tuple | None = None  # (token, points, choice) to run when the running fit ends
         self._finished.connect(self._on_finished, QtCore.Qt.ConnectionType.QueuedConnection)
 
     @property
     def busy(self) -> bool:
         """True while the latest request has not been answered (nor cancelled)."""
-        return self._latest != 0 and (self._running == self._latest or self._pending is not None)
+        return self._latest in self._running or self._pending is not None
 
     def request(self, points, choice) -> None:
         """Fit ``points`` with ``choice``; an earlier request not yet answered is superseded."""
         self._latest += 1
         job = (self._latest, points, choice)
-        if self._running is None:
+        self._pending = None
+        if len(self._running) < RUNNING:
             self._start(job)
         else:
             self._pending = job  # replaces an older pending request: it never runs
@@ -69,7 +75,7 @@ class FitWorker(QtCore.QObject):
 
     def _start(self, job) -> None:
         token, points, choice = job
-        self._running = token
+        self._running.add(token)
         threading.Thread(target=self._run, args=job, daemon=True, name="bspline-fit").start()
 
     def _run(self, token: int, points, choice) -> None:
@@ -84,7 +90,7 @@ class FitWorker(QtCore.QObject):
 
     @QtCore.Slot(int, object, object)
     def _on_finished(self, token: int, fit, error) -> None:
-        self._running = None
+        self._running.discard(token)
         job, self._pending = self._pending, None
         if job is not None:
             self._start(job)  # a newer request waited: the finished fit is stale
