@@ -51,7 +51,7 @@ def run(points: int) -> dict:
     from ..app.drive import settle
     from ..app.files.import_dialog import ImportPointsDialog
 
-    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([])
+    app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([])  # noqa: F841 - kept alive for the window
     window = MainWindow(None)
     window.resize(1200, 800)
     window.show()
