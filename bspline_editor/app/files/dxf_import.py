@@ -58,7 +58,7 @@ class DxfImportActions:
 
     # -- hooks (replace in tests and scripts) -------------------------------
     def ask_import_path(self) -> str | None:
-        path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Import DXF", self._folder(), DXF_OPEN_FILTER)
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Import DXF", self.dialog_folder(), DXF_OPEN_FILTER)
         return path or None
 
     def ask_dxf_spline(self, curves: list) -> int | None:

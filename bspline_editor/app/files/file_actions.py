@@ -155,7 +155,7 @@ class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
         return {B.Save: "save", B.Discard: "discard"}.get(B(answer), "cancel")
 
     def ask_open_path(self) -> str | None:
-        path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Open document", self._folder(), DOCUMENT_FILTER)
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Open document", self.dialog_folder(), DOCUMENT_FILTER)
         return path or None
 
     def ask_save_path(self, caption: str, suggested: str, filters: str) -> str | None:
@@ -167,7 +167,7 @@ class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
         return dialog.request() if dialog.exec() == QtWidgets.QDialog.DialogCode.Accepted else None
 
     def ask_background_path(self) -> str | None:
-        path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Background image", self._folder(), BACKGROUND_FILTER)
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Background image", self.dialog_folder(), BACKGROUND_FILTER)
         return path or None
 
     def show_error(self, title: str, message: str) -> None:
@@ -184,7 +184,8 @@ class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
         path = self.document.path
         return os.path.basename(path) if path else "Untitled"
 
-    def _folder(self) -> str:
+    def dialog_folder(self) -> str:
+        """The folder the file dialogs open in: the document's, else the last one used, else Documents."""
         if self.document.path:
             return os.path.dirname(self.document.path)
         return self._last_folder or QtCore.QStandardPaths.writableLocation(
@@ -197,7 +198,7 @@ class FileActions(CurveExportActions, DxfImportActions, QtCore.QObject):
             stem = stem[: -len(io.EXTENSION)]
         elif stem == "Untitled":
             stem = "untitled"
-        return os.path.join(self._folder(), stem + extension)
+        return os.path.join(self.dialog_folder(), stem + extension)
 
     def _on_change(self, change) -> None:
         if change.kind in ("replace", "saved", "edit", "undo", "redo"):

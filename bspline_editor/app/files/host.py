@@ -44,7 +44,7 @@ class FileHost(Protocol):
     def export_points(self, path: str | None = None, samples_per_span: int = 32) -> bool:
         """File ▸ Export ▸ Curve points…, which the Export submenu lists."""
 
-    def _folder(self) -> str:
+    def dialog_folder(self) -> str:
         """The folder the file dialogs open in."""
 
     def _suggested(self, extension: str) -> str:

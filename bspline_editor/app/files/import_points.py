@@ -74,7 +74,7 @@ class PointsImport(QtCore.QObject):
 
     # -- hooks (replace in tests and scripts) -------------------------------
     def ask_points_path(self) -> str | None:
-        path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Import points", self.file_actions._folder(), POINTS_FILTER)
+        path, _ = QtWidgets.QFileDialog.getOpenFileName(self.window, "Import points", self.file_actions.dialog_folder(), POINTS_FILTER)
         return path or None
 
     def ask_drop_repeats(self, question: str) -> bool:
