@@ -51,9 +51,7 @@ CSV_FILTER = "CSV files (*.csv);;All files (*)"
 BACKGROUND_FILTER = "Images (*.png *.jpg *.jpeg);;All files (*)"
 
 
-# --------------------------------------------------------------------------
-# pure helpers
-# --------------------------------------------------------------------------
+# -- pure helpers -------------------------------------------------------------
 def title_for(path: str | None) -> str:
     """The window title with Qt's ``[*]`` placeholder: ``"name.bspline.json[*] — B-spline editor"``.
 
