@@ -158,3 +158,36 @@ def test_the_one_pass_reads_what_the_row_by_row_read_reads(text, monkeypatch):
     fast = read(text)
     monkeypatch.setattr(io.points_text, "_regular", lambda *args: None)
     assert read(text) == fast
+
+
+def _refusal(path) -> str:
+    with pytest.raises(DocumentError) as caught:
+        load_points_text(path)
+    return str(caught.value)
+
+
+@pytest.mark.parametrize(
+    "row, what",
+    [
+        ("1.5, " * 1_000_000 + "2", "expected two numbers x, y"),  # a 5 MB row of a million fields
+        ("7, " + "9q" * 2_500_000, "is not a number"),  # a 5 MB field
+        ("7 " + "8" * 5_000_000 + "z", "is not a number"),  # a 5 MB field in a blank-separated row
+    ],
+)
+def test_a_5_mb_line_is_quoted_short_with_its_length(tmp_path, row, what):
+    path = tmp_path / "long.txt"
+    path.write_text(f"0,0\n1,1\n{row}\n3,3\n")
+    message = _refusal(path)
+    assert len(message) < 400, message[:400]
+    assert message.startswith(f"{path}, line 3: ") and what in message
+    assert f"({len(row)} characters)" in message  # the quoted line says how long it is
+    assert "…'" in message  # the quote is cut and closed
+
+
+def test_a_long_first_row_is_quoted_short(tmp_path):
+    path = tmp_path / "first.txt"
+    row = "1 2 " * 1_250_000 + "3"
+    path.write_text(f"# points\n{row}\n")
+    message = _refusal(path)
+    assert len(message) < 300 and f"{path}, line 2: expected two numbers" in message
+    assert f"({len(row)} characters)" in message

@@ -46,6 +46,7 @@ import numpy as np
 
 from .errors import DocumentError
 from .files import read_text
+from .quoting import quote
 from ..typed_numbers import parse_number
 
 __all__ = [
@@ -184,6 +185,17 @@ def _regular(lines: list[str], start: int, stop: int, layout: _Layout):
     return np.ascontiguousarray(points), numbers
 
 
+def _field_reason(fields: list[str], layout: _Layout, exc: ValueError) -> str:
+    """Why a field of a row is not a number, as :func:`parse_number` says it, the field quoted short (a field
+    can be megabytes long: :func:`~bspline_editor.io.quoting.quote`)."""
+    reason = str(exc)
+    for c in layout.columns:
+        shown = repr(fields[c].strip())
+        if reason.startswith(shown):
+            return quote(fields[c].strip()) + reason[len(shown) :]
+    return reason
+
+
 def _per_line(lines: list[str], start: int, stop: int, layout: _Layout, name: str):
     """``(points, line numbers)`` of ``lines[start:stop]``, row by row; a bad row is refused naming its line."""
     number_of = parse_number
@@ -195,11 +207,11 @@ def _per_line(lines: list[str], start: int, stop: int, layout: _Layout, name: st
             continue
         fields = _fields(line)
         if len(fields) != layout.width:
-            raise DocumentError(f"{name}, line {number}: expected {layout.expected()}, got {line!r}")
+            raise DocumentError(f"{name}, line {number}: expected {layout.expected()}, got {quote(line)}")
         try:
             rows.append(tuple(number_of(fields[c]) for c in layout.columns))
         except ValueError as exc:
-            raise DocumentError(f"{name}, line {number}: {exc} (in {line!r})") from None
+            raise DocumentError(f"{name}, line {number}: {_field_reason(fields, layout, exc)} (in {quote(line)})") from None
         numbers.append(number)
     return np.array(rows, dtype=float).reshape(-1, 2), np.array(numbers, dtype=np.int64)
 
@@ -223,7 +235,7 @@ def _layout(lines: list[str], name: str) -> tuple[_Layout, int] | None:
         width = len(_fields(line))
         if width not in (2, 3):
             expected = "two numbers x, y (or three: x, y, z)"
-            raise DocumentError(f"{name}, line {first + 1}: expected {expected}, got {line!r}")
+            raise DocumentError(f"{name}, line {first + 1}: expected {expected}, got {quote(line)}")
     return _Layout(columns, width, header, _delimiter(line)), start
 
 
