@@ -1,6 +1,16 @@
 """io.quoting: quoted file content cut short, long lists counted, any message cut to a box that fits."""
 
-from bspline_editor.io.quoting import LIST_ITEMS, MESSAGE_LINE_CHARS, MESSAGE_LINES, QUOTE_CHARS, listing, quote, readable, shorten
+from bspline_editor.io.quoting import (
+    LIST_ITEMS,
+    MESSAGE_LINE_CHARS,
+    MESSAGE_LINES,
+    QUOTE_CHARS,
+    cut_quotes,
+    listing,
+    quote,
+    readable,
+    shorten,
+)
 
 
 def test_a_short_quote_is_repr_and_a_long_one_is_cut_with_its_length():
@@ -32,3 +42,12 @@ def test_a_readable_message_has_few_short_lines():
     kinds = readable("f.dxf: no SPLINE entity (it holds " + ", ".join(f"1 K{i}" for i in range(500)) + ")")
     assert kinds == "f.dxf: no SPLINE entity (it holds 1 K0, 1 K1, 1 K2, 1 K3, 1 K4, and 495 more)"
     assert all(len(line) <= MESSAGE_LINE_CHARS for line in readable(("y" * 10_000 + "\n") * 5).splitlines())
+
+
+def test_cut_quotes_cuts_each_long_quoted_piece_and_keeps_the_words_around():
+    assert cut_quotes('Invalid group code "abc" at line 3') == 'Invalid group code "abc" at line 3'
+    line = "7" * 10 + "x" * 1_000_000
+    cut = cut_quotes(f'Invalid group code "{line}\n" at line 1773.')
+    assert cut == f'Invalid group code "{line[: QUOTE_CHARS - 1]}…" ({len(line)} characters) at line 1773.'
+    plain = cut_quotes("z" * 10_000 + " at line 5")
+    assert len(plain) <= 4 * QUOTE_CHARS and plain.endswith(" at line 5") and "…" in plain

@@ -52,6 +52,7 @@ from ..core.fitting import interpolation
 from ..core.periodic import period_knots
 from .dxf_knots import own_curve
 from .errors import DocumentError
+from .quoting import cut_quotes, listing, shorten
 
 __all__ = ["CLOSED", "MAX_DXF_BYTES", "PERIODIC", "RATIONAL", "ImportedSplines", "import_dxf"]
 
@@ -160,11 +161,11 @@ def _read_document(path):
         doc = ezdxf.read(_io.StringIO(text))
     except ezdxf.DXFError as exc:
         lacks = "" if has_header else " (the file has no HEADER section)"
-        raise DocumentError(f"{name}: not a valid DXF file{lacks}: {exc}") from None
+        raise DocumentError(f"{name}: not a valid DXF file{lacks}: {cut_quotes(exc)}") from None
     except OSError as exc:
         raise DocumentError(f"{name}: cannot read the file: {exc.strerror or exc}") from None
     except Exception as exc:  # a third-party parser on any input: whatever it raises is a bad file
-        raise DocumentError(f"{name}: not a readable DXF file ({type(exc).__name__}: {exc})") from None
+        raise DocumentError(f"{name}: not a readable DXF file ({type(exc).__name__}: {cut_quotes(exc)})") from None
     if doc.dxfversion == _R12 and _has_splines(doc):
         why = f"its header gives DXF version R12 ({_R12})" if has_header else "the file has no HEADER section"
         raise DocumentError(
@@ -272,7 +273,7 @@ def _from_fit_points(name, label, spline) -> tuple[Curve, str]:
 
 
 def _spline_curve(name: str, index: int, spline) -> tuple[Curve, str]:
-    handle = spline.dxf.get("handle", "?")
+    handle = shorten(spline.dxf.get("handle", "?"))
     label = f"SPLINE {index + 1} (handle {handle})"
     d = int(spline.dxf.get("degree", 3))
     if d < 1:
@@ -306,7 +307,8 @@ def import_dxf(path) -> ImportedSplines:
         found: dict[str, int] = {}
         for entity in msp:
             found[entity.dxftype()] = found.get(entity.dxftype(), 0) + 1
-        what = ", ".join(f"{count} {kind}" for kind, count in sorted(found.items())) or "nothing"
+        kinds = sorted(found.items(), key=lambda item: (-item[1], item[0]))  # the most frequent first
+        what = listing(f"{count} {shorten(kind)}" for kind, count in kinds) or "nothing"
         raise DocumentError(f"{name}: no SPLINE entity in the model space (it holds {what})")
     read = [_spline_curve(name, i, s) for i, s in enumerate(splines)]
     return ImportedSplines([curve for curve, _ in read], [note for _, note in read])

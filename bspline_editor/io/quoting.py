@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import re
 
-__all__ = ["LIST_ITEMS", "MESSAGE_LINES", "MESSAGE_LINE_CHARS", "QUOTE_CHARS", "listing", "quote", "readable", "shorten"]
+__all__ = ["LIST_ITEMS", "MESSAGE_LINES", "MESSAGE_LINE_CHARS", "QUOTE_CHARS", "cut_quotes", "listing", "quote", "readable", "shorten"]
 
 #: The most characters of a file's content a message quotes.
 QUOTE_CHARS = 80
@@ -43,6 +43,32 @@ def quote(text: str, limit: int = QUOTE_CHARS) -> str:
         return repr(text)
     cut = text[: max(1, limit - 1)]
     return repr(cut)[:-1] + ELLIPSIS + repr(cut)[-1] + f" ({len(text)} characters)"
+
+
+#: A piece of a text in double or single quotes (another library's message quoting a file's line).
+_QUOTED = re.compile(r"([\"'])(.*?)\1", re.S)
+
+
+def cut_quotes(text: str, limit: int = QUOTE_CHARS) -> str:
+    """``text`` (another library's message) with each quoted piece longer than ``limit`` cut as :func:`quote`
+    cuts it (``"abc…" (N characters)``), the words around it kept: ``Invalid group code "xxx…" (1000000
+    characters) at line 1773``. What is still longer than ``4 * limit`` keeps its start and its end, where
+    such messages say where (``… at line 1773``)."""
+    text = str(text)
+    if len(text) <= limit:
+        return text
+
+    def cut(match: re.Match) -> str:
+        mark, inner = match.group(1), match.group(2).rstrip("\r\n")  # a quoted line without its line end
+        if len(inner) <= limit:
+            return match.group(0)
+        return f"{mark}{inner[: limit - 1].rstrip()}{ELLIPSIS}{mark} ({len(inner)} characters)"
+
+    text = _QUOTED.sub(cut, text)
+    whole = 4 * limit
+    if len(text) > whole:
+        text = text[: whole - limit].rstrip() + f" {ELLIPSIS} " + text[-(limit - 3) :].lstrip()
+    return text
 
 
 def listing(items, limit: int = LIST_ITEMS, separator: str = ", ") -> str:
