@@ -5,8 +5,10 @@ from __future__ import annotations
 import json
 import math
 import re
+import sys
 
 from .errors import DocumentError
+from .quoting import quote, shorten
 
 __all__ = ["describe", "number", "pair", "parse_json"]
 
@@ -34,10 +36,19 @@ def number(value, where: str) -> float:
     try:
         x = float(value)
     except OverflowError:
-        raise DocumentError(f"{where} is too large for a floating-point number: {str(value)[:20]}...") from None
+        raise DocumentError(f"{where} is too large for a floating-point number: {_integer_text(value)}") from None
     if not math.isfinite(x):
-        raise DocumentError(f"{where} must be a finite number, got {value!r}")
+        raise DocumentError(f"{where} must be a finite number, got {shorten(repr(value))}")
     return x
+
+
+def _integer_text(value: int) -> str:
+    """An integer too large for a float, for a message: its first digits and how many it has (``str`` of an
+    integer of more than ``sys.get_int_max_str_digits()`` digits raises, and a million digits is no message)."""
+    digits = len(str(abs(value))) if value.bit_length() < 14_000 else None  # 14 000 bits: about 4200 digits
+    if digits is None:
+        return f"an integer of about {int(value.bit_length() * math.log10(2)) + 1} digits"
+    return f"{str(value)[:20]}… ({digits} digits)"
 
 
 def pair(value, where: str) -> tuple[float, float]:
@@ -61,10 +72,42 @@ def _unique_keys(pairs):
     return data
 
 
+class _NumberError(DocumentError):
+    """A number of the text that no float or int holds; its message says where it is already."""
+
+
+def _integers_of(text: str):
+    """``parse_int`` for :func:`json.loads`: an integer of more digits than Python converts is refused naming it,
+    cut short (:func:`~bspline_editor.io.quoting.quote`: it can have a million digits), and where it is. (A
+    decimal number too large for a float is read as infinity, which :func:`number` refuses naming its field.)"""
+    limit = sys.get_int_max_str_digits() if hasattr(sys, "get_int_max_str_digits") else 0
+
+    def integer(token: str) -> int:
+        if limit and len(token.lstrip("-")) > limit:
+            raise _NumberError(
+                f"not a valid document: the number {quote(token)} {_locate(text, token)} has more than the "
+                f"{limit} digits a number may have"
+            )
+        return int(token)
+
+    return integer
+
+
+def _locate(text: str, token: str) -> str:
+    """``"at line L, column C"`` of the first place ``token`` stands in ``text``."""
+    i = max(0, text.find(token))
+    return f"at line {text.count(chr(10), 0, i) + 1}, column {i - (text.rfind(chr(10), 0, i) + 1) + 1}"
+
+
 def parse_json(text: str):
-    """The JSON value of ``text``: no NaN or Infinity, no key twice in one object; problems as :class:`DocumentError`."""
+    """The JSON value of ``text``: no NaN or Infinity, no integer of more digits than Python converts, no key
+    twice in one object; problems as :class:`DocumentError`."""
     try:
-        return json.loads(text, parse_constant=_reject_constant, object_pairs_hook=_unique_keys)
+        return json.loads(
+            text, parse_constant=_reject_constant, object_pairs_hook=_unique_keys, parse_int=_integers_of(text)
+        )
+    except _NumberError:
+        raise
     except DocumentError as exc:
         if "appears twice" in str(exc):
             raise
