@@ -15,7 +15,11 @@ millions of objects of a parsed 60 MB file, stop the window's event loop for
 up to seconds. The process's answer comes back through a pipe; curves as their
 arrays (:meth:`bspline_editor.core.Curve.construct_fast` on this side, arrays
 read-only as the reader made them; :mod:`bspline_editor.io.child_read` is the
-process's side).
+process's side). A list of curves comes as separately pickled pieces
+(:class:`~bspline_editor.io.child_read.Pieces`), unpickled on the GUI thread a
+slice of :data:`UNPACK_SLICE_MS` at a time, one slice a turn of the event loop,
+with the garbage collector paused during each slice only: the window answers
+between slices, and a cancel meanwhile drops what was unpacked.
 
 A :class:`QtWidgets.QProgressDialog` (a busy indicator: the readers cannot
 count) shows what is being read, but only when the read takes longer than a
@@ -33,19 +37,22 @@ import multiprocessing
 import os
 import pickle
 import threading
+import time
 
 import numpy as np
 from PySide6 import QtCore, QtWidgets
 
 from ... import io
-from ...io.child_read import portable_error, run_reader
+from ...io.child_read import Pieces, portable_error, run_reader
 
-__all__ = ["BackgroundRead", "MINIMUM_DURATION_MS", "PROCESS_BYTES", "error_message"]
+__all__ = ["BackgroundRead", "MINIMUM_DURATION_MS", "PROCESS_BYTES", "UNPACK_SLICE_MS", "error_message"]
 
 #: How long a read runs before its progress dialog shows (Qt's default is 4 s, too long for a frozen-looking wait).
 MINIMUM_DURATION_MS = 400
 #: Files from this size on are read in a worker process, smaller ones in a worker thread.
 PROCESS_BYTES = 2 * 1024 * 1024
+#: How long one turn of the event loop unpickles pieces of a worker process's answer (then the window answers).
+UNPACK_SLICE_MS = 15
 
 
 def error_message(path: str, error: BaseException) -> str:
@@ -101,6 +108,8 @@ class _ProcessJob:
             with _collector_paused():
                 value, error = pickle.loads(answer)
                 value = _frozen(value)
+            if isinstance(value, Pieces):  # its parts follow, one message each (unpickled on the GUI thread)
+                value.parts = [self._receive.recv_bytes() for _ in range(value.count)]
         except (EOFError, OSError):
             self._process.join()
             value, error = None, RuntimeError(f"the reading process ended without an answer (exit code {self._process.exitcode})")
@@ -108,11 +117,57 @@ class _ProcessJob:
             value, error = None, RuntimeError(f"the answer of the reading process cannot be read: {exc}")
         finally:
             self._receive.close()
+        deliver(value, error)  # the window need not wait for the process to exit
         self._process.join()
-        deliver(value, error)
 
     def cancel(self) -> None:
         self._process.terminate()
+
+
+class _Unpacking(QtCore.QObject):
+    """The :class:`Pieces` of a process's answer unpickled on the GUI thread, for about ``slice_ms`` a turn of the
+    event loop (at least one piece a turn), then ``done(value, error)``; :meth:`stop` drops it all."""
+
+    #: Emitted after each slice: pieces unpickled so far, pieces in all.
+    sliced = QtCore.Signal(int, int)
+
+    def __init__(self, parent: QtCore.QObject, pieces: Pieces, slice_ms: float, done):
+        super().__init__(parent)
+        self._pieces, self._slice_s, self._done = pieces, slice_ms / 1000.0, done
+        self._items: list = []
+        self._timer = QtCore.QTimer(self)
+        self._timer.setInterval(0)  # a turn whenever the event loop has nothing else to do
+        self._timer.timeout.connect(self._turn)
+        self._timer.start()
+
+    @property
+    def progress(self) -> tuple[int, int]:
+        return len(self._items), len(self._pieces.parts)
+
+    def stop(self) -> None:
+        self._timer.stop()
+        self._items, self._pieces.parts = [], []
+
+    def _turn(self) -> None:
+        parts, items = self._pieces.parts, self._items
+        end = time.perf_counter() + self._slice_s
+        try:
+            with _collector_paused():
+                while len(items) < len(parts):
+                    i = len(items)
+                    items.append(pickle.loads(parts[i]))
+                    parts[i] = b""  # its bytes are freed as the curves come
+                    if time.perf_counter() >= end:
+                        break
+                value = self._pieces.rebuild(items) if len(items) == len(parts) else None
+        except Exception as exc:  # noqa: BLE001 - an answer that cannot be read back
+            self._timer.stop()
+            self._done(None, RuntimeError(f"the answer of the reading process cannot be read: {exc}"))
+            return
+        self.sliced.emit(*self.progress)
+        if value is not None and self._timer.isActive():  # not stopped by a handler of ``sliced``
+            self._timer.stop()
+            self._done(value, None)
 
 
 class _ThreadJob:
@@ -142,10 +197,14 @@ class BackgroundRead(QtCore.QObject):
     ``dialog`` is the job's progress dialog (``None`` between jobs),
     ``minimum_duration_ms`` how long a job runs before it shows, ``process_bytes``
     the file size from which a process reads, ``in_process`` whether the current
-    (or last) job's reader runs in one.
+    (or last) job's reader runs in one, ``unpack_slice_ms`` how long a turn of the
+    event loop unpickles a process's answer in pieces, ``unpacking`` the
+    unpickling of the current job's pieces (``None`` when there is none).
     """
 
     ended = QtCore.Signal()
+    #: After each slice of unpickling a process's answer: pieces unpickled so far, pieces in all.
+    sliced = QtCore.Signal(int, int)
     _finished = QtCore.Signal(int, object, object)  # emitted in a worker thread, received on the GUI thread
 
     def __init__(self, window: QtWidgets.QWidget, minimum_duration_ms: int = MINIMUM_DURATION_MS, process_bytes: int = PROCESS_BYTES):
@@ -154,6 +213,8 @@ class BackgroundRead(QtCore.QObject):
         self.minimum_duration_ms = minimum_duration_ms
         self.process_bytes = process_bytes
         self.in_process = False
+        self.unpack_slice_ms = UNPACK_SLICE_MS
+        self.unpacking: _Unpacking | None = None
         self.dialog: QtWidgets.QProgressDialog | None = None
         self._token = 0
         self._job: tuple | None = None  # (token, worker job, on_done, on_cancel)
@@ -223,11 +284,24 @@ class BackgroundRead(QtCore.QObject):
         job = self._job
         if job is None or job[0] != token:
             return  # a cancelled job's late result
+        if isinstance(value, Pieces) and error is None:
+            self.unpacking = _Unpacking(self, value, self.unpack_slice_ms, lambda v, e: self._unpacked(token, v, e))
+            self.unpacking.sliced.connect(self.sliced)
+            return
         self._end(lambda: job[2](value, error))
+
+    def _unpacked(self, token: int, value, error) -> None:
+        job = self._job
+        if job is not None and job[0] == token:
+            self._end(lambda: job[2](value, error))
 
     def _end(self, then=None) -> None:
         """Close the job's dialog, run ``then`` (the caller's result or cancel handler), emit ``ended``."""
         self._job = None
+        unpacking, self.unpacking = self.unpacking, None
+        if unpacking is not None:  # cancelled during the unpacking, or done: nothing more of it is used
+            unpacking.stop()
+            unpacking.deleteLater()
         dialog, self.dialog = self.dialog, None
         if dialog is not None:
             dialog.canceled.disconnect(self.cancel)
