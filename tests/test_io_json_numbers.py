@@ -29,3 +29,11 @@ def test_an_integer_too_large_for_a_float_is_named_short():
         number(10**400, "knots[2]")
     with pytest.raises(io.DocumentError, match=r"^knots\[2\] is too large .*: an integer of about 5001 digits$"):
         number(10**5000, "knots[2]")  # str() of it would raise: more digits than Python converts
+
+
+def test_a_megabyte_key_given_twice_is_named_short():
+    key = "k" * 1_000_000
+    with pytest.raises(io.DocumentError) as caught:
+        io.loads(f'{{"{key}": 1, "{key}": 2}}')
+    message = str(caught.value)
+    assert len(message) < 200 and message.startswith('the field "kkkk') and "…\" appears twice" in message

@@ -67,7 +67,9 @@ def _unique_keys(pairs):
     data = {}
     for key, value in pairs:
         if key in data:
-            raise DocumentError(f'the field "{key}" appears twice in one object; a document must give each field once')
+            raise DocumentError(
+                f'the field "{shorten(key)}" appears twice in one object; a document must give each field once'
+            )
         data[key] = value
     return data
 
