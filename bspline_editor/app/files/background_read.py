@@ -17,9 +17,10 @@ arrays (:meth:`bspline_editor.core.Curve.construct_fast` on this side, arrays
 read-only as the reader made them; :mod:`bspline_editor.io.child_read` is the
 process's side). A list of curves comes as separately pickled pieces
 (:class:`~bspline_editor.io.child_read.Pieces`), unpickled on the GUI thread a
-slice of :data:`UNPACK_SLICE_MS` at a time, one slice a turn of the event loop,
-with the garbage collector paused during each slice only: the window answers
-between slices, and a cancel meanwhile drops what was unpacked.
+slice of :data:`UNPACK_SLICE_MS` at a time, one slice a turn of the event loop
+(:data:`UNPACK_PAUSE_MS` apart), with the garbage collector paused during each
+slice only: the window answers between slices, and a cancel meanwhile drops
+what was unpacked.
 
 A :class:`QtWidgets.QProgressDialog` (a busy indicator: the readers cannot
 count) shows what is being read, but only when the read takes longer than a
@@ -45,14 +46,17 @@ from PySide6 import QtCore, QtWidgets
 from ... import io
 from ...io.child_read import Pieces, portable_error, run_reader
 
-__all__ = ["BackgroundRead", "MINIMUM_DURATION_MS", "PROCESS_BYTES", "UNPACK_SLICE_MS", "error_message"]
+__all__ = ["BackgroundRead", "MINIMUM_DURATION_MS", "PROCESS_BYTES", "UNPACK_PAUSE_MS", "UNPACK_SLICE_MS", "error_message"]
 
 #: How long a read runs before its progress dialog shows (Qt's default is 4 s, too long for a frozen-looking wait).
 MINIMUM_DURATION_MS = 400
 #: Files from this size on are read in a worker process, smaller ones in a worker thread.
 PROCESS_BYTES = 2 * 1024 * 1024
 #: How long one turn of the event loop unpickles pieces of a worker process's answer (then the window answers).
-UNPACK_SLICE_MS = 15
+UNPACK_SLICE_MS = 8
+#: The pause between two such turns: the window is not busy all the time, and on a loaded machine it is not
+#: made to wait behind other programs as a program that computes without pause is.
+UNPACK_PAUSE_MS = 4
 
 
 def error_message(path: str, error: BaseException) -> str:
@@ -126,17 +130,18 @@ class _ProcessJob:
 
 class _Unpacking(QtCore.QObject):
     """The :class:`Pieces` of a process's answer unpickled on the GUI thread, for about ``slice_ms`` a turn of the
-    event loop (at least one piece a turn), then ``done(value, error)``; :meth:`stop` drops it all."""
+    event loop (at least one piece a turn, turns ``pause_ms`` apart), then ``done(value, error)``; :meth:`stop`
+    drops it all."""
 
     #: Emitted after each slice: pieces unpickled so far, pieces in all.
     sliced = QtCore.Signal(int, int)
 
-    def __init__(self, parent: QtCore.QObject, pieces: Pieces, slice_ms: float, done):
+    def __init__(self, parent: QtCore.QObject, pieces: Pieces, slice_ms: float, pause_ms: int, done):
         super().__init__(parent)
         self._pieces, self._slice_s, self._done = pieces, slice_ms / 1000.0, done
         self._items: list = []
         self._timer = QtCore.QTimer(self)
-        self._timer.setInterval(0)  # a turn whenever the event loop has nothing else to do
+        self._timer.setInterval(pause_ms)
         self._timer.timeout.connect(self._turn)
         self._timer.start()
 
@@ -198,7 +203,8 @@ class BackgroundRead(QtCore.QObject):
     ``minimum_duration_ms`` how long a job runs before it shows, ``process_bytes``
     the file size from which a process reads, ``in_process`` whether the current
     (or last) job's reader runs in one, ``unpack_slice_ms`` how long a turn of the
-    event loop unpickles a process's answer in pieces, ``unpacking`` the
+    event loop unpickles a process's answer in pieces (``unpack_pause_ms`` between
+    turns), ``unpacking`` the
     unpickling of the current job's pieces (``None`` when there is none).
     """
 
@@ -214,6 +220,7 @@ class BackgroundRead(QtCore.QObject):
         self.process_bytes = process_bytes
         self.in_process = False
         self.unpack_slice_ms = UNPACK_SLICE_MS
+        self.unpack_pause_ms = UNPACK_PAUSE_MS
         self.unpacking: _Unpacking | None = None
         self.dialog: QtWidgets.QProgressDialog | None = None
         self._token = 0
@@ -285,7 +292,8 @@ class BackgroundRead(QtCore.QObject):
         if job is None or job[0] != token:
             return  # a cancelled job's late result
         if isinstance(value, Pieces) and error is None:
-            self.unpacking = _Unpacking(self, value, self.unpack_slice_ms, lambda v, e: self._unpacked(token, v, e))
+            then = lambda v, e: self._unpacked(token, v, e)
+            self.unpacking = _Unpacking(self, value, self.unpack_slice_ms, self.unpack_pause_ms, then)
             self.unpacking.sliced.connect(self.sliced)
             return
         self._end(lambda: job[2](value, error))
