@@ -122,5 +122,8 @@ def double_click(qtbot, plot, point: QtCore.QPoint) -> None:
 
 
 def hover(qtbot, widget, point: QtCore.QPoint) -> None:
+    """Move the mouse onto ``point`` of ``widget``. Qt drops a move to where the cursor already is (an
+    earlier test's window may have left it there), so the mouse comes from a pixel beside it."""
+    QTest.mouseMove(widget, point + QtCore.QPoint(1, 1))
     QTest.mouseMove(widget, point)
     qtbot.wait(15)
