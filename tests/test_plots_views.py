@@ -129,3 +129,16 @@ def test_the_curve_plot_settles_with_the_basis_plot_collapsed(window):
     window.curve_plot.viewport().repaint()
     settle(window)
     assert _curve_layout(window) == layout
+
+
+def test_a_small_drawing_is_labelled_with_its_own_numbers(make_window):
+    """pyqtgraph scales the ticks of a range below 1 ("y (x0.001)", ticks of 500); the plots show the curve's
+    own numbers (as a DXF sample of size 1.5 was first shown)."""
+    from bspline_editor.core import Curve
+
+    curve = examples.circle()
+    w = make_window(Curve(0.75 * curve.points, curve.degree, curve.knots, closed=True, weights=curve.weights))
+    for plot in (w.curve_plot, w.basis_plot):
+        for name in ("left", "bottom"):
+            assert "x0.001" not in plot.getPlotItem().getAxis(name).labelString()
+            assert "(x" not in plot.getPlotItem().getAxis(name).labelString()

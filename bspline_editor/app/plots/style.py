@@ -72,6 +72,8 @@ def book_plot(title: str = "", x_label: str = "", y_label: str = "") -> pg.PlotW
         axis = item.getAxis(name)
         axis.setPen(pg.mkPen("k"))
         axis.setTextPen(pg.mkPen("k"))
+        # the curve's own numbers on the ticks: no "y (x0.001)" with ticks of 500 for a drawing of size 1.5
+        axis.enableAutoSIPrefix(False)
     widget.title_fitter = _TitleFitter(widget)
     if title:
         set_title(widget, title)
