@@ -161,8 +161,11 @@ class CurvesDock(QtWidgets.QDockWidget):
         self.buttons["down"].setEnabled(count > 1)
 
     def _on_change(self, change: Change) -> None:
-        if change.kind == "saved" or change.curves.empty:
+        curves = change.curves
+        if change.kind == "saved" or curves.empty:
             return
+        if not (curves.added or curves.removed or curves.order or curves.index or curves.active):
+            return  # the same curves edited (a drag): the model repaints their rows, the selection stays
         self._select_active()
         self._enable()
         if change.curves.added and len(change.drawing.curves) > 1 and not self._offered and self.isHidden():

@@ -68,7 +68,7 @@ class WeightLabels:
             return
         if diff.layout or diff.weights.size or (diff.points.size and change.kind != "preview"):
             self._relabel()  # other weights, or a finished edit: points may have come into view or left it
-        elif diff.points.size:  # a drag: only the moved points' labels move
+        elif diff.points.size and self._labelled.size:  # a drag: only the moved points' labels move
             slots = np.flatnonzero(np.isin(self._labelled, diff.points))
             if slots.size:
                 p = change.curve.points[self._labelled[slots]]

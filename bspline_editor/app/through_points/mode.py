@@ -200,8 +200,8 @@ class ThroughPointsMode(QtCore.QObject):
             if not self._quiet:  # a direct edit of the curve (not another curve made active): say so after the edit's own message
                 label = change.label
                 QtCore.QTimer.singleShot(0, self, lambda: self.show_status(f"{label}: {LEFT_MODE}"))
-        if new.fit is old.fit and change.diff.empty and change.kind != "replace":
-            return
+        if new.fit is old.fit and (change.diff.empty or new.fit is None) and change.kind != "replace":
+            return  # the same data (or still none: outside the mode an edit of the curve shows nothing here)
         self._show(new)
 
     def _show(self, drawing) -> None:
