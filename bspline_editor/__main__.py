@@ -62,17 +62,18 @@ def _example_names() -> list[str]:
     return list(EXAMPLES)
 
 
-def make_window(args: argparse.Namespace):
-    """The main window for the parsed arguments (a QApplication must exist)."""
+def make_window(args: argparse.Namespace, settings=None):
+    """The main window for the parsed arguments (a QApplication must exist); ``settings``: a
+    ``QSettings`` to use instead of the user's (a window that only renders a picture gets a throwaway one)."""
     from .app import MainWindow
 
     example = getattr(args, "example", None)
     if example:
         from .examples import EXAMPLES
 
-        window = MainWindow(EXAMPLES[example]())
+        window = MainWindow(EXAMPLES[example](), settings=settings)
     else:
-        window = MainWindow()
+        window = MainWindow(settings=settings)
     if args.size:  # else the window fits the screen and comes back as it was last closed
         window.resize(*args.size)
     if getattr(args, "file", None):
@@ -120,7 +121,12 @@ def main(argv=None) -> int:
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     app.setApplicationName("bspline-editor")
-    window = make_window(args)
+    if args.render:
+        from .app.widgets.settings import throwaway_settings
+
+        window = make_window(args, throwaway_settings())  # the picture: not the user's layout, no recent file
+    else:
+        window = make_window(args)
     if args.render:
         from .app.render import DEFAULT_SIZE, render_window
 

@@ -187,7 +187,9 @@ def _export_png(args, make_window) -> int:
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
     app.setApplicationName("bspline-editor")
-    window = make_window(args)
+    from .app.widgets.settings import throwaway_settings
+
+    window = make_window(args, throwaway_settings())  # the picture: not the user's layout, no recent file
     size = args.size or DEFAULT_SIZE
     render_window(args.export, size, window)  # OSError: caught by run_export
     print(f"wrote {args.export}: the window, {size[0]}x{size[1]} pixels")

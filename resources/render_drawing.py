@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import os
 import sys
-import tempfile
 
 import numpy as np
 
@@ -23,6 +22,7 @@ from bspline_editor import examples  # noqa: E402
 from bspline_editor.app import MainWindow  # noqa: E402
 from bspline_editor.app.drive import settle  # noqa: E402
 from bspline_editor.app.render import render_window  # noqa: E402
+from bspline_editor.app.widgets.settings import throwaway_settings  # noqa: E402
 from bspline_editor.core import Curve, match, offset  # noqa: E402
 from bspline_editor.drawing import CurveEntry, Drawing  # noqa: E402
 
@@ -49,8 +49,7 @@ def drawing() -> Drawing:
 
 def main(out: str) -> int:
     _app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])  # kept alive while it draws
-    settings = QtCore.QSettings(os.path.join(tempfile.mkdtemp(), "settings.ini"), QtCore.QSettings.Format.IniFormat)
-    window = MainWindow(settings=settings)  # not the user's settings: the layout of this picture is not kept
+    window = MainWindow(settings=throwaway_settings())  # not the user's settings: the layout of this picture is not kept
     window.resize(*SIZE)
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.show()

@@ -20,6 +20,7 @@ from PySide6 import QtCore, QtGui, QtWidgets  # noqa: E402
 from bspline_editor.app import MainWindow  # noqa: E402
 from bspline_editor.app.drive import pause  # noqa: E402
 from bspline_editor.app.render import render_window  # noqa: E402
+from bspline_editor.app.widgets.settings import throwaway_settings  # noqa: E402
 
 SIZE = (1500, 950)
 
@@ -43,7 +44,7 @@ def sketch(path: str, width: int = 900, height: int = 400) -> None:
 
 def main(out: str) -> int:
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
-    window = MainWindow()
+    window = MainWindow(settings=throwaway_settings())  # not the user's settings: the layout of this picture is not kept
     window.resize(*SIZE)
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.table_dock.show()

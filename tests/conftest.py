@@ -18,9 +18,14 @@ them (CI runs them a second time, in another order, beside a busy core).
 import gc
 import os
 import random
+import tempfile
 import time
 
 import pytest
+
+# The program run as a command by some tests (a child process) keeps its settings, as Qt does on
+# Linux, under XDG_CONFIG_HOME: a folder of this run, never the developer's own ~/.config.
+os.environ["XDG_CONFIG_HOME"] = tempfile.mkdtemp(prefix="bspline-editor-test-config-")
 
 
 def _order_seed(config) -> int | None:

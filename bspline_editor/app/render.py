@@ -55,6 +55,7 @@ def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
     """
     from PySide6 import QtCore, QtWidgets
 
+    from .widgets.settings import throwaway_settings
     from .window.main_window import MainWindow
 
     check_writable(path)
@@ -63,7 +64,7 @@ def render_window(path: str, size=DEFAULT_SIZE, window=None) -> None:
     if app is None:
         raise RuntimeError("render_window needs a QApplication")
     if window is None:
-        window = MainWindow()
+        window = MainWindow(settings=throwaway_settings())
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.resize(*size)
     window.show()
@@ -85,10 +86,11 @@ def render_script(out: str, size, prepare) -> int:
 
     from PySide6 import QtCore, QtWidgets
 
+    from .widgets.settings import throwaway_settings
     from .window.main_window import MainWindow
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([sys.argv[0]])
-    window = MainWindow()
+    window = MainWindow(settings=throwaway_settings())
     window.resize(*size)
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.show()  # offscreen: lay the window out before sizing the plots

@@ -1,21 +1,19 @@
-"""The drag benchmark (issue 3, item 11): the real window offscreen, 200 mouse-move
-steps of a control-point drag and of a knot drag for n = 10, 100 and 1000
-control points, degree 3, and of a data-point drag in the through-points mode
-on 100 data points (each move re-interpolates all of them). A step's cost is everything a user waits for: the
-mouse event, the model update, the plot update and a forced repaint of both
-plots and of the side menu's knot vector text (one paint per step, as the event
-loop does per frame; Qt's own queued repaint of the same state and deferred
-work of other parts run untimed between steps). A second set of figures times
-the move plus one turn of the event loop instead, everything included.
+"""The drag benchmark: the real window offscreen (on settings of its own), 200 mouse-move steps of a
+control-point drag and of a knot drag for n = 10, 100 and 1000 control points, degree 3, and of a
+data-point drag in the through-points mode on 100 data points (each move re-interpolates all of
+them). A step's cost is everything a user waits for: the mouse event, the model update, the plot
+update and a forced repaint of both plots and of the side menu's knot vector text (one paint per
+step, as the event loop does per frame; Qt's own queued repaint of the same state and deferred
+work of other parts run untimed between steps). A second set of figures times the move plus one
+turn of the event loop instead, everything included.
 
-``python -m bspline_editor.bench --drag [--json]`` (or ``python -m
-bspline_editor.bench.drag``) prints median and 95th percentile per step; with
-``--json`` one JSON object with ``point_drag_p95_ms``, ``knot_drag_p95_ms`` (n =
-1000), ``knot_drag_growth`` (knot drag p95 at n = 1000 over n = 10) and
-``through_drag_p95_ms`` (the data-point drag, ``through_n`` = 100 data points), and the
-same under ``event_loop``: steps timed as the move plus one turn of the event
-loop, in which Qt paints only what changed and deferred work of other parts of
-the window (e.g. the matrix-form panel) runs.
+``python -m bspline_editor.bench --drag [--json]`` (or ``python -m bspline_editor.bench.drag``)
+prints median and 95th percentile per step; with ``--json`` one JSON object with
+``point_drag_p95_ms``, ``knot_drag_p95_ms`` (n = 1000), ``knot_drag_growth`` (knot drag p95 at n =
+1000 over n = 10) and ``through_drag_p95_ms`` (the data-point drag, ``through_n`` = 100 data
+points), and the same under ``event_loop``: steps timed as the move plus one turn of the event loop,
+in which Qt paints only what changed and deferred work of other parts of the window (e.g. the
+matrix-form panel) runs.
 
 ``--construction [PARTS]`` runs the drags with the constructions of the matrix
 form shown (PARTS, comma-separated, of ``de_boor`` (the default: de Boor's
@@ -56,6 +54,7 @@ import sys
 import time
 
 from .table_cells import TableCells
+from .window_settings import own_settings
 
 __all__ = ["main", "run"]
 
@@ -85,6 +84,7 @@ def _window(n: int, degree: int = DEGREE, construction=(), rational: bool = Fals
 
     from ..app import MainWindow
 
+    own_settings()  # not the user's settings: their layout would change what is timed
     window = MainWindow(_curve(n, degree, rational))
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.resize(1400, 900)

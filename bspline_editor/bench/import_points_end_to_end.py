@@ -31,6 +31,7 @@ import time
 import numpy as np
 
 from .import_read import TICK_MS, write_points_text
+from .window_settings import own_settings
 
 __all__ = ["main"]
 
@@ -52,6 +53,7 @@ def run(points: int) -> dict:
     from ..app.files.import_dialog import ImportPointsDialog
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([])  # noqa: F841 - kept alive for the window
+    own_settings()  # not the user's settings: their layout would change what is timed
     window = MainWindow(None)
     window.resize(1200, 800)
     window.show()

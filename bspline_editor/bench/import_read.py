@@ -28,6 +28,8 @@ import time
 
 import numpy as np
 
+from .window_settings import own_settings
+
 __all__ = ["main", "write_big_dxf", "write_points_text"]
 
 TICK_MS = 10
@@ -109,6 +111,7 @@ def main(argv=None) -> int:
     from ..app.drive import settle
 
     app = QtWidgets.QApplication.instance() or QtWidgets.QApplication([])
+    own_settings()  # not the user's settings: their layout would change what is timed
     window = MainWindow(None)
     window.resize(1200, 800)
     window.show()

@@ -16,8 +16,11 @@ from bspline_editor.__main__ import build_parser
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def run(*args, timeout=120, **kwargs):
+def run(*args, timeout=120, config=None, **kwargs):
+    """The command in a child; ``config``: its user settings folder (else the test run's, tests/conftest.py)."""
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    if config is not None:
+        env["XDG_CONFIG_HOME"] = str(config)
     env["PYTHONPATH"] = ROOT + os.pathsep + env.get("PYTHONPATH", "")
     env["PYTHONDONTWRITEBYTECODE"] = "1"
     return subprocess.run(
@@ -89,6 +92,18 @@ def test_png_is_the_window_rendered_offscreen(tmp_path, document):
     assert result.returncode == 0, result.stderr
     image = QtGui.QImage(str(out))
     assert (image.width(), image.height()) == (640, 480)
+
+
+@pytest.mark.parametrize("option", ["--render", "--export"])
+def test_a_picture_of_a_file_leaves_the_users_settings_alone(tmp_path, document, option):
+    """A PNG drawn from the command line neither reads the user's window layout nor adds the file to
+    their recent files: the window that draws it has settings of its own."""
+    _, doc = document
+    config = tmp_path / "config"
+    result = run(option, str(tmp_path / "out.png"), "--size", "640x480", doc, config=config)
+    assert result.returncode == 0, result.stderr
+    written = [p.read_text() for p in config.rglob("*") if p.is_file()]
+    assert not any("recentFiles" in text or "[window]" in text for text in written), written
 
 
 def test_without_a_file_the_example_is_exported(tmp_path):
