@@ -297,3 +297,24 @@ def test_what_a_drag_leaves_still_is_drawn_from_its_cache_as_it_is(window):
     window.basis_view.view_box.scaleBy((0.5, 1.0))
     assert not any(item.cacheMode() == cached for item in basis_items)
     assert not np.array_equal(window.curve.points[3], examples.figure_6_7().points[3])
+
+
+def test_the_knot_vector_text_stays_where_it_was_scrolled_while_a_knot_moves(make_window):
+    """A user who scrolled the side menu's knot vector to the knots they drag keeps them in view: the text
+    follows the drag in place (setPlainText laid it out anew from the top at every move)."""
+    window = make_window(examples.wave(60, 3))
+    text = window.side_menu.knot_text
+    bar = text.verticalScrollBar()
+    assert bar.maximum() > 2  # rows of six knots: more than the box shows
+    bar.setValue(bar.maximum())
+    rows_before = text.document().blockCount()
+    j = len(window.curve.knots) // 2
+    window.basis_view.view_box.setRange(xRange=(float(window.curve.knots[j - 4]), float(window.curve.knots[j + 4])), padding=0.0)
+    settle(window)
+    start = knot_point(window, j)
+    seen = []
+    drag(window.basis_plot, start, QtCore.QPoint(start.x() + 40, start.y()), steps=5, during=lambda i: seen.append((bar.value(), text.toPlainText())))
+    assert window.curve.knots[j] != examples.wave(60, 3).knots[j]
+    assert [value for value, _ in seen] == [bar.maximum()] * len(seen)
+    assert len({shown for _, shown in seen}) > 2  # the text did follow the knot
+    assert bar.value() == bar.maximum() and text.document().blockCount() == rows_before

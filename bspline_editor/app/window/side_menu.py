@@ -231,4 +231,4 @@ class SideMenu(QtWidgets.QDockWidget):
             lo, hi = curve.domain
             d, N = curve.degree, len(curve.coefficients)
             self.domain_label.setText(f"[t<sub>{d}</sub>, t<sub>{N}</sub>] = [{lo:.6g}, {hi:.6g}]")
-            self.knot_text.setPlainText(format_knots(curve.knots))
+            self.knot_text.replace_text(format_knots(curve.knots))
