@@ -254,3 +254,21 @@ def test_deviation_against_a_brute_force_search():
     assert gap == pytest.approx(dev.largest, rel=1e-12)
     with pytest.raises(ValueError, match="samples"):
         deviation(wave, other, samples=1)
+
+
+@pytest.mark.parametrize("apart", [0.0, 1e-13, 1e-11])
+def test_an_end_without_a_tangent_is_refused_not_matched_to_a_huge_curve(apart):
+    """b's first control points coincide (to rounding): its end has no direction, and the scale of the
+    match (a's speed over b's) would be 0/0 or without bound (10^31 for points 10^-13 apart)."""
+    a = examples.figure_6_7()
+    points = np.array([[10, 0], [10, 0], [10, 0], [12, 1], [14, 0]], float)
+    points[1, 0] += apart
+    b = Curve(points, 3)
+    assert match(a, "end", b, "start", 0).points[-1].tolist() == [10.0, 0.0]  # G0 needs no tangent
+    for k in (1, 2, 3):
+        with pytest.raises(ValueError, match="curve b has no tangent at its end"):
+            match(a, "end", b, "start", k)
+        with pytest.raises(ValueError, match="curve a has no tangent at its end"):
+            match(b, "start", a, "end", k)
+        with pytest.raises(ValueError, match="curve b has no tangent at its end"):
+            blend(a, "end", b, "start", k)

@@ -57,6 +57,29 @@ def _scaled(D: list[np.ndarray], factor: float) -> list[np.ndarray]:
     return [d * factor**r for r, d in enumerate(D)]
 
 
+#: An end whose tangent, times its curve's parameter width, is shorter than this part of the curves'
+#: size has no direction to match (its last control points coincide, to rounding).
+NO_TANGENT = 1e-9
+
+
+def _check_tangents(ends, size: float) -> None:
+    """``ValueError`` naming the first of ``ends`` (``(name, curve, D)``) whose end has no tangent."""
+    for name, curve, D in ends:
+        lo, hi = curve.domain
+        if not float(np.hypot(*D[1])) * (hi - lo) > NO_TANGENT * size:
+            raise ValueError(
+                f"curve {name} has no tangent at its end (its last control points coincide): "
+                f"there is no direction to join along; move them apart"
+            )
+
+
+def _size(a: Curve, b: Curve) -> float:
+    """The diagonal of the box around both curves' control points (1 for a single point)."""
+    p = np.vstack([a.points, b.points])
+    diagonal = float(np.hypot(*(p.max(axis=0) - p.min(axis=0))))
+    return diagonal if diagonal > 0 else 1.0
+
+
 def _speed_scale(own: list[np.ndarray], other: list[np.ndarray]) -> float:
     """λ with ``|λ other_1| = |own_1|`` (1 where either has no speed)."""
     if len(own) < 2:
@@ -111,6 +134,8 @@ def match(a: Curve, a_end: str, b: Curve, b_end: str, continuity: int, keep: str
     b_run = clamped(b if b_end == "start" else reversed_curve(b))
     A = _path_derivatives(a_run, "end", True, k)
     B = _path_derivatives(b_run, "start", False, k)
+    if k >= 1:  # the scale λ = |a'| / |b'|: a vanishing speed on either side makes it 0 or without bound
+        _check_tangents((("a", a_run, A), ("b", b_run, B)), _size(a, b))
     B_on_a = _scaled(B, _speed_scale(A, B))
     targets = B_on_a if keep == "b" else [(x + y) / 2 for x, y in zip(A, B_on_a)]
     new_a = _with_end_derivatives(a_run, targets)
@@ -145,9 +170,7 @@ def blend(a: Curve, a_end: str, b: Curve, b_end: str, continuity: int, bulge=(1.
     chord = float(np.hypot(*(B[0] - A[0])))
     if chord == 0:
         raise ValueError("the two ends coincide: there is nothing to blend (match them instead)")
-    for name, D in (("a", A), ("b", B)):
-        if np.hypot(*D[1]) == 0:
-            raise ValueError(f"curve {name} has no tangent at its end (its last control points coincide)")
+    _check_tangents((("a", a, A), ("b", b, B)), _size(a, b))
     A = _scaled(A, ba * chord / float(np.hypot(*A[1])))
     B = _scaled(B, bb * chord / float(np.hypot(*B[1])))
     n = 2 * k + 1
