@@ -10,6 +10,12 @@ a closed curve's wrap round.
 While the active curve is a blending spline, the basis view's B-spline functions and knot
 dots (of the approximation) are hidden and this layer draws ``B_k`` in the colour of local
 curve ``k`` (:mod:`.erbs_view`), with the domain knots as red dots on the t axis.
+
+A knot dot is dragged along the t axis (an :class:`~bspline_editor.editing.erbs_drag.ErbsKnotDrag`):
+the knot stays between its neighbours, the neighbouring local curves are re-mapped affinely onto
+their new intervals (:mod:`~bspline_editor.editing.erbs_moves`), the functions, the blend and
+the local curves follow at every move; one undo step, Esc puts it back. The first and last
+knot, the ends of the domain, do not move.
 """
 
 from __future__ import annotations
@@ -20,6 +26,7 @@ from PySide6 import QtCore
 from ...colours import BASIS_COLOURS
 from ...core import erbs_basis
 from ...document import Change
+from ...editing.erbs_drag import ErbsKnotDrag
 from .markers import Markers
 from .palette import KNOT_RED, cosmetic_pen
 from .polylines import Polylines
@@ -45,13 +52,18 @@ def basis_lines(erbs, samples: int = SAMPLES) -> tuple[np.ndarray, np.ndarray, n
 class ErbsBasisView(QtCore.QObject):
     """The ERBS basis layer of ``basis_view`` (a :class:`BasisView`) on ``document``."""
 
-    def __init__(self, document, basis_view, parent=None):
+    def __init__(self, document, basis_view, parent=None, status_bar=None):
         super().__init__(parent)
         self.document = document
         self.view = basis_view
+        self.status_bar = status_bar
+        self.gesture = None
         self.drawn = None  #: the ErbsCurve whose functions are drawn, or None
         self.curves = Polylines([cosmetic_pen(c) for c in BASIS_COLOURS])
-        self.knot_dots = Markers("o", 9, brush=KNOT_RED)
+        self.knot_dots = Markers("o", 9, brush=KNOT_RED, draggable=True, horizontal_only=True)
+        self.knot_dots.dragStarted.connect(self._drag_started)
+        self.knot_dots.dragMoved.connect(self._drag_moved)
+        self.knot_dots.dragFinished.connect(self._drag_finished)
         for z, item in ((5, self.curves), (11, self.knot_dots)):
             item.setZValue(z)
             item.hide()
@@ -129,3 +141,32 @@ class ErbsBasisView(QtCore.QObject):
         self.curves.finish()
         knots = self.drawn.domain_knots
         self.knot_dots.set_positions(knots, np.zeros(len(knots)))
+        pickable = np.ones(len(knots), dtype=bool)
+        pickable[[0, -1]] = False  # the ends of the domain stay
+        self.knot_dots.pickable = pickable
+
+    def knot_scene_position(self, k: int) -> QtCore.QPointF:
+        """Where domain knot ``k`` is drawn, in scene coordinates (for tests and scripts)."""
+        return self.knot_dots.scene_position(k)
+
+    # -- mouse -> gesture -----------------------------------------------------
+    def _drag_started(self, k: int, x: float, y: float) -> None:
+        try:
+            self.gesture = ErbsKnotDrag(self.document, k, x)
+        except ValueError as exc:
+            self.gesture = None
+            if self.status_bar is not None:
+                self.status_bar.showMessage(str(exc), 8000)
+
+    def _drag_moved(self, k: int, x: float, y: float) -> None:
+        gesture = self.gesture
+        if gesture is not None and gesture.active:
+            gesture.move(x)
+            if self.status_bar is not None:
+                value = self.document.drawing.entry.erbs.domain_knots[gesture.k]
+                self.status_bar.showMessage(f"Knot {gesture.k} of the blending spline at t = {value:.6g} (Esc puts it back)", 8000)
+
+    def _drag_finished(self, k: int) -> None:
+        gesture, self.gesture = self.gesture, None
+        if gesture is not None:
+            gesture.finish()

@@ -10,10 +10,15 @@ for an ERBS entry) and this layer draws instead:
 * each local curve ``c_k`` on its interval ``[t_{k-1}, t_{k+1}]`` in its own colour
   (the basis plot's colours, :data:`~bspline_editor.colours.BASIS_COLOURS`, round),
   with its control polygon and its control points (squares, in its colour);
-* the red dots ``c(t_k)`` at the knots.
+* the red dots ``c(t_k)`` at the knots;
+* at each knot point the local curve's handle (:mod:`.local_curve_handles`): its square moves the
+  whole local curve, the circle on its tangent arm turns it about the knot point, the diamond
+  scales it about the knot point (a :class:`~bspline_editor.editing.erbs_drag.LocalCurveDrag`,
+  what it does said in the status bar during the drag).
 
 A left-button drag of a local control point is a
-:class:`~bspline_editor.editing.erbs_drag.LocalPointDrag`: one undo step, Esc puts it back.
+:class:`~bspline_editor.editing.erbs_drag.LocalPointDrag`: one undo step, Esc puts it back;
+so is a drag of a handle. Only the handles whose knot point or tangent changed are placed again.
 The drawing follows the document's ERBS curve (the entry's ``erbs``), redrawn whenever it
 is another object. When a blending spline comes into the plot, the view fits the blend and
 all local control points (a local curve's points may lie far beyond the blend).
@@ -28,7 +33,9 @@ from ...colours import ACTIVE_CURVE, BASIS_COLOURS, lighter
 from ...core import sample_erbs
 from ...core.basis_functions.bernstein import bernstein_matrix
 from ...document import Change
-from ...editing.erbs_drag import LocalPointDrag
+from ...editing.erbs_drag import LocalCurveDrag, LocalPointDrag
+from ...editing.erbs_moves import knot_points
+from .local_curve_handles import LocalCurveHandle
 from .markers import Markers
 from .palette import ANTIALIAS_LIMIT, KNOT_RED, cosmetic_pen
 from .polylines import Polylines
@@ -79,11 +86,14 @@ def _owners(curves: np.ndarray, counts: np.ndarray) -> np.ndarray:
 class ErbsView(QtCore.QObject):
     """The blending spline layer of ``curve_view`` (a :class:`CurveView`) on ``document``."""
 
-    def __init__(self, document, curve_view, parent=None):
+    def __init__(self, document, curve_view, parent=None, status_bar=None):
         super().__init__(parent)
         self.document = document
         self.view = curve_view
+        self.status_bar = status_bar
         self.gesture = None
+        self.handles: list[LocalCurveHandle] = []  #: one per local curve, at its knot point
+        self._placed = None  # (points, tangents) where the handles are
         self.drawn = None  #: the ErbsCurve drawn, or None
         self.blend_item = Polylines([cosmetic_pen(ACTIVE_CURVE)])
         self.local_item = Polylines([cosmetic_pen(c) for c in BASIS_COLOURS])
@@ -96,6 +106,7 @@ class ErbsView(QtCore.QObject):
             item.setZValue(3.5 + 0.01 * z)  # over the B-spline items (hidden meanwhile), under the selection ring
             item.hide()
             curve_view.add_item(item)
+        self._handle_z = 3.5 + 0.01 * len(items)  # the handles over all of them
         for group, markers in enumerate(self.point_markers):
             markers.dragStarted.connect(lambda index, x, y, g=group: self._drag_started(g, index, x, y))
             markers.dragMoved.connect(self._drag_moved)
@@ -152,8 +163,33 @@ class ErbsView(QtCore.QObject):
                              "local curves c<sub>k</sub> in colour; red: c(t<sub>k</sub>)")  # fmt: skip
 
     def _set_shown(self, shown: bool) -> None:
-        for item in (self.polygon_item, self.local_item, self.blend_item, self.knot_markers, *self.point_markers):
+        for item in (self.polygon_item, self.local_item, self.blend_item, self.knot_markers, *self.point_markers, *self.handles):
             item.setVisible(shown)
+
+    def _place_handles(self, erbs) -> None:
+        """A handle per local curve at its knot point, its arm along the tangent there; only those that changed move."""
+        points, tangents = knot_points(erbs)
+        count = len(points)
+        while len(self.handles) < count:
+            handle = LocalCurveHandle(len(self.handles), BASIS_COLOURS[len(self.handles) % _GROUPS])
+            handle.setZValue(self._handle_z)  # over the local curves' items; a nearer control point takes a press (competitor)
+            handle.competitor = self._point_distance
+            handle.setVisible(self.shown)
+            handle.dragStarted.connect(self._handle_started)
+            handle.dragMoved.connect(self._drag_moved)
+            handle.dragFinished.connect(self._drag_finished)
+            self.view.add_item(handle, ignore_bounds=True)
+            self.handles.append(handle)
+        while len(self.handles) > count:
+            self.view.plot_widget.removeItem(self.handles.pop())
+        old = self._placed
+        if old is None or old[0].shape != points.shape:
+            changed = range(count)
+        else:
+            changed = np.flatnonzero((points != old[0]).any(axis=1) | (tangents != old[1]).any(axis=1))
+        for j in changed:
+            self.handles[j].place(points[j], tangents[j])
+        self._placed = (points, tangents)
 
     def _draw(self, erbs) -> None:
         """Draw ``erbs``; of the local curves only the groups (colours) of those that changed since the last one."""
@@ -169,6 +205,7 @@ class ErbsView(QtCore.QObject):
         self.blend_item.finish()
         at = samples[::SPAN_SAMPLES] if erbs.closed else np.vstack([samples[::SPAN_SAMPLES], samples[-1:]])  # c(t_k)
         self.knot_markers.set_positions(at[:, 0], at[:, 1])
+        self._place_handles(erbs)
         if not groups:
             return
         lines = local_curve_points(erbs)
@@ -192,12 +229,41 @@ class ErbsView(QtCore.QObject):
         except ValueError:
             self.gesture = None
 
+    def _point_distance(self, scene_pos: QtCore.QPointF) -> float:
+        """How far (pixels) the local control point that a press at ``scene_pos`` would take is (inf: none)."""
+        best = np.inf
+        for markers in self.point_markers:
+            index = markers.marker_near(scene_pos)
+            if index is not None:
+                p = markers.scene_position(index)
+                best = min(best, float(np.hypot(p.x() - scene_pos.x(), p.y() - scene_pos.y())))
+        return best
+
+    def _handle_started(self, j: int, kind: str, x: float, y: float) -> None:
+        try:
+            self.gesture = LocalCurveDrag(self.document, j, kind, (x, y))
+        except ValueError:
+            self.gesture = None
+
     def _drag_moved(self, index: int, x: float, y: float) -> None:
         gesture = self.gesture
         if gesture is not None and gesture.active:
             gesture.move((x, y))
+            if isinstance(gesture, LocalCurveDrag) and self.status_bar is not None:
+                self.status_bar.showMessage(_said(gesture), 8000)
 
     def _drag_finished(self, index: int) -> None:
         gesture, self.gesture = self.gesture, None
         if gesture is not None:
             gesture.finish()
+
+
+def _said(gesture: LocalCurveDrag) -> str:
+    """What a handle drag does, for the status bar."""
+    j = gesture.j
+    if gesture.kind == "move":
+        dx, dy = gesture.offset
+        return f"Move local curve {j} by ({dx:.4g}, {dy:.4g}) (Esc puts it back)"
+    if gesture.kind == "turn":
+        return f"Turn local curve {j} by {gesture.angle:.1f}° about its knot point (Esc puts it back)"
+    return f"Scale local curve {j} ×{gesture.factor:.3g} about its knot point (Esc puts it back)"

@@ -91,8 +91,8 @@ class MainWindow(QtWidgets.QMainWindow):
         self.other_curves = OtherCurves(self.document, self.curve_view, self)  # the drawing's other curves' lines
         self.join_labels = JoinLabels(self.document, self.curve_view, self)  # G0..G3 at every join of two curves
         self.curve_grab = CurveGrab(self.document, self.curve_view, self)  # a drag of the active curve's line moves it
-        self.erbs_view = ErbsView(self.document, self.curve_view, self)  # a blending spline: the blend, its local curves
-        self.erbs_basis_view = ErbsBasisView(self.document, self.basis_view, self)  # and its basis B_k(t)
+        self.erbs_view = ErbsView(self.document, self.curve_view, self, self.statusBar())  # a blending spline: the blend,
+        self.erbs_basis_view = ErbsBasisView(self.document, self.basis_view, self, self.statusBar())  # local curves, B_k(t)
 
         splitter = QtWidgets.QSplitter(QtCore.Qt.Orientation.Vertical)
         splitter.setObjectName("plotSplitter")
