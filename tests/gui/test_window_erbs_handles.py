@@ -9,6 +9,7 @@ import pytest
 from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
+from bspline_editor.colours import BASIS_COLOURS
 from bspline_editor.app.drive import drag, move, press, release, settle, viewport_point
 from bspline_editor.editing.erbs_moves import knot_point
 
@@ -174,3 +175,64 @@ def test_esc_during_a_knot_drag_puts_it_back_and_the_ends_stay(blend_window):
     drag(w.basis_plot, end, QtCore.QPoint(end.x() + 30, end.y()))
     assert w.document.drawing.entry.erbs.domain_knots[0] == before.entry.erbs.domain_knots[0]
     assert w.document.undo_label() == "Make blending spline"
+
+
+def drawn_as(overlay, functions):
+    """The overlay's dashed lines are ``functions``, function ``i`` with pen ``i % pens``."""
+    pens = len(BASIS_COLOURS)
+    for g in range(pens):
+        x, y = overlay.lines.line(g)
+        mine = functions[g::pens] or [(np.zeros(0), np.zeros(0))]
+        if not (np.array_equal(x, np.concatenate([t for t, _ in mine])) and np.array_equal(y, np.concatenate([v for _, v in mine]))):
+            return False
+    return True
+
+
+def test_the_overlay_draws_the_b_spline_basis_of_the_same_knots(blend_window, qtbot):
+    from bspline_editor.core import basis_matrix
+
+    w = blend_window
+    overlay = w.erbs_overlay
+    erbs = w.document.drawing.entry.erbs
+    assert overlay.controls.isVisible() and not overlay.shown
+    assert overlay.degree_box.value() == 3  # the local curves' degree
+    box = overlay.checkbox
+    qtbot.mouseClick(box, QtCore.Qt.MouseButton.LeftButton, pos=QtCore.QPoint(8, box.height() // 2))
+    assert box.isChecked() and overlay.shown
+    k = erbs.domain_knots
+    functions = overlay.functions()
+    assert len(functions) == len(k) + 3 - 1  # N + d - 1 functions of the clamped knots
+    knots = np.concatenate([[k[0]] * 3, k, [k[-1]] * 3])
+    for i, (t, y) in enumerate(functions):
+        assert np.allclose(y, basis_matrix(knots, 3, t)[:, i], atol=1e-14)
+        assert t.min() == knots[i] and t.max() == knots[i + 4]
+    assert drawn_as(overlay, functions)
+    # another degree redraws; a knot drag redraws at once (N_{2,2} ends at t_3: knots[2 + 2 + 1] = domain knot 3)
+    overlay.degree_box.setValue(2)
+    assert len(overlay.functions()) == len(k) + 1 and drawn_as(overlay, overlay.functions())
+    start = viewport_point(w.basis_plot, w.erbs_basis_view.knot_scene_position(3))
+    press(w.basis_plot, start)
+    for step in range(1, 4):
+        move(w.basis_plot, QtCore.QPoint(start.x() + 5 * step, start.y()))
+    moved = w.document.drawing.entry.erbs
+    assert moved.domain_knots[3] > k[3]
+    assert overlay.functions()[2][0].max() == moved.domain_knots[3] and drawn_as(overlay, overlay.functions())
+    release(w.basis_plot, QtCore.QPoint(start.x() + 15, start.y()))
+    # a B-spline hides it all
+    w.document.undo()
+    w.document.undo()  # the page's B-spline
+    assert not overlay.shown and not overlay.controls.isVisible()
+
+
+@pytest.mark.parametrize("closed", [False, True])
+def test_the_overlay_basis_sums_to_one_on_the_domain(closed):
+    from bspline_editor.app.plots.erbs_bspline_overlay import bspline_knots
+    from bspline_editor.core import Curve, ErbsCurve, basis_matrix
+
+    points = np.array([[0, 0], [2, -1], [4, 0], [4, 3], [1, 4], [-1, 2]], float)
+    erbs = ErbsCurve.from_curve(Curve(points, 3, closed=closed), 2)
+    for degree in (1, 2, 3, 7):
+        knots = bspline_knots(erbs, degree)
+        assert knots[degree] == erbs.domain[0] and knots[-degree - 1] == erbs.domain[1]
+        t = np.linspace(*erbs.domain, 301)
+        assert np.allclose(basis_matrix(knots, degree, t).sum(axis=1), 1.0, atol=1e-13)

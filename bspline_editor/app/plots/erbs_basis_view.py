@@ -31,7 +31,7 @@ from .markers import Markers
 from .palette import KNOT_RED, cosmetic_pen
 from .polylines import Polylines
 
-__all__ = ["ErbsBasisView", "basis_lines"]
+__all__ = ["ErbsBasisView", "basis_lines", "draw_in_colours"]
 
 #: Samples of ``B`` per span.
 SAMPLES = 64
@@ -47,6 +47,23 @@ def basis_lines(erbs, samples: int = SAMPLES) -> tuple[np.ndarray, np.ndarray, n
     t[:, -1] = k[1:]
     rising = np.broadcast_to(B, t.shape)
     return t, rising, 1.0 - rising
+
+
+def draw_in_colours(polylines: Polylines, lines: list[tuple[np.ndarray, np.ndarray]]) -> None:
+    """Draw function ``k``'s line ``lines[k] = (t, y)`` with pen ``k % len(BASIS_COLOURS)`` of ``polylines``."""
+    groups: list[list] = [[] for _ in BASIS_COLOURS]
+    for k, line in enumerate(lines):
+        groups[k % len(BASIS_COLOURS)].append(line)
+    for g, mine in enumerate(groups):
+        if not mine:
+            polylines.set_line(g, [], [])
+            continue
+        x = np.concatenate([t for t, _ in mine])
+        y = np.concatenate([v for _, v in mine])
+        connect = np.ones(len(x), dtype=bool)
+        connect[np.cumsum([len(t) for t, _ in mine]) - 1] = False
+        polylines.set_line(g, x, y, connect)
+    polylines.finish()
 
 
 class ErbsBasisView(QtCore.QObject):
@@ -126,19 +143,7 @@ class ErbsBasisView(QtCore.QObject):
         self.view.show_title("ERBS basis B<sub>k</sub>(t): B(&omega;) up, 1 &minus; B(&omega;) down, two spans each")
 
     def _draw(self) -> None:
-        groups: list[list] = [[] for _ in BASIS_COLOURS]
-        for k, line in enumerate(self.functions()):
-            groups[k % len(BASIS_COLOURS)].append(line)
-        for g, lines in enumerate(groups):
-            if not lines:
-                self.curves.set_line(g, [], [])
-                continue
-            x = np.concatenate([t for t, _ in lines])
-            y = np.concatenate([v for _, v in lines])
-            connect = np.ones(len(x), dtype=bool)
-            connect[np.cumsum([len(t) for t, _ in lines]) - 1] = False
-            self.curves.set_line(g, x, y, connect)
-        self.curves.finish()
+        draw_in_colours(self.curves, self.functions())
         knots = self.drawn.domain_knots
         self.knot_dots.set_positions(knots, np.zeros(len(knots)))
         pickable = np.ones(len(knots), dtype=bool)

@@ -33,6 +33,7 @@ from ..plots.curvature_graph import CurvatureGraph
 from ..plots.curve_view import CurveView
 from ..plots.join_labels import JoinLabels
 from ..plots.erbs_basis_view import ErbsBasisView
+from ..plots.erbs_bspline_overlay import ErbsBsplineOverlay
 from ..plots.erbs_view import ErbsView
 from ..plots.other_curves import OtherCurves
 from ..table import TableDock
@@ -77,7 +78,8 @@ class MainWindow(QtWidgets.QMainWindow):
     ``deviation_view`` (Edit > Deviation from...);
     ``erbs_actions`` (Edit ▸ Make blending spline
     and Make B-spline), ``erbs_parameters`` (α, β, γ, λ in the side menu), ``erbs_view`` and
-    ``erbs_basis_view`` (a blending spline's blend, local curves and basis in the two plots); ``settings`` and
+    ``erbs_basis_view`` (a blending spline's blend, local curves and basis in the two plots), ``erbs_overlay``
+    (the B-spline basis of its knots, dashed, for comparison); ``settings`` and
     ``window_state`` (the window's geometry and docks, restored at start).
     """
 
@@ -187,6 +189,8 @@ class MainWindow(QtWidgets.QMainWindow):
         self.edit_menu.addSeparator()  # Edit > Make blending spline / Make B-spline; α β γ λ in the side menu
         self.erbs_actions = ErbsActions(self.document, self.edit_menu, status, self)
         self.erbs_parameters = ErbsParameters(self.document, status)
+        self.erbs_overlay = ErbsBsplineOverlay(self.document, self.basis_view, self)  # the B-spline basis, dashed
+        self.erbs_parameters.layout().addRow(self.erbs_overlay.controls)
         self.side_menu.add_group(self.erbs_parameters)
         self.offset_action = OffsetAction(self.document, self.edit_menu, status, self)  # Edit > Offset...
         self.curve_cycling = CurveCycling(self.document, (self.basis_plot, self.curve_plot), self)
