@@ -55,10 +55,11 @@ KNOT_GAP = 1e-3
 SCALE_LIMITS = (1e-3, 1e3)
 
 
-def knot_points(erbs: ErbsCurve) -> tuple[np.ndarray, np.ndarray]:
-    """``(points, tangents)``, each ``(K, 2)``: the blend and its first derivative at the knot of every local curve."""
+def knot_points(erbs: ErbsCurve, which=None) -> tuple[np.ndarray, np.ndarray]:
+    """``(points, tangents)``, each ``(K, 2)``: the blend and its first derivative at the knot of every local
+    curve (or of the local curves ``which``, an index array)."""
     t = erbs.domain_knots[: len(erbs.local_curves)]
-    value, first = erbs.derivatives(t, 1)
+    value, first = erbs.derivatives(t if which is None else t[which], 1)
     return value, first
 
 

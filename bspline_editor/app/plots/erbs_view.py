@@ -93,7 +93,7 @@ class ErbsView(QtCore.QObject):
         self.status_bar = status_bar
         self.gesture = None
         self.handles: list[LocalCurveHandle] = []  #: one per local curve, at its knot point
-        self._placed = None  # (points, tangents) where the handles are
+        self._placed = None  # the ErbsCurve the handles were placed for
         self.drawn = None  #: the ErbsCurve drawn, or None
         self.blend_item = Polylines([cosmetic_pen(ACTIVE_CURVE)])
         self.local_item = Polylines([cosmetic_pen(c) for c in BASIS_COLOURS])
@@ -167,12 +167,13 @@ class ErbsView(QtCore.QObject):
             item.setVisible(shown)
 
     def _place_handles(self, erbs) -> None:
-        """A handle per local curve at its knot point, its arm along the tangent there; only those that changed move."""
-        points, tangents = knot_points(erbs)
-        count = len(points)
+        """A handle per local curve at its knot point, its arm along the tangent there. Only the handles of the
+        local curves that are other objects or whose knot or interval moved are placed again (the knot point
+        ``c_j(t_j)`` depends on nothing else: every derivative of ``B`` vanishes at the knots)."""
+        count = len(erbs.local_curves)
         while len(self.handles) < count:
             handle = LocalCurveHandle(len(self.handles), BASIS_COLOURS[len(self.handles) % _GROUPS])
-            handle.setZValue(self._handle_z)  # over the local curves' items; a nearer control point takes a press (competitor)
+            handle.setZValue(self._handle_z)  # over the local curves' items; a nearer control point takes a press
             handle.competitor = self._point_distance
             handle.setVisible(self.shown)
             handle.dragStarted.connect(self._handle_started)
@@ -182,14 +183,17 @@ class ErbsView(QtCore.QObject):
             self.handles.append(handle)
         while len(self.handles) > count:
             self.view.plot_widget.removeItem(self.handles.pop())
-        old = self._placed
-        if old is None or old[0].shape != points.shape:
-            changed = range(count)
+        old, self._placed = self._placed, erbs
+        if old is None or len(old.local_curves) != count or old.knots.shape != erbs.knots.shape:
+            changed = np.arange(count)
         else:
-            changed = np.flatnonzero((points != old[0]).any(axis=1) | (tangents != old[1]).any(axis=1))
-        for j in changed:
-            self.handles[j].place(points[j], tangents[j])
-        self._placed = (points, tangents)
+            other = np.array([a is not b for a, b in zip(old.local_curves, erbs.local_curves)])
+            moved = old.knots != erbs.knots
+            changed = np.flatnonzero(other | moved[:count] | moved[1 : count + 1] | moved[2 : count + 2])
+        if changed.size:
+            points, tangents = knot_points(erbs, changed)
+            for j, p, d in zip(changed, points, tangents):  # a loop over the handles that move
+                self.handles[j].place(p, d)
 
     def _draw(self, erbs) -> None:
         """Draw ``erbs``; of the local curves only the groups (colours) of those that changed since the last one."""
