@@ -23,7 +23,12 @@ def blend_window(make_window):
 
 
 def handle_point(w, j, kind):
-    return viewport_point(w.curve_plot, w.erbs_view.handles[j].scene_position(kind))
+    """Where a press grabs part ``kind`` of local curve ``j``'s handle (the square on its outline)."""
+    return viewport_point(w.curve_plot, w.erbs_view.handles[j].grab_position(kind))
+
+
+def handle_centre(w, j):
+    return viewport_point(w.curve_plot, w.erbs_view.handles[j].scene_position("move"))
 
 
 def clear_handle(w, kinds, among=range(1, 7)):
@@ -52,7 +57,7 @@ def test_every_local_curve_has_a_handle_at_its_knot_point(blend_window):
     assert len(w.erbs_view.handles) == len(erbs.local_curves)
     for j, handle in enumerate(w.erbs_view.handles):
         assert handle.isVisible()
-        assert np.allclose(data_point(w, handle_point(w, j, "move")), knot_point(erbs, j), atol=0.05)
+        assert np.allclose(data_point(w, handle_centre(w, j)), knot_point(erbs, j), atol=0.05)
         assert "turn" in handle.toolTip() and "scale" in handle.toolTip()
 
 
@@ -74,7 +79,7 @@ def test_dragging_a_handle_moves_the_local_curve_and_changes_two_spans_only(blen
     drawn = w.erbs_view.blend_samples()
     assert [s for s in range(len(drawn)) if not np.array_equal(drawn[s], drawn_before[s])] == [j - 1, j]
     # the handle went along with its knot point
-    assert np.allclose(data_point(w, handle_point(w, j, "move")), knot_point(after, j), atol=0.05)
+    assert np.allclose(data_point(w, handle_centre(w, j)), knot_point(after, j), atol=0.05)
     assert w.document.undo_label() == f"Move local curve {j}"
     assert "Move local curve 4 by" in w.statusBar().currentMessage()
     w.document.undo()
@@ -87,7 +92,7 @@ def test_the_satellites_turn_and_scale_the_local_curve_about_its_knot_point(blen
     erbs = w.document.drawing.entry.erbs
     j = clear_handle(w, ("turn", "scale"))
     centre = knot_point(erbs, j)
-    hub = handle_point(w, j, "move")
+    hub = handle_centre(w, j)
     start = handle_point(w, j, "turn")
     # a quarter turn on the screen round the hub (y down: (x, y) -> (y, -x) is anticlockwise)
     arm = start - hub
@@ -103,7 +108,7 @@ def test_the_satellites_turn_and_scale_the_local_curve_about_its_knot_point(blen
     assert w.document.undo_label() == f"Turn local curve {j}"
     settle(w)
     # scaling: the diamond dragged to twice its distance from the knot point
-    hub = handle_point(w, j, "move")
+    hub = handle_centre(w, j)
     start = handle_point(w, j, "scale")
     end = hub + 2 * (start - hub)
     drag(w.curve_plot, start, end)
@@ -115,6 +120,23 @@ def test_the_satellites_turn_and_scale_the_local_curve_about_its_knot_point(blen
     w.document.undo()
     w.document.undo()
     assert w.document.drawing.entry.erbs == erbs
+
+
+def test_a_control_point_on_a_knot_point_is_taken_at_its_centre_the_square_by_its_outline(blend_window):
+    w = blend_window
+    erbs = w.document.drawing.entry.erbs
+    j = 4
+    # the page's curve has degree 2: local curve j - 1 (its Taylor polynomial) ends on the knot point of local curve j
+    assert np.allclose(erbs.local_curves[j - 1].points[-1], knot_point(erbs, j), atol=1e-12)
+    centre = handle_centre(w, j)
+    drag(w.curve_plot, centre, QtCore.QPoint(centre.x() + 30, centre.y() + 20))
+    assert w.document.undo_label() == f"Move point 3 of local curve {j - 1}"
+    w.document.undo()
+    settle(w)
+    start = handle_point(w, j, "move")
+    assert 6 <= np.hypot(*(np.array(start.toTuple()) - centre.toTuple())) <= 11
+    drag(w.curve_plot, start, QtCore.QPoint(start.x() + 30, start.y() + 20))
+    assert w.document.undo_label() == f"Move local curve {j}"
 
 
 def test_esc_during_a_handle_drag_puts_the_local_curve_back(blend_window):

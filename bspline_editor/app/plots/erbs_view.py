@@ -227,11 +227,30 @@ class ErbsView(QtCore.QObject):
 
     # -- mouse -> gesture -----------------------------------------------------
     def _drag_started(self, group: int, index: int, x: float, y: float) -> None:
-        j, i = (int(v) for v in self._owners[group][index])
+        # the colour group on top took the press; the point nearest it of all groups is the one dragged
+        # (a neighbour's end point often lies on a knot point, a few pixels from another curve's point)
+        j, i = (int(v) for v in self._nearest_owner(group, index, x, y))
         try:
             self.gesture = LocalPointDrag(self.document, j, i, (x, y))
         except ValueError:
             self.gesture = None
+
+    def _nearest_owner(self, group: int, index: int, x: float, y: float) -> np.ndarray:
+        """``(j, i)`` of the local control point nearest ``(x, y)`` (data; the view's aspect is 1), of all the
+        groups' points; marker ``index`` of ``group`` on a tie."""
+        mine = self._owners[group][index]
+        if self.drawn is None:
+            return mine
+        curves = self.drawn.local_curves
+        points = np.concatenate([c.points for c in curves])
+        distance = np.hypot(points[:, 0] - x, points[:, 1] - y)
+        first = np.concatenate([[0], np.cumsum([c.n for c in curves])])
+        own = distance[first[mine[0]] + mine[1]]
+        best = int(np.argmin(distance))
+        if not distance[best] < own:
+            return mine
+        j = int(np.searchsorted(first, best, side="right") - 1)
+        return np.array([j, best - first[j]])
 
     def _point_distance(self, scene_pos: QtCore.QPointF) -> float:
         """How far (pixels) the local control point that a press at ``scene_pos`` would take is (inf: none)."""

@@ -5,7 +5,8 @@ One :class:`LocalCurveHandle` per local curve ``c_k``, placed at the blend's poi
 the local curve's colour with a thin pen, a fixed size in pixels whatever the zoom,
 and has three parts, like the handles of a drawing program:
 
-* a small open square at the knot point: drag it to **move** the whole local curve;
+* an open square round the knot point: drag it by its outline to **move** the whole local curve
+  (inside it, a control point on the knot point, often a neighbour's end point, stays reachable);
 * a small circle at the end of an arm along the tangent ``c'(t_k)``: drag it round
   to **turn** the local curve about the knot point (the arm follows the mouse);
 * a small diamond on a shorter arm along the normal: drag it away from or towards
@@ -30,7 +31,9 @@ from PySide6 import QtCore, QtGui, QtWidgets
 __all__ = ["LocalCurveHandle", "TIP"]
 
 #: The arms' lengths (pixels) and the parts' size and pick radius.
-TURN_ARM, SCALE_ARM, SIZE, PICK = 30.0, 18.0, 7.0, 6.0
+TURN_ARM, SCALE_ARM, SIZE, PICK = 30.0, 20.0, 7.0, 6.0
+#: Half the side of the open square round the knot point (pixels): it is grabbed on its outline.
+FRAME = 7.0
 #: The tooltip of every handle.
 TIP = ("Local curve at its knot point: drag the square to move the whole local curve, the circle to turn it "
        "about the knot point, the diamond to scale it about the knot point (one undo step each; Esc cancels)")  # fmt: skip
@@ -96,16 +99,28 @@ class LocalCurveHandle(pg.GraphicsObject):
         """Where part ``kind`` is drawn, in scene coordinates (for tests and scripts)."""
         return self.mapToScene(self._item_parts()[kind])
 
+    def grab_position(self, kind: str) -> QtCore.QPointF:
+        """A scene position that grabs part ``kind`` (the square on its outline, across from the arms)."""
+        if kind != "move":
+            return self.scene_position(kind)
+        dx, dy = self._direction
+        return self.scene_position("move") + QtCore.QPointF(-FRAME * dx, -FRAME * dy) / max(abs(dx), abs(dy))
+
     def part_at(self, scene_pos: QtCore.QPointF) -> str | None:
-        """The part nearest ``scene_pos`` within :data:`PICK` pixels (the plot's scene is in pixels), or ``None``;
-        also ``None`` when ``competitor(scene_pos)`` (e.g. the nearest control point's distance) is nearer
-        (a tie goes to the handle: a neighbour's control point may lie on the knot point, and moving the
-        local curve uncovers it)."""
-        best, kind = PICK, None
+        """The part nearest ``scene_pos`` (the plot's scene is in pixels) or ``None``: a satellite within
+        :data:`PICK` pixels of its centre, the square within ``PICK / 2`` of its outline or anywhere inside.
+        ``None`` also when ``competitor(scene_pos)`` (the nearest control point's distance) is smaller, so
+        that a control point on the knot point is taken at its centre, the square by its outline."""
+        best, kind = np.inf, None
         for name in ("turn", "scale", "move"):
             d = self.scene_position(name) - scene_pos
-            distance = float(np.hypot(d.x(), d.y()))
-            if distance <= best:
+            if name == "move":
+                edge = max(abs(d.x()), abs(d.y()))
+                distance = abs(edge - FRAME) if edge <= FRAME + PICK / 2 else np.inf
+            else:
+                distance = float(np.hypot(d.x(), d.y()))
+                distance = distance if distance <= PICK else np.inf
+            if distance < best:
                 best, kind = distance, name
         if kind is not None and self.competitor is not None and self.competitor(scene_pos) < best:
             return None
@@ -138,8 +153,12 @@ class LocalCurveHandle(pg.GraphicsObject):
         path = QtGui.QPainterPath()
         if ok:
             origin = dt.map(QtCore.QPointF(0.0, 0.0))
-            for offset in self.part_offsets().values():
-                path.addEllipse(origin + offset, PICK, PICK)
+            for kind, offset in self.part_offsets().items():
+                if kind == "move":
+                    r = FRAME + PICK / 2
+                    path.addRect(QtCore.QRectF(origin.x() - r, origin.y() - r, 2 * r, 2 * r))
+                else:
+                    path.addEllipse(origin + offset, PICK, PICK)
             path = inverse.map(path)
         return path
 
@@ -152,16 +171,17 @@ class LocalCurveHandle(pg.GraphicsObject):
         pen = QtGui.QPen(self.pen)
         pen.setCosmetic(True)
         painter.setPen(pen)
-        painter.drawLine(centre, turn)
-        painter.drawLine(centre, scale)
-        painter.setBrush(self.fill)
+        painter.drawLine(_on_frame(centre, turn), turn)
+        painter.drawLine(_on_frame(centre, scale), scale)
         r = SIZE / 2.0
         for kind in ("move", "turn", "scale"):
             pen.setWidthF(2.0 if kind in (self._hover, self.dragging) else 1.0)
             painter.setPen(pen)
             p = parts[kind]
             if kind == "move":
-                painter.drawRect(QtCore.QRectF(p.x() - r, p.y() - r, SIZE, SIZE))
+                painter.setBrush(QtCore.Qt.BrushStyle.NoBrush)
+                painter.drawRect(QtCore.QRectF(p.x() - FRAME, p.y() - FRAME, 2 * FRAME, 2 * FRAME))
+                painter.setBrush(self.fill)
             elif kind == "turn":
                 painter.drawEllipse(p, r, r)
             else:
@@ -209,3 +229,10 @@ class LocalCurveHandle(pg.GraphicsObject):
             else:
                 self.setCursor(_CURSORS[kind])
             self.update()
+
+
+def _on_frame(centre: QtCore.QPointF, tip: QtCore.QPointF) -> QtCore.QPointF:
+    """Where the arm from ``centre`` to ``tip`` leaves the square (the square stays open inside)."""
+    d = tip - centre
+    edge = max(abs(d.x()), abs(d.y()))
+    return centre + d * (FRAME / edge) if edge > FRAME else tip
