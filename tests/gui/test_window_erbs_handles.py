@@ -164,7 +164,8 @@ def test_dragging_a_knot_dot_moves_the_knot_between_its_neighbours_in_one_undo_s
     # far to the right: the knot stops short of its right neighbour
     right = viewport_point(w.basis_plot, w.erbs_basis_view.knot_scene_position(k + 1))
     seen = []
-    drag(w.basis_plot, start, QtCore.QPoint(right.x() + 40, start.y()), during=lambda step: seen.append(w.document.drawing.entry.erbs.domain_knots[k]))
+    end = QtCore.QPoint(right.x() + 40, start.y())
+    drag(w.basis_plot, start, end, during=lambda step: seen.append(w.document.drawing.entry.erbs.domain_knots[k]))
     after = w.document.drawing.entry.erbs
     assert knots[k] < after.domain_knots[k] < knots[k + 1]
     assert after.domain_knots[k] == max(seen)
@@ -205,7 +206,9 @@ def drawn_as(overlay, functions):
     for g in range(pens):
         x, y = overlay.lines.line(g)
         mine = functions[g::pens] or [(np.zeros(0), np.zeros(0))]
-        if not (np.array_equal(x, np.concatenate([t for t, _ in mine])) and np.array_equal(y, np.concatenate([v for _, v in mine]))):
+        if not np.array_equal(x, np.concatenate([t for t, _ in mine])):
+            return False
+        if not np.array_equal(y, np.concatenate([v for _, v in mine])):
             return False
     return True
 

@@ -169,7 +169,8 @@ class ErbsBasisView(QtCore.QObject):
             gesture.move(x)
             if self.status_bar is not None:
                 value = self.document.drawing.entry.erbs.domain_knots[gesture.k]
-                self.status_bar.showMessage(f"Knot {gesture.k} of the blending spline at t = {value:.6g} (Esc puts it back)", 8000)
+                text = f"Knot {gesture.k} of the blending spline at t = {value:.6g} (Esc puts it back)"
+                self.status_bar.showMessage(text, 8000)
 
     def _drag_finished(self, k: int) -> None:
         gesture, self.gesture = self.gesture, None

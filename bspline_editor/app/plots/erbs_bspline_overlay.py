@@ -21,6 +21,7 @@ from PySide6 import QtCore, QtWidgets
 from ...colours import BASIS_COLOURS
 from ...core import basis_matrix
 from ...document import Change
+from ..widgets.boxes import spin_box
 from .erbs_basis_view import basis_lines, draw_in_colours
 from .palette import cosmetic_pen
 from .polylines import Polylines
@@ -78,11 +79,8 @@ class ErbsBsplineOverlay(QtCore.QObject):
             "Dashed in the basis plot: the B-spline basis of the same knots (clamped at the ends), for comparison. "
             "Each B_k is non-zero on two spans, each B-spline function on degree + 1"
         )
-        self.degree_box = QtWidgets.QSpinBox()
-        self.degree_box.setObjectName("erbsOverlayDegree")
-        self.degree_box.setRange(1, MAX_DEGREE)
+        self.degree_box = spin_box("erbsOverlayDegree", 1, MAX_DEGREE, "The degree d of the B-spline basis drawn dashed")
         self.degree_box.setValue(3)
-        self.degree_box.setToolTip("The degree d of the B-spline basis drawn dashed")
         row.addWidget(self.checkbox)
         row.addWidget(self.degree_box)
         row.addStretch(1)

@@ -14,9 +14,9 @@ and has three parts, like the handles of a drawing program:
 
 The parts keep their size in pixels, as pyqtgraph's ``TargetItem`` does: the item lives in data
 coordinates, its parts' data positions follow the view's transform, and it paints in pixels.
-The item keeps its own drag state: at the press it
-picks the part under the mouse (else the press goes on to the items below and the view
-box; a local control point nearer the press than the part takes it, a tie goes to the handle), then reports the drag in data coordinates by its signals
+The item keeps its own drag state: at the press it picks the part under the mouse, unless a
+local control point is nearer the press (``competitor``), else the press goes on to the items
+below and the view box. Then it reports the drag in data coordinates by its signals
 ``dragStarted(j, kind, x, y)``, ``dragMoved(j, x, y)`` and ``dragFinished(j)``
 (``kind`` one of ``"move"``, ``"turn"``, ``"scale"``). It changes nothing itself: the
 view makes a :class:`~bspline_editor.editing.erbs_drag.LocalCurveDrag` of the reports.
