@@ -164,3 +164,17 @@ def test_the_gestures_are_one_undo_step_each_and_esc_puts_them_back(erbs):
     with pytest.raises(ValueError, match="end of the domain"):
         ErbsKnotDrag(document, 0, 0.0)
     assert not document.in_gesture
+
+
+@pytest.mark.parametrize("j", [0, 3, 5])
+def test_a_closed_blending_spline_changes_on_two_spans_round_the_wrap_too(j):
+    loop = Curve(np.array([[0, 0], [2, -1], [4, 0], [4, 3], [1, 4], [-1, 2]], float), 3, closed=True)
+    erbs = ErbsCurve.from_curve(loop, 3)
+    count = len(erbs.local_curves)
+    centre = knot_point(erbs, j)
+    new = transformed_local_curve(erbs, j, *local_curve_transform("scale", centre, centre + (1, 0), centre + (1.7, 0)))
+    t = _span_grid(erbs)
+    before, after = erbs.evaluate(t.reshape(-1)).reshape(*t.shape, 2), new.evaluate(t.reshape(-1)).reshape(*t.shape, 2)
+    changed = {s for s in range(len(t)) if not np.array_equal(before[s], after[s])}
+    assert changed == {(j - 1) % count, j}  # local curve 0 also ends the last span
+    assert np.allclose(knot_point(new, j), centre, atol=1e-12)
