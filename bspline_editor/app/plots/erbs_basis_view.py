@@ -10,6 +10,12 @@ a closed curve's wrap round.
 While the active curve is a blending spline, the basis view's B-spline functions and knot
 dots (of the approximation) are hidden and this layer draws ``B_k`` in the colour of local
 curve ``k`` (:mod:`.erbs_view`), with the domain knots as red dots on the t axis.
+
+A knot dot is dragged along the t axis (an :class:`~bspline_editor.editing.erbs_drag.ErbsKnotDrag`):
+the knot stays between its neighbours, the neighbouring local curves are re-mapped affinely onto
+their new intervals (:mod:`~bspline_editor.editing.erbs_moves`), the functions, the blend and
+the local curves follow at every move; one undo step, Esc puts it back. The first and last
+knot, the ends of the domain, do not move.
 """
 
 from __future__ import annotations
@@ -20,11 +26,12 @@ from PySide6 import QtCore
 from ...colours import BASIS_COLOURS
 from ...core import erbs_basis
 from ...document import Change
+from ...editing.erbs_drag import ErbsKnotDrag
 from .markers import Markers
 from .palette import KNOT_RED, cosmetic_pen
 from .polylines import Polylines
 
-__all__ = ["ErbsBasisView", "basis_lines"]
+__all__ = ["ErbsBasisView", "basis_lines", "draw_in_colours"]
 
 #: Samples of ``B`` per span.
 SAMPLES = 64
@@ -42,16 +49,38 @@ def basis_lines(erbs, samples: int = SAMPLES) -> tuple[np.ndarray, np.ndarray, n
     return t, rising, 1.0 - rising
 
 
+def draw_in_colours(polylines: Polylines, lines: list[tuple[np.ndarray, np.ndarray]]) -> None:
+    """Draw function ``k``'s line ``lines[k] = (t, y)`` with pen ``k % len(BASIS_COLOURS)`` of ``polylines``."""
+    groups: list[list] = [[] for _ in BASIS_COLOURS]
+    for k, line in enumerate(lines):
+        groups[k % len(BASIS_COLOURS)].append(line)
+    for g, mine in enumerate(groups):
+        if not mine:
+            polylines.set_line(g, [], [])
+            continue
+        x = np.concatenate([t for t, _ in mine])
+        y = np.concatenate([v for _, v in mine])
+        connect = np.ones(len(x), dtype=bool)
+        connect[np.cumsum([len(t) for t, _ in mine]) - 1] = False
+        polylines.set_line(g, x, y, connect)
+    polylines.finish()
+
+
 class ErbsBasisView(QtCore.QObject):
     """The ERBS basis layer of ``basis_view`` (a :class:`BasisView`) on ``document``."""
 
-    def __init__(self, document, basis_view, parent=None):
+    def __init__(self, document, basis_view, parent=None, status_bar=None):
         super().__init__(parent)
         self.document = document
         self.view = basis_view
+        self.status_bar = status_bar
+        self.gesture = None
         self.drawn = None  #: the ErbsCurve whose functions are drawn, or None
         self.curves = Polylines([cosmetic_pen(c) for c in BASIS_COLOURS])
-        self.knot_dots = Markers("o", 9, brush=KNOT_RED)
+        self.knot_dots = Markers("o", 9, brush=KNOT_RED, draggable=True, horizontal_only=True)
+        self.knot_dots.dragStarted.connect(self._drag_started)
+        self.knot_dots.dragMoved.connect(self._drag_moved)
+        self.knot_dots.dragFinished.connect(self._drag_finished)
         for z, item in ((5, self.curves), (11, self.knot_dots)):
             item.setZValue(z)
             item.hide()
@@ -114,18 +143,36 @@ class ErbsBasisView(QtCore.QObject):
         self.view.show_title("ERBS basis B<sub>k</sub>(t): B(&omega;) up, 1 &minus; B(&omega;) down, two spans each")
 
     def _draw(self) -> None:
-        groups: list[list] = [[] for _ in BASIS_COLOURS]
-        for k, line in enumerate(self.functions()):
-            groups[k % len(BASIS_COLOURS)].append(line)
-        for g, lines in enumerate(groups):
-            if not lines:
-                self.curves.set_line(g, [], [])
-                continue
-            x = np.concatenate([t for t, _ in lines])
-            y = np.concatenate([v for _, v in lines])
-            connect = np.ones(len(x), dtype=bool)
-            connect[np.cumsum([len(t) for t, _ in lines]) - 1] = False
-            self.curves.set_line(g, x, y, connect)
-        self.curves.finish()
+        draw_in_colours(self.curves, self.functions())
         knots = self.drawn.domain_knots
         self.knot_dots.set_positions(knots, np.zeros(len(knots)))
+        pickable = np.ones(len(knots), dtype=bool)
+        pickable[[0, -1]] = False  # the ends of the domain stay
+        self.knot_dots.pickable = pickable
+
+    def knot_scene_position(self, k: int) -> QtCore.QPointF:
+        """Where domain knot ``k`` is drawn, in scene coordinates (for tests and scripts)."""
+        return self.knot_dots.scene_position(k)
+
+    # -- mouse -> gesture -----------------------------------------------------
+    def _drag_started(self, k: int, x: float, y: float) -> None:
+        try:
+            self.gesture = ErbsKnotDrag(self.document, k, x)
+        except ValueError as exc:
+            self.gesture = None
+            if self.status_bar is not None:
+                self.status_bar.showMessage(str(exc), 8000)
+
+    def _drag_moved(self, k: int, x: float, y: float) -> None:
+        gesture = self.gesture
+        if gesture is not None and gesture.active:
+            gesture.move(x)
+            if self.status_bar is not None:
+                value = self.document.drawing.entry.erbs.domain_knots[gesture.k]
+                text = f"Knot {gesture.k} of the blending spline at t = {value:.6g} (Esc puts it back)"
+                self.status_bar.showMessage(text, 8000)
+
+    def _drag_finished(self, k: int) -> None:
+        gesture, self.gesture = self.gesture, None
+        if gesture is not None:
+            gesture.finish()
