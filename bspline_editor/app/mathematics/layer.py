@@ -12,8 +12,10 @@ Attaching it to a window is a few lines::
 Per change of the document (or move of the cursor) the layer evaluates ``C``,
 ``C'`` and ``C''`` at ``t`` once (:func:`.at_cursor.cursor_point`) and hands the
 numbers to the marker and the arrows, and computes de Boor's construction once
-for the items that draw and label it; the panel gets the curve and ``t``. Hidden
-items are brought up to date when they are shown again.
+for the items that draw and label it; the panel gets the curve and ``t``, and for a
+blending spline its ERBS curve too (it shows the blend; a drag of a local point changes only
+the ERBS curve, and the panel and ``C(t)`` follow it). Hidden items are brought up to date
+when they are shown again.
 """
 
 from __future__ import annotations
@@ -138,7 +140,12 @@ class MathLayer(QtCore.QObject):
         return self.cursor.t
 
     def _on_change(self, change: Change) -> None:
-        if change.kind == "saved" or change.diff.empty:
+        if change.kind == "saved":
+            return
+        if change.diff.empty:
+            if change.drawing is not None and change.previous_drawing is not None:
+                if change.drawing.entry.erbs is not change.previous_drawing.entry.erbs:  # a local point moved
+                    self._show_at(self.cursor.t, settle_ms=self.DRAG_SETTLE_MS if change.kind == "preview" else 0)
             return
         self.set_curve(change.curve, change.diff, preview=change.kind == "preview")
 
@@ -178,12 +185,14 @@ class MathLayer(QtCore.QObject):
         if not self.cursor_shown:
             return
         self.state = cursor_point(self._curve, t)
-        self.marker.set_point(self.state.point)
+        erbs = self.document.drawing.entry.erbs
+        # a blending spline's own point (its B-spline is made anew only when a drag ends)
+        self.marker.set_point(self.state.point if erbs is None else erbs.evaluate([t])[0])
         self.constructions.set_t(t)
         if self.tangent_shown or self.second_shown:
             self.arrows.set_state(self.state)
         if self.panel is not None:
-            self.panel.set_state(self._curve, t, settle_ms=settle_ms)
+            self.panel.set_state(self._curve, t, settle_ms=settle_ms, erbs=erbs)
 
     # -- toggles -------------------------------------------------------------------
     def set_t(self, t: float) -> None:

@@ -6,6 +6,9 @@ in one or two ``QTextBrowser`` columns and keeps the numbers for tests and calle
 With :meth:`MathPanel.set_read_from_the_right` the text ends with the product read
 from the right (de Boor's levels); hovering a row of it emits
 :attr:`MathPanel.levelHovered` with the level, ``-1`` when the mouse leaves it.
+For a blending spline (``set_state(curve, t, erbs=erbs)``) the panel shows its blend at ``t``
+instead (:func:`bspline_editor.core.erbs.blend_at.erbs_blend_at`, :mod:`.erbs_html`): ``w``,
+``B(w)`` with both integrals, the two local curves' points and the blend, beside the page's ``T_1``.
 """
 
 from __future__ import annotations
@@ -17,6 +20,8 @@ import numpy as np
 
 from ...core.construction.matrix_form import MatrixForm, matrix_form_at
 from ...core.curve import Curve
+from ...core.erbs.blend_at import ErbsBlendAt, erbs_blend_at
+from .erbs_html import erbs_blend_html
 from .matrix_html import POINT_SECTION, ColourOf, default_colour, level_of_link, matrix_form_html
 
 __all__ = ["MathPanel"]
@@ -73,6 +78,7 @@ class MathPanel(QWidget):
         self._colour_of = colour_of or default_colour
         self._decimals = int(decimals)
         self._form: MatrixForm | None = None
+        self._blend: ErbsBlendAt | None = None
         self._curve: Curve | None = None
         self._html = self.PLACEHOLDER
         self.hovered_level: int | None = None
@@ -119,8 +125,9 @@ class MathPanel(QWidget):
         return False
 
     # -- state ----------------------------------------------------------------
-    def set_state(self, curve: Curve | None, t: float | None = None, settle_ms: int = 0) -> None:
-        """Show the matrix form of ``curve`` at ``t`` (``None`` for either clears the panel).
+    def set_state(self, curve: Curve | None, t: float | None = None, settle_ms: int = 0, erbs=None) -> None:
+        """Show the matrix form of ``curve`` at ``t`` (``None`` for either clears the panel), or with ``erbs``
+        (an :class:`~bspline_editor.core.ErbsCurve`) that blending spline's blend at ``t`` (:attr:`blend`).
 
         The numbers are computed at once; with ``settle_ms > 0`` the costly
         layout waits until no new state has come for that long (during a drag:
@@ -130,22 +137,33 @@ class MathPanel(QWidget):
             self.clear()
             return
         if settle_ms > 0:  # numbers and text too wait for the rest (they are made on demand)
-            self._curve, self._pending_state = curve, (curve, t)
+            self._curve, self._pending_state = curve, (curve, t, erbs)
             self._timer.start(int(settle_ms))  # restarted by every new state: a debounce
             return
         self._pending_state = None
-        form = matrix_form_at(curve, t)
-        self._curve, self._form = curve, form
-        self._show(self._text(form))
+        self._curve = curve
+        self._compute(curve, t, erbs)
+        self._show(self._current_text())
+
+    def _compute(self, curve: Curve, t: float, erbs) -> None:
+        if erbs is None:
+            self._form, self._blend = matrix_form_at(curve, t), None
+        else:
+            self._form, self._blend = None, erbs_blend_at(erbs, t)
+
+    def _current_text(self) -> str:
+        if self._blend is not None:
+            return erbs_blend_html(self._blend, self._decimals)
+        return self._text(self._form)
 
     def _resolve(self) -> None:
         """Compute the numbers and text of a state that is waiting for the mouse to rest."""
         if self._pending_state is None:
             return
-        curve, t = self._pending_state
+        curve, t, erbs = self._pending_state
         self._pending_state = None
-        self._form = matrix_form_at(curve, t)
-        self._html = self._text(self._form)
+        self._compute(curve, t, erbs)
+        self._html = self._current_text()
 
     def _text(self, form: MatrixForm) -> str:
         return matrix_form_html(form, self._colour_of, self._decimals, self.read_from_the_right)
@@ -164,7 +182,7 @@ class MathPanel(QWidget):
 
     def clear(self) -> None:
         """Show the placeholder text and forget the numbers."""
-        self._curve, self._form, self._pending_state = None, None, None
+        self._curve, self._form, self._blend, self._pending_state = None, None, None, None
         self._show(self.PLACEHOLDER)
 
     def set_colour_function(self, colour_of: ColourOf | None) -> None:
@@ -233,7 +251,15 @@ class MathPanel(QWidget):
         return self._curve
 
     @property
+    def blend(self) -> ErbsBlendAt | None:
+        """The numbers of a blending spline's blend shown (``None`` for a B-spline or when cleared)."""
+        self._resolve()
+        return self._blend
+
+    @property
     def t(self) -> float | None:
+        if self.blend is not None:
+            return self.blend.t
         return None if self.form is None else self.form.t
 
     @property
