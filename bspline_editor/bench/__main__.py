@@ -2,7 +2,8 @@
 with ``--import`` the import benchmark (the window's event loop while a large file is read), or with
 ``--import-points`` File ▸ Import points… of a large file end to end, or with ``--drawing`` (also beside ``--drag``)
 the drags, pan, zoom and opening of a drawing of many curves, or with ``--erbs`` ERBS sampling against
-the B-spline of the same knots, or with ``--length`` what the length readouts add to a drag step."""
+the B-spline of the same knots (with ``--erbs --drag`` a blending spline's local-point drag against the
+B-spline's control-point drag), or with ``--length`` what the length readouts add to a drag step."""
 
 from __future__ import annotations
 
@@ -12,6 +13,10 @@ import sys
 def main(argv=None) -> int:
     """Dispatch: ``--drag`` goes to :func:`.drag.main` (imported lazily: it needs Qt), anything else to :func:`.core.main`."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    if "--erbs" in argv and "--drag" in argv:
+        from . import erbs_drag
+
+        return erbs_drag.main(argv)
     if "--erbs" in argv:
         from . import erbs
 
