@@ -5,6 +5,7 @@ import numpy as np
 from PySide6 import QtCore, QtWidgets
 
 from bspline_editor.app.drive import settle
+from bspline_editor.app.files.curve_export import suggested_tolerance
 from bspline_editor.core import ErbsCurve
 from modal import when_shown
 
@@ -90,6 +91,20 @@ def test_export_of_a_blending_spline_states_its_measured_deviation(window, tmp_p
     assert result.kind == "DXF drawing" and result.items == "curve, one layer each (1 blending spline as cubic B-spline)" and not result.exact
     assert 0 < result.max_deviation <= result.tolerance
     assert "measured deviation" in window.statusBar().currentMessage()
+
+
+def test_the_dxf_polyline_of_a_blending_spline_asks_a_tolerance_by_its_size(window, qtbot, tmp_path):
+    window.erbs_actions.make_erbs(3)
+    fa = window.file_actions
+    asked = []
+    fa.ask_polyline_tolerance = lambda suggested: asked.append(suggested) or suggested
+    fa.ask_save_path = lambda caption, suggested, filters: str(tmp_path / "blend-polyline.dxf")
+    with qtbot.capture_exceptions() as raised:
+        fa.export_dxf_polyline_action.trigger()
+    assert not raised, raised  # the suggestion took the blend for a B-spline and raised in the action's slot
+    assert asked == [suggested_tolerance(window.document.curve)]  # of its B-spline approximation's size
+    result = fa.last_export
+    assert (tmp_path / "blend-polyline.dxf").exists() and result.max_deviation <= result.tolerance
 
 
 def test_the_tikz_of_a_blending_spline_is_not_called_exact(window, tmp_path):

@@ -128,7 +128,8 @@ class CurveExportActions:
     def export_dxf_polyline(self, path: str | None = None, tolerance: float | None = None) -> bool:
         """Export every visible curve as a DXF LWPOLYLINE within ``tolerance`` (asked for when ``None``)."""
         if tolerance is None:
-            curves = [curve for _, curve in self.visible_curves()] or [self.document.curve]
+            # the size of a blending spline is its B-spline approximation's (the entry's curve)
+            curves = [entry.curve for entry in self.document.drawing.curves if entry.visible] or [self.document.curve]
             tolerance = self.ask_polyline_tolerance(suggested_tolerance(*curves))
             if tolerance is None:
                 return False
