@@ -112,3 +112,18 @@ def test_the_tikz_of_a_blending_spline_is_not_called_exact(window, tmp_path):
     assert window.figure_exports.export_tikz(str(tmp_path / "blend.tex"))
     message = window.statusBar().currentMessage()
     assert "TikZ of a blending spline" in message and "measured deviation" in message
+
+
+def test_a_refused_parameter_typed_puts_the_curves_value_back_in_its_box(window):
+    from PySide6.QtTest import QTest
+
+    window.erbs_actions.make_erbs(3)
+    before = window.document.drawing
+    box = window.erbs_parameters.boxes["gamma"]
+    box.setFocus()
+    box.selectAll()
+    QTest.keyClicks(box, "0.103")  # a kernel too steep to tabulate: refused
+    QTest.keyClick(box, Qt.Key.Key_Return)
+    assert window.document.drawing is before
+    assert "too steep" in window.statusBar().currentMessage()
+    assert box.value() == before.entry.erbs.parameters["gamma"] == 1.0  # the box does not keep the refused value

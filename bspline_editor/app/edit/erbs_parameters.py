@@ -71,6 +71,7 @@ class ErbsParameters(QtWidgets.QGroupBox):
         except ValueError as exc:
             if self.status_bar is not None:
                 self.status_bar.showMessage(f"{label}: {exc}", 8000)
+            self._shown = False  # the box shows the refused value: show the curve's again
             self._show(self.document.drawing)
             return False
         return True
