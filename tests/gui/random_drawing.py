@@ -41,7 +41,7 @@ def check_drawing(window) -> None:
             assert sampler.curve is by_key[key].curve, f"{by_key[key].name} is not drawn where it is"
             x, y = others.line(key)
             assert np.array_equal(x, sampler.xy[:, 0]) and np.array_equal(y, sampler.xy[:, 1])
-    assert window.curve_view.curve_item.isVisible() == drawing.entry.visible
+    assert window.curve_view.curve_item.isVisible() == (drawing.entry.visible and drawing.entry.erbs is None)  # a blend: its own layer
     model = window.curves_dock.model
     assert model.rowCount() == len(drawing.curves)
     names = [model.data(model.index(i), QtCore.Qt.ItemDataRole.EditRole) for i in range(model.rowCount())]

@@ -59,6 +59,9 @@ class FileRules(Rules):
         shown = [e for e in w.document.drawing.curves if e.visible]
         name = {"Export DXF spline": "cad.dxf", "Export DXF polyline": "cad-polyline.dxf", "Export SVG path": "cad.svg"}
         paths = {}
+        for old in name.values():  # an earlier export's files: what this one writes must not be taken for them
+            if os.path.exists(os.path.join(self.user.folder, old)):
+                os.remove(os.path.join(self.user.folder, old))
         fa.ask_save_path = lambda caption, suggested, filters: paths.setdefault(caption, os.path.join(self.user.folder, name[caption]))
         fa.ask_polyline_tolerance = lambda suggested: suggested
         fa.export_dxf_action.trigger()
@@ -66,11 +69,16 @@ class FileRules(Rules):
             assert not os.path.exists(paths["Export DXF spline"]), "a drawing of hidden curves was exported"
             return "every curve hidden: nothing exported"
         back = io.read_dxf_drawing(paths["Export DXF spline"]).curves
+        spline = fa.last_export
         assert len(back) == len(shown), "the DXF does not hold every visible curve"
         for entry, read in zip(shown, back):
             curve = entry.curve
             size = float(np.hypot(*np.ptp(curve.points, axis=0))) or 1.0
             t = np.linspace(*curve.domain, 257)
+            if entry.erbs is not None:  # a blending spline: a B-spline within the tolerance the export states
+                gap = np.hypot(*(read.evaluate(t) - entry.erbs.evaluate(t)).T).max()
+                assert gap <= 1.01 * spline.tolerance, f"{entry.name}'s DXF spline is {gap:.3g} off its blend"
+                continue
             assert read.domain == curve.domain and np.abs(read.evaluate(t) - curve.evaluate(t)).max() <= 1e-12 * size
         fa.export_dxf_polyline_action.trigger()
         result = fa.last_export
@@ -81,7 +89,8 @@ class FileRules(Rules):
             vertices = np.array([v[:2] for v in pl.get_points()])
             if pl.closed:
                 vertices = np.concatenate([vertices, vertices[:1]])
-            far = distance_to_polyline(curve.evaluate(np.linspace(*curve.domain, 2001)), vertices).max()
+            truth = curve if entry.erbs is None else entry.erbs  # a blending spline: the distance from its blend
+            far = distance_to_polyline(truth.evaluate(np.linspace(*curve.domain, 2001)), vertices).max()
             assert far <= 1.001 * result.tolerance, f"{entry.name}'s polyline is {far:.3g} off"
         fa.export_svg_action.trigger()
         svg = fa.last_export
@@ -98,7 +107,8 @@ class FileRules(Rules):
                 assert gaps.max() <= 1e-9 * size, f"an exact SVG segment ends {gaps.max():.3g} off the curve's knot points"
             else:  # cubics within the tolerance: their ends lie on the curve
                 slack = 1.1 * svg.tolerance
-                assert distance_to_polyline(ends, curve_fine(curve, slack / 10)).max() <= slack
+                fine = curve_fine(curve, slack / 10) if entry.erbs is None else entry.erbs.evaluate(np.linspace(*curve.domain, 20001))
+                assert distance_to_polyline(ends, fine).max() <= slack
         assert "Exported SVG paths" in w.statusBar().currentMessage()
         return f"{len(shown)} visible curves: polyline deviation {result.max_deviation:.3g}, svg {svg.count} paths"
 

@@ -23,7 +23,8 @@ weight labels, the basis kind, the circle example; and large imports
 imports cancelled in their progress dialog; and a drawing of many curves
 (``random_drawing.py``): curves added, duplicated, deleted, reordered, hidden,
 made active by a row, by Tab and by a click on their line, and moved whole; and the joins
-(``random_joins.py``): Edit ▸ Join…, Blend…, Merge with… and Split at cursor, and their undo.
+(``random_joins.py``): Edit ▸ Join…, Blend…, Merge with… and Split at cursor, and their undo; and blending
+splines (``random_erbs.py``): Edit ▸ Make blending spline, a local point dragged, α, β, γ, λ typed, Make B-spline.
 
 After every step :meth:`RandomUser.check` asserts that nothing raised and
 nothing warned, that the curve is valid and within the editor's limits, that
@@ -31,7 +32,8 @@ the views show the document's curve, that the drawn curve lies on the true
 curve within a pixel wherever it is on screen, that a construction shown is the
 curve's at the cursor and ends at C(t), in the through-points mode
 that the curve passes through its data points, and that the tables, the grid
-and the tracing image show the document. At the end
+and the tracing image show the document, and that a blending spline is drawn where it is with
+the panel's numbers the core's. At the end
 :meth:`RandomUser.check_history` undoes all the way back (the first curve, bit
 for bit) and redoes all the way (the last one). A failure names the seed, the
 step and the last steps taken, so that ``BSPLINE_RANDOM_SEED`` replays it.
@@ -61,6 +63,7 @@ from bspline_editor.editing.limits import editable_problem
 from plot_checks import drawn_curve_error_px
 from random_construction import ConstructionRules, check_construction
 from random_drawing import DrawingRules, check_drawing
+from random_erbs import ErbsRules, check_erbs
 from random_files import FileRules
 from random_gestures import GestureRules
 from random_imports import ImportRules
@@ -121,7 +124,7 @@ class RandomUser:
         self.gestures = GestureRules.register(self)
         for family in (
             StructureRules, ViewRules, FileRules, ThroughPointsRules, ConstructionRules, PreciseRules, WeightRules, ImportRules,
-            DrawingRules, JoinRules,
+            DrawingRules, JoinRules, ErbsRules,
         ):  # fmt: skip
             family.register(self)
 
@@ -215,6 +218,7 @@ class RandomUser:
         check_precise(w)
         check_weights(w)
         check_drawing(w)
+        check_erbs(w)
 
     @staticmethod
     def _weights(curve) -> dict:
