@@ -10,7 +10,16 @@ from bspline_editor.app.drive import drag, settle, viewport_point
 from bspline_editor.app.mathematics.rich_text import num
 from bspline_editor.core.erbs.blend_at import erbs_blend_at
 from construction_window import cursor_point, t_to_viewport_x
-from test_window_erbs_views import blend_window, lonely_point  # noqa: F401  (the fixture)
+from test_window_erbs_views import lonely_point
+
+
+@pytest.fixture
+def blend_window(make_window):
+    """The page's curve made a blending spline of local cubics, in a window large enough for both plots."""
+    w = make_window(size=(1300, 900), active=True)
+    w.erbs_actions.make_erbs(3)
+    settle(w)
+    return w
 
 
 def _shown(w, qtbot):

@@ -96,7 +96,7 @@ def erbs_blend_html(at: ErbsBlendAt, decimals: int = 4) -> str:
     add("</tr></table>")
     # -- the two local points and the blend ----------------------------------
     add(POINT_SECTION)
-    add(f'<p style="margin:10px 0 2px 0"><b>Point</b> &nbsp; the two local curves at <i>t</i> and their blend</p>')
+    add('<p style="margin:10px 0 2px 0"><b>Point</b> &nbsp; the two local curves at <i>t</i> and their blend</p>')
     rule = f"border-top:1px solid {RULE};"
     wl, wr = at.blend_weights
     add('<table cellspacing="0" cellpadding="2" style="margin-left:8px">')
