@@ -5,6 +5,7 @@ import numpy as np
 from PySide6 import QtCore, QtWidgets
 
 from bspline_editor.app.drive import settle
+from bspline_editor.app.files.curve_export import suggested_tolerance
 from bspline_editor.core import ErbsCurve
 from modal import when_shown
 
@@ -92,8 +93,37 @@ def test_export_of_a_blending_spline_states_its_measured_deviation(window, tmp_p
     assert "measured deviation" in window.statusBar().currentMessage()
 
 
+def test_the_dxf_polyline_of_a_blending_spline_asks_a_tolerance_by_its_size(window, qtbot, tmp_path):
+    window.erbs_actions.make_erbs(3)
+    fa = window.file_actions
+    asked = []
+    fa.ask_polyline_tolerance = lambda suggested: asked.append(suggested) or suggested
+    fa.ask_save_path = lambda caption, suggested, filters: str(tmp_path / "blend-polyline.dxf")
+    with qtbot.capture_exceptions() as raised:
+        fa.export_dxf_polyline_action.trigger()
+    assert not raised, raised  # the suggestion took the blend for a B-spline and raised in the action's slot
+    assert asked == [suggested_tolerance(window.document.curve)]  # of its B-spline approximation's size
+    result = fa.last_export
+    assert (tmp_path / "blend-polyline.dxf").exists() and result.max_deviation <= result.tolerance
+
+
 def test_the_tikz_of_a_blending_spline_is_not_called_exact(window, tmp_path):
     window.erbs_actions.make_erbs(3)
     assert window.figure_exports.export_tikz(str(tmp_path / "blend.tex"))
     message = window.statusBar().currentMessage()
     assert "TikZ of a blending spline" in message and "measured deviation" in message
+
+
+def test_a_refused_parameter_typed_puts_the_curves_value_back_in_its_box(window):
+    from PySide6.QtTest import QTest
+
+    window.erbs_actions.make_erbs(3)
+    before = window.document.drawing
+    box = window.erbs_parameters.boxes["gamma"]
+    box.setFocus()
+    box.selectAll()
+    QTest.keyClicks(box, "0.103")  # a kernel too steep to tabulate: refused
+    QTest.keyClick(box, Qt.Key.Key_Return)
+    assert window.document.drawing is before
+    assert "too steep" in window.statusBar().currentMessage()
+    assert box.value() == before.entry.erbs.parameters["gamma"] == 1.0  # the box does not keep the refused value
