@@ -222,6 +222,8 @@ class PreciseRules(Rules):
         w = self.window
         if w.document.fit is not None:
             return None, "no control points to drag in the through-points mode", []
+        if w.document.drawing.entry.erbs is not None:
+            return None, "a blending spline: its B-spline's control points are not shown to drag", []
         index, start = self.user.pick_visible("point")
         if index is None:
             return None, "no point on screen", []
