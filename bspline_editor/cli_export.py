@@ -2,10 +2,12 @@
 
 The format follows OUT's extension:
 
-* ``.dxf`` -- one exact SPLINE entity; with ``--tolerance T`` an LWPOLYLINE within
-  ``T`` of the curve instead (:func:`bspline_editor.io.export_dxf`);
-* ``.svg`` -- the curve alone as an SVG path, exact up to degree 3, else cubics
-  within ``T`` (default ``1e-4`` of the curve's size) (:func:`bspline_editor.io.export_svg`);
+* ``.dxf`` -- one exact SPLINE entity; with ``--tolerance T`` LINE and ARC entities within
+  ``T`` of the curve instead, for laser and CNC software that reads no spline
+  (:func:`bspline_editor.io.export_dxf` with ``arcs_tolerance``);
+* ``.svg`` -- the curve alone as an SVG path, exact up to degree 3, else cubics within
+  ``1e-4`` of the curve's size; with ``--tolerance T`` lines and ``A`` arcs within ``T``
+  (:func:`bspline_editor.io.export_svg` with ``arcs_tolerance``);
 * ``.csv`` -- sampled points ``t,x,y`` (:func:`bspline_editor.io.export_points_csv`);
 * ``.png`` -- the window drawn offscreen, as ``--render`` does (``--size`` applies);
 * ``.tex`` -- the curve plot and the basis plot as TikZ pictures (:func:`bspline_editor.io.tikz.export_tikz`);
@@ -33,8 +35,8 @@ __all__ = ["EXPORT_FORMATS", "add_export_arguments", "run_export"]
 
 #: OUT's extension: what is written there.
 EXPORT_FORMATS = {
-    ".dxf": "a DXF SPLINE (an LWPOLYLINE with --tolerance)",
-    ".svg": "an SVG path",
+    ".dxf": "a DXF SPLINE (LINE and ARC entities with --tolerance)",
+    ".svg": "an SVG path (lines and A arcs with --tolerance)",
     ".csv": "sampled points t,x,y",
     ".png": "the window, rendered offscreen",
     ".tex": "TikZ pictures of the curve and basis plots",
@@ -74,8 +76,9 @@ def add_export_arguments(parser: argparse.ArgumentParser) -> None:
         "--tolerance",
         metavar="T",
         type=_tolerance,
-        help="with --export: the largest distance from the curve, in its units, of a .dxf polyline "
-        "(without it the DXF holds the exact spline) or of the cubics of a .svg path",
+        help="with --export: the largest distance from the curve, in its units, of the lines and arcs of a "
+        ".dxf (LINE and ARC entities; without it the DXF holds the exact spline), a .svg (L and A commands; "
+        "without it the exact path or cubics) or G-code, or of the curves of a .tex",
     )
 
 
@@ -118,9 +121,9 @@ def run_export(args: argparse.Namespace, make_window) -> int:
         if ext == ".png":
             return _export_png(args, make_window)
         if ext == ".dxf":
-            summary = with_blend(io.export_dxf(curve, out, polyline_tolerance=args.tolerance), blend).summary()
+            summary = with_blend(io.export_dxf(curve, out, arcs_tolerance=args.tolerance), blend).summary()
         elif ext == ".svg":
-            summary = with_blend(io.export_svg(curve, out, tolerance=args.tolerance), blend).summary()
+            summary = with_blend(io.export_svg(curve, out, arcs_tolerance=args.tolerance), blend).summary()
         elif ext == ".tex":
             from .io.tikz import export_tikz
 
@@ -157,9 +160,9 @@ def _export_drawing(args, ext: str) -> int:
     named = [(entry.name, entry.curve) for entry in drawing.entries]
     try:
         if ext == ".dxf":
-            summary = io.export_dxf_drawing(named, out, polyline_tolerance=args.tolerance).summary()
+            summary = io.export_dxf_drawing(named, out, arcs_tolerance=args.tolerance).summary()
         elif ext == ".svg":
-            summary = io.export_svg_drawing(named, out, tolerance=args.tolerance).summary()
+            summary = io.export_svg_drawing(named, out, arcs_tolerance=args.tolerance).summary()
         elif ext in GCODE:
             from .io.gcode import export_gcode
 

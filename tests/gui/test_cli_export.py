@@ -63,14 +63,14 @@ def test_dxf_spline(tmp_path, document):
     assert np.abs(back.evaluate(t) - curve.evaluate(t)).max() < 1e-12
 
 
-def test_dxf_polyline_with_a_tolerance(tmp_path, document):
+def test_dxf_lines_and_arcs_with_a_tolerance(tmp_path, document):
     _, doc = document
     out = tmp_path / "wave.dxf"
     result = run("--export", str(out), "--tolerance", "0.001", doc)
     assert result.returncode == 0, result.stderr
-    assert "DXF polyline" in result.stdout and "measured deviation" in result.stdout
-    (pl,) = ezdxf.readfile(out).modelspace().query("LWPOLYLINE")
-    assert pl.closed
+    assert "DXF lines and arcs" in result.stdout and "measured deviation" in result.stdout
+    msp = ezdxf.readfile(out).modelspace()
+    assert list(msp.query("ARC")) and not list(msp.query("SPLINE LWPOLYLINE"))
 
 
 def test_svg_and_csv(tmp_path, document):
