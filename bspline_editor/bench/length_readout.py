@@ -9,7 +9,9 @@ document slots; the side menu's length slots, its timer's included) is summed ov
 event loop's turns between the steps included (the side menu's timer fires there), and divided by
 the steps: that is what they add to a step, measured directly rather than as the difference of two
 noisy drags. ``length_readout_drag_step_ms`` is both together (target: at most 0.3 ms a step),
-``status_bar_length_drag_step_ms`` and ``side_menu_length_drag_step_ms`` each one's.
+``status_bar_length_drag_step_ms`` and ``side_menu_length_drag_step_ms`` each one's. Those are wall-clock
+times (``time.perf_counter``), which on a shared machine include the time other processes took the core;
+the ``..._cpu_ms`` twins count this thread's own time only (``time.thread_time``), what the code costs.
 ``python -m bspline_editor.bench --length`` prints the JSON.
 """
 
@@ -31,18 +33,19 @@ class _Clock:
     """Wraps callables, summing the seconds spent in the outermost of them."""
 
     def __init__(self):
-        self.seconds, self.calls, self._depth = 0.0, 0, 0
+        self.seconds, self.cpu_seconds, self.calls, self._depth = 0.0, 0.0, 0, 0
 
     def wrap(self, function):
         def timed(*args, **kwargs):
             self._depth += 1
-            start = time.perf_counter()
+            start, cpu = time.perf_counter(), time.thread_time()
             try:
                 return function(*args, **kwargs)
             finally:
                 self._depth -= 1
                 if not self._depth:
                     self.seconds += time.perf_counter() - start
+                    self.cpu_seconds += time.thread_time() - cpu
                     self.calls += 1
 
         return timed
@@ -85,12 +88,16 @@ def run(n: int = N, steps: int = 200, rounds: int = 3) -> dict:
     window.deleteLater()
     app.processEvents()
     per_step = lambda clock: round(1000.0 * clock.seconds / max(len(times), 1), 4)  # noqa: E731
+    cpu_per_step = lambda clock: round(1000.0 * clock.cpu_seconds / max(len(times), 1), 4)  # noqa: E731
     median, p95 = _stats(times)
     result = {"length_readout_drag_step_ms": round(per_step(readout_clock) + per_step(side_clock), 4)}
     return {
         **result,
         "status_bar_length_drag_step_ms": per_step(readout_clock),
         "side_menu_length_drag_step_ms": per_step(side_clock),
+        "length_readout_drag_step_cpu_ms": round(cpu_per_step(readout_clock) + cpu_per_step(side_clock), 4),
+        "status_bar_length_drag_step_cpu_ms": cpu_per_step(readout_clock),
+        "side_menu_length_drag_step_cpu_ms": cpu_per_step(side_clock),
         "side_menu_length_updates": side_clock.calls,
         "side_menu_length_update_ms": round(1000.0 * side_clock.seconds / max(side_clock.calls, 1), 3),
         "n": n,

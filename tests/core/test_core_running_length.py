@@ -54,3 +54,18 @@ def test_a_new_layout_is_measured_whole():
     curve = Curve(examples.figure_6_7().points, 3)
     length = CurveLength(examples.figure_6_7()).updated(curve)
     assert length.total == pytest.approx(arc_length(curve), rel=1e-13)
+
+
+@pytest.mark.parametrize("curve", [examples.wave(300, 3), examples.wave(300, 2, closed=True)], ids=["open", "closed"])
+def test_an_update_builds_and_measures_only_the_reached_pieces(curve, monkeypatch):
+    from bspline_editor.core.machining import running_length
+
+    length = CurveLength(curve)
+    seen = []
+    real = running_length.length_partition
+    monkeypatch.setattr(running_length, "length_partition", lambda speed, t0, t1: seen.append(len(speed.left)) or real(speed, t0, t1))
+    for j in (0, 150, curve.n - 1):
+        moved = curve.with_point(j, curve.points[j] + [0.3, -0.2])
+        updated = length.updated(moved)
+        assert updated.total == pytest.approx(arc_length(moved), rel=1e-12)
+    assert seen and max(seen) <= curve.degree + 1  # the Bézier pieces of the reached spans only, not all 300

@@ -39,3 +39,17 @@ def test_the_length_is_the_active_curves(window):
     assert _shown(window) == float(f"{arc_length(window.curve):.6g}")
     window.document.activate_curve(0)
     assert _shown(window) == float(f"{arc_length(window.curve):.6g}")
+
+
+def test_the_same_length_text_is_not_set_again(window, monkeypatch):
+    """A move too small to change the six digits shown leaves the label alone (no new text layout)."""
+    label = window.side_menu.length_label
+    calls = []
+    real = label.setText
+    monkeypatch.setattr(label, "setText", lambda text: calls.append(text) or real(text))
+    shown = label.text()
+    curve = window.curve
+    window.document.apply(curve.with_point(4, curve.points[4] + [1e-9, 0.0]), "Nudge")
+    assert label.text() == shown and calls == []
+    window.document.apply(curve.with_point(4, curve.points[4] + [0.5, 0.0]), "Move")
+    assert label.text() != shown and len(calls) == 1

@@ -206,7 +206,9 @@ class SideMenu(QtWidgets.QDockWidget):
         self._show_length()
 
     def _show_length(self) -> None:
-        self.length_label.setText(f"{self.length.total:.6g}")
+        text = f"{self.length.total:.6g}"
+        if text != self.length_label.text():  # the same text: no new layout of the label and the form
+            self.length_label.setText(text)
 
     def _follow_mode(self, through_points: bool) -> None:
         """In the through-points mode the knots come from the data: no uniform knots; degree and kind re-interpolate."""

@@ -76,7 +76,8 @@ def bezier_pieces(curve: Curve, *, spans=None) -> BezierPieces:
         blocks = np.flatnonzero(~empty)
     else:
         try:
-            s = np.unique(np.asarray(spans, dtype=np.int64).reshape(-1))
+            s = np.sort(np.asarray(spans, dtype=np.int64).reshape(-1))
+            s = s[np.r_[True, s[1:] != s[:-1]]] if s.size else s  # unique (np.unique imports numpy.ma on first use)
         except (TypeError, ValueError, OverflowError) as exc:
             raise ValueError(f"spans must be integer knot indices: {exc}") from None
         blocks = s[(s >= d) & (s < len(curve.coefficients))] - d

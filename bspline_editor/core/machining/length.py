@@ -11,8 +11,10 @@ function for a rational curve), so the rule is applied adaptively:
   speed is analytic (a knot is where it may have a kink);
 * each interval gets the rule on the whole and on its two halves; where the two disagree
   by more than :data:`RELATIVE` of the halves' value (plus a tiny share of the whole
-  length, for intervals of almost no length) the halves become intervals of their own
-  and are compared with their halves in turn, all failing intervals at once;
+  length, for intervals of almost no length) the interval is cut into :data:`_SPLIT`
+  equal ones, each compared with its halves in turn, all failing intervals at once (a
+  cut into eight rather than two needs a third of the rounds near a cusp, where the
+  speed varies fast, and each round costs numpy's calls more than its arithmetic);
 * the halves' values of the intervals that pass are kept. The difference of the two
   estimates bounds the error of the coarser one; the halves' own error is smaller by
   about ``2^-2n``, so the total is well inside ``1e-12`` of the length.
@@ -32,6 +34,7 @@ Pure numpy.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -47,6 +50,9 @@ __all__ = ["Inverse", "Speed", "arc_length", "length_partition", "parameter_at_l
 NODES = 12
 #: An interval passes when its rule on the whole and on the halves agree to this relative difference.
 RELATIVE = 1e-13
+#: An interval that fails is cut into this many (each compared with its halves in turn): fewer rounds of
+#: refinement where the speed varies fast (near a cusp) than halving, with the same test on every interval.
+_SPLIT = 8
 #: Intervals of less than this fraction of the parameter range are accepted as they are.
 _SMALLEST = 2.0**-45
 _X, _W = leggauss(NODES)
@@ -92,15 +98,38 @@ def _bernstein(degree: int, u: np.ndarray) -> np.ndarray:
     return c * u[:, None] ** k * (1.0 - u[:, None]) ** (degree - k)
 
 
+#: The nodes of the rule on a whole piece and on its two halves, the same on every piece.
+_PIECE_NODES = np.concatenate([_X, 0.5 * _X, 0.5 + 0.5 * _X])
+
+
+@functools.lru_cache(maxsize=None)
+def _piece_bernstein(degree: int) -> np.ndarray:
+    """:func:`_bernstein` at :data:`_PIECE_NODES`, made once a degree."""
+    values = _bernstein(degree, _PIECE_NODES)
+    values.setflags(write=False)
+    return values
+
+
+def _combine(basis: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """``sum_k basis[p, k] rows[k]`` ``(P, c, S)`` for rows ``(k, c, S)``: a sum over the few ``k``, without a
+    matrix library call (whose threads cost more than the sum for the few pieces an edit reaches)."""
+    out = basis[:, 0, None, None] * rows[0]
+    for k in range(1, len(rows)):
+        out += basis[:, k, None, None] * rows[k]
+    return out
+
+
 class Speed:
     """The speed ``|dC/du|`` on the Bézier pieces of the curve (:func:`~bspline_editor.core.bezier_pieces`),
     ``u in [0, 1]`` on each: the derivative's Bernstein form ``d sum_k B_{d-1,k}(u) (Q_{k+1} - Q_k)``
     of the (homogeneous) control points, and for a rational piece the quotient rule
-    ``C' = (h' - C w') / w`` (Piegl & Tiller eq. 4.8). The length in ``u`` of a piece is its length in ``t``."""
+    ``C' = (h' - C w') / w`` (Piegl & Tiller eq. 4.8). The length in ``u`` of a piece is its length in ``t``.
+    ``spans`` (knot indices) keeps only the pieces of those spans (:func:`~bspline_editor.core.bezier_pieces`),
+    e.g. the ones a moved control point reaches."""
 
-    def __init__(self, curve: Curve):
-        bp = bezier_pieces(curve)
-        self.left, self.right = bp.left, bp.right
+    def __init__(self, curve: Curve, spans=None):
+        bp = bezier_pieces(curve, spans=spans)
+        self.spans, self.left, self.right = bp.spans, bp.left, bp.right
         self.degree = curve.degree
         self.rational = curve.rational
         rows = bp.points
@@ -117,12 +146,12 @@ class Speed:
             slope = (slope[:2] - h[:2] / h[2] * slope[2]) / h[2]
         return np.sqrt(slope[0] * slope[0] + slope[1] * slope[1]).reshape(u.shape)  # hypot is 10x slower
 
-    def at_nodes(self, piece: np.ndarray, u: np.ndarray) -> np.ndarray:
-        """The speed ``(len(u), len(piece))`` at the same ``u`` on every piece: a matrix product of the
-        Bernstein values with the pieces' control points (what the rule on whole pieces needs)."""
-        slope = np.tensordot(_bernstein(self.degree - 1, u), self.slopes[:, :, piece], axes=(1, 0))
+    def at_nodes(self, piece: np.ndarray) -> np.ndarray:
+        """The speed ``(len(_PIECE_NODES), len(piece))`` at the same nodes on every piece: the Bernstein values
+        there combined with the pieces' control points (what the rule on whole pieces needs)."""
+        slope = _combine(_piece_bernstein(self.degree - 1), self.slopes[:, :, piece])
         if self.rational:
-            h = np.tensordot(_bernstein(self.degree, u), self.rows[:, :, piece], axes=(1, 0))
+            h = _combine(_piece_bernstein(self.degree), self.rows[:, :, piece])
             slope = (slope[:, :2] - h[:, :2] / h[:, 2:] * slope[:, 2:]) / h[:, 2:]
         return np.sqrt(slope[:, 0] * slope[:, 0] + slope[:, 1] * slope[:, 1])
 
@@ -145,8 +174,7 @@ def _three_rules(speed: Speed, piece, a, b):
     whole, first, second = np.empty(len(piece)), np.empty(len(piece)), np.empty(len(piece))
     full = (a == 0.0) & (b == 1.0)
     if np.any(full):
-        nodes = np.concatenate([_X, 0.5 * _X, 0.5 + 0.5 * _X])
-        values = speed.at_nodes(piece[full], nodes)
+        values = speed.at_nodes(piece[full])
         whole[full] = _W @ values[:NODES]
         first[full] = 0.5 * (_W @ values[NODES : 2 * NODES])
         second[full] = 0.5 * (_W @ values[2 * NODES :])
@@ -158,6 +186,25 @@ def _three_rules(speed: Speed, piece, a, b):
         values = _rule(speed, np.concatenate([p, p, p]), np.concatenate([a, a, m]), np.concatenate([b, m, b]))
         whole[rest], first[rest], second[rest] = values[:k], values[k : 2 * k], values[2 * k :]
     return whole, first, second
+
+
+#: Where the :data:`_SPLIT` children of ``[0, 1]`` begin, and the nodes of the rule on each child and on its
+#: two halves ``(3, _SPLIT, NODES)``: an interval's children are measured in one evaluation of the speed.
+_STARTS = np.arange(_SPLIT) / _SPLIT
+_CHILD_NODES = (_STARTS[None, :, None] + np.array([_X, 0.5 * _X, 0.5 + 0.5 * _X])[:, None, :] / _SPLIT).reshape(-1)
+
+
+def _split(speed: Speed, piece, a, b):
+    """The :data:`_SPLIT` equal children of each interval ``[a, b]`` of ``u`` on its piece (in order, the last
+    ending at ``b`` exactly) and the rule on each child and on its halves."""
+    h = b - a
+    speeds = speed(piece, a[:, None] + h[:, None] * _CHILD_NODES).reshape(len(piece), 3, _SPLIT, NODES)
+    rules = (speeds @ _W) * (h / _SPLIT)[:, None, None]  # (k, 3, SPLIT)
+    starts = a[:, None] + h[:, None] * _STARTS
+    ends = np.concatenate([starts[:, 1:], b[:, None]], axis=1)
+    rules[:, 1:] *= 0.5
+    return (np.repeat(piece, _SPLIT), starts.reshape(-1), ends.reshape(-1),
+            rules[:, 0].reshape(-1), rules[:, 1].reshape(-1), rules[:, 2].reshape(-1))
 
 
 def length_partition(speed: Speed, t0: float, t1: float):
@@ -174,20 +221,17 @@ def length_partition(speed: Speed, t0: float, t1: float):
         m = 0.5 * (a + b)
         halves = first + second
         ok = (np.abs(whole - halves) <= RELATIVE * halves + floor) | ((b - a) <= _SMALLEST)
+        if ok.all():
+            out_p += [piece, piece]
+            out_a += [a, m]
+            out_b += [m, b]
+            out_len += [first, second]
+            break
         out_p += [piece[ok], piece[ok]]
         out_a += [a[ok], m[ok]]
         out_b += [m[ok], b[ok]]
         out_len += [first[ok], second[ok]]
-        bad = ~ok
-        if not np.any(bad):
-            break
-        piece = np.concatenate([piece[bad], piece[bad]])
-        a, b = np.concatenate([a[bad], m[bad]]), np.concatenate([m[bad], b[bad]])
-        whole = np.concatenate([first[bad], second[bad]])
-        m = 0.5 * (a + b)
-        k = len(piece)
-        values = _rule(speed, np.concatenate([piece, piece]), np.concatenate([a, m]), np.concatenate([m, b]))
-        first, second = values[:k], values[k:]
+        piece, a, b, whole, first, second = _split(speed, piece[~ok], a[~ok], b[~ok])
     if not out_p:
         return np.zeros(0, dtype=np.intp), np.zeros(0), np.zeros(0), np.zeros(0)
     piece, a, b, length = (np.concatenate(x) for x in (out_p, out_a, out_b, out_len))
