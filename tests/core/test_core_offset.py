@@ -216,3 +216,35 @@ def test_random_curves_give_curves_or_a_clear_refusal():
             assert "leaves nothing" in str(exc) or "broken at t" in str(exc), str(exc)
             continue
         assert results and all(x.degree == 3 and not x.rational for x in results)
+
+
+def _hairpin() -> Curve:
+    """Along the x axis, round a U-turn at x = 10 and back along y = 1.2 to x = 3: the legs closer than
+    twice the distance, the upper one shorter, so the start of the lower leg's inner offset is outside the
+    curve's reach while the rest is within it (entered across the round cap at the upper leg's end)."""
+    return Curve([(0, 0), (4, 0), (8, 0), (10, 0), (11, 0.6), (10, 1.2), (8, 1.2), (5, 1.2), (3, 1.2)], 3)
+
+
+def _spiral() -> Curve:
+    a = np.linspace(0.0, 5.0 * np.pi, 40)
+    r = 1.0 + 0.25 * a  # the turns 1.57 apart
+    return Curve(np.column_stack([r * np.cos(a), r * np.sin(a)]), 3)
+
+
+@pytest.mark.parametrize("curve,d", [(_hairpin(), 1.0), (_hairpin(), 0.8), (_spiral(), 1.0), (_spiral(), -1.0)],
+                         ids=["hairpin 1", "hairpin 0.8", "spiral left", "spiral right"])
+def test_an_open_curve_that_winds_back_keeps_all_of_its_outline(curve, d):
+    """The parts of the offset at ``|d|`` from the curve are all there (the exact offset's points not
+    within ``|d|`` of the curve, and shapely's buffer of a fine polyline: every result point on its
+    boundary), and nothing nearer than ``|d|`` is kept."""
+    shapely = pytest.importorskip("shapely")
+    tol = 1e-3
+    results = offset(curve, d, tol)
+    forward, backward = two_way(curve, d, results)
+    assert forward <= tol and backward <= tol, (forward, backward)
+    fine = dense(curve, 20_000)
+    ours = np.concatenate([dense(r, 20_000) for r in results])
+    assert to_polyline(ours, fine).min() >= abs(d) - tol
+    boundary = shapely.LineString(fine).buffer(abs(d), quad_segs=256).boundary
+    on_boundary = shapely.distance(shapely.points(ours[::20]), boundary)
+    assert on_boundary.max() <= tol + 1e-5

@@ -32,7 +32,7 @@ from ..curve.segments import segment_distance
 from ..fitting.approximation import _check_tolerance
 from ..fitting.fitting import approximate
 from .length import check_curve
-from .offset_path import Piece, raw_path, trimmed_pieces
+from .offset_path import Piece, other_boundary, raw_path, trimmed_pieces
 
 __all__ = ["SAG", "offset"]
 
@@ -223,7 +223,8 @@ def offset(curve: Curve, distance, tolerance) -> list[Curve]:
     if np.all(curve.points == curve.points[0]):
         raise ValueError("the curve is a single point (all its control points coincide): it has no offset")
     path = raw_path(curve, d, SAG * tol)
-    pieces = trimmed_pieces(path, d, tol)
+    others = other_boundary(path, curve, d, SAG * tol) if d and not curve.closed else ()
+    pieces = trimmed_pieces(path, d, tol, others)
     pieces = [p for p in pieces if p.loop or float(np.hypot(*np.ptp(p.points, axis=0))) > tol]
     if not pieces:
         side = "left" if d > 0 else "right"

@@ -19,7 +19,13 @@ cuts the path at them, and keeps the pieces whose points are at least ``|d|`` fr
 "Offsets of two-dimensional profiles", *IEEE CG&A* 4(9), 1984; L. Piegl and W. Tiller,
 "Computing offsets of NURBS curves and surfaces", *CAD* 31(2), 1999, §3). The loops a distance
 above the radius of curvature makes are within ``|d|`` of the curve, and so are the parts of
-an inner offset that a closed curve's narrow places cut off. Pure numpy.
+an inner offset that a closed curve's narrow places cut off. An open curve's offset can also enter
+the points within ``|d|`` of the curve without crossing itself: across the offset on the other side
+or round one of the curve's ends (an open curve that winds back near itself, a hairpin or a
+spiral). The boundary of those points lies on the two offsets (with their round joins) and the
+round caps of radius ``|d|`` about the ends (:func:`other_boundary`), so the path is cut where it
+crosses them too, and each piece between two cuts is then all within ``|d|`` or all at ``|d|`` or
+more. Pure numpy.
 """
 
 from __future__ import annotations
@@ -34,7 +40,7 @@ from ..curve import Curve
 from ..curve.segments import segment_distance
 from .lines_and_arcs import _end_tangents, _tangent
 
-__all__ = ["Path", "Piece", "raw_path", "trimmed_pieces"]
+__all__ = ["Path", "Piece", "other_boundary", "raw_path", "trimmed_pieces"]
 
 #: Parameter intervals per Bézier piece to start from.
 START = 16
@@ -229,36 +235,36 @@ def _corner_arc(corner: np.ndarray, before: np.ndarray, turn: float, d: float, s
 # -- self-intersections -------------------------------------------------------------------
 
 
-def _crossings(points: np.ndarray, closed: bool):
-    """Segment pairs ``(i, j)``, ``i < j`` not neighbours, that cross, with the fractions ``(f, g)`` along them."""
-    a = points
-    b = np.roll(points, -1, axis=0) if closed else points[1:]
-    a = a[: len(b)]
-    n = len(a)
-    if n < 3:
-        return np.zeros(0, int), np.zeros(0, int), np.zeros(0), np.zeros(0)
-    blocks = -(-n // BLOCK)
-    pad = blocks * BLOCK - n
-    lo = np.minimum(a, b)
-    hi = np.maximum(a, b)
+def _boxes(a: np.ndarray, b: np.ndarray):
+    """The bounding boxes of the segments ``a[k] b[k]`` and of blocks of :data:`BLOCK` of them."""
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    blocks = -(-len(a) // BLOCK)
+    pad = blocks * BLOCK - len(a)
     lo_p = np.concatenate([lo, np.repeat(lo[-1:], pad, 0)]).reshape(blocks, BLOCK, 2).min(axis=1)
     hi_p = np.concatenate([hi, np.repeat(hi[-1:], pad, 0)]).reshape(blocks, BLOCK, 2).max(axis=1)
-    bi, bj = np.triu_indices(blocks)
-    meet = np.all((lo_p[bi] <= hi_p[bj]) & (lo_p[bj] <= hi_p[bi]), axis=1)
+    return lo, hi, lo_p, hi_p
+
+
+def _candidates(box_a, box_b, bi, bj, n_a: int, n_b: int):
+    """The segment pairs ``(i, j)`` of the block pairs ``(bi, bj)`` whose boxes overlap."""
+    lo_a, hi_a, lo_pa, hi_pa = box_a
+    lo_b, hi_b, lo_pb, hi_pb = box_b
+    meet = np.all((lo_pa[bi] <= hi_pb[bj]) & (lo_pb[bj] <= hi_pa[bi]), axis=1)
     bi, bj = bi[meet], bj[meet]
     r = np.arange(BLOCK)
-    i = (bi[:, None, None] * BLOCK + r[None, :, None]) + 0 * r[None, None, :]
-    j = (bj[:, None, None] * BLOCK + r[None, None, :]) + 0 * r[None, :, None]
-    i, j = i.reshape(-1), j.reshape(-1)
-    keep = (j < n) & (j > i + 1)
-    if closed:
-        keep &= ~((i == 0) & (j == n - 1))
+    i = ((bi[:, None, None] * BLOCK + r[None, :, None]) + 0 * r[None, None, :]).reshape(-1)
+    j = ((bj[:, None, None] * BLOCK + r[None, None, :]) + 0 * r[None, :, None]).reshape(-1)
+    keep = (i < n_a) & (j < n_b)
     i, j = i[keep], j[keep]
-    box = np.all((lo[i] <= hi[j]) & (lo[j] <= hi[i]), axis=1)
-    i, j = i[box], j[box]
+    box = np.all((lo_a[i] <= hi_b[j]) & (lo_b[j] <= hi_a[i]), axis=1)
+    return i[box], j[box]
+
+
+def _hits(a, b, c, e, i, j):
+    """The pairs of segments ``a[i] b[i]`` and ``c[j] e[j]`` that cross, with the fractions ``(f, g)`` along them."""
     r_ = b[i] - a[i]
-    s_ = b[j] - a[j]
-    q = a[j] - a[i]
+    s_ = e[j] - c[j]
+    q = c[j] - a[i]
     den = r_[:, 0] * s_[:, 1] - r_[:, 1] * s_[:, 0]
     ok = den != 0
     den = np.where(ok, den, 1.0)
@@ -266,6 +272,58 @@ def _crossings(points: np.ndarray, closed: bool):
     g = (q[:, 0] * r_[:, 1] - q[:, 1] * r_[:, 0]) / den
     hit = ok & (f >= 0) & (f < 1) & (g >= 0) & (g < 1)
     return i[hit], j[hit], f[hit], g[hit]
+
+
+def _segments(points: np.ndarray, closed: bool):
+    b = np.roll(points, -1, axis=0) if closed else points[1:]
+    return points[: len(b)], b
+
+
+def _crossings(points: np.ndarray, closed: bool):
+    """Segment pairs ``(i, j)``, ``i < j`` not neighbours, that cross, with the fractions ``(f, g)`` along them."""
+    a, b = _segments(points, closed)
+    n = len(a)
+    if n < 3:
+        return np.zeros(0, int), np.zeros(0, int), np.zeros(0), np.zeros(0)
+    box = _boxes(a, b)
+    bi, bj = np.triu_indices(len(box[2]))
+    i, j = _candidates(box, box, bi, bj, n, n)
+    keep = j > i + 1
+    if closed:
+        keep &= ~((i == 0) & (j == n - 1))
+    return _hits(a, b, a, b, i[keep], j[keep])
+
+
+def _crossings_with(points: np.ndarray, closed: bool, others) -> tuple[np.ndarray, np.ndarray]:
+    """The positions along ``points`` (segment index + fraction) where it crosses the open polylines
+    ``others``, and the crossing points."""
+    a, b = _segments(points, closed)
+    if not len(a):
+        return np.zeros(0), np.zeros((0, 2))
+    box = _boxes(a, b)
+    pos, where = [np.zeros(0)], [np.zeros((0, 2))]
+    for other in others:
+        c, e = _segments(other, False)
+        if not len(c):
+            continue
+        box_o = _boxes(c, e)
+        bi, bj = (x.reshape(-1) for x in np.meshgrid(np.arange(len(box[2])), np.arange(len(box_o[2])), indexing="ij"))
+        i, j = _candidates(box, box_o, bi, bj, len(a), len(c))
+        i, _, f, _ = _hits(a, b, c, e, i, j)
+        pos.append(i + f)
+        where.append(a[i] + f[:, None] * (b[i] - a[i]))
+    return np.concatenate(pos), np.concatenate(where)
+
+
+def other_boundary(path: Path, curve: Curve, d: float, sag: float) -> list[np.ndarray]:
+    """What bounds the points within ``|d|`` of an open curve besides ``path`` (its offset at ``d``): the
+    offset at ``-d`` and the round caps of radius ``|d|`` about the curve's ends, from the one side
+    to the other (the boundary of the curve's buffer lies on them and on ``path``)."""
+    caps = []
+    for k, turn in ((0, math.pi), (-1, -math.pi)):
+        v = (path.points[k] - path.base[k]) / d  # the normal N = rot(g): the tangent g is rot^-1(N)
+        caps.append(_corner_arc(path.base[k], np.array([v[1], -v[0]]), turn * math.copysign(1.0, d), d, sag))
+    return [raw_path(curve, -d, sag).points, *caps]
 
 
 def _distance_to(points: np.ndarray, polyline: np.ndarray, closed: bool) -> np.ndarray:
@@ -283,17 +341,21 @@ def _distance_to(points: np.ndarray, polyline: np.ndarray, closed: bool) -> np.n
     return out
 
 
-def trimmed_pieces(path: Path, d: float, tol: float) -> list[Piece]:
-    """The path cut at its self-intersections and joints, the pieces closer than ``|d| - tol / 2`` to
-    the curve left out (see the module)."""
+def trimmed_pieces(path: Path, d: float, tol: float, others=()) -> list[Piece]:
+    """The path cut at its self-intersections, at its crossings with the polylines ``others``
+    (:func:`other_boundary`: where it enters or leaves the points within ``|d|`` of an open curve
+    without crossing itself) and at its joints, the pieces closer than ``|d| - tol / 2`` to the
+    curve left out (see the module)."""
     pts, V, closed = path.points, len(path.points), path.closed
     i, j, f, g = _crossings(pts, closed)
     nxt = np.roll(pts, -1, axis=0)
     cross = pts[i] + f[:, None] * (nxt[i] - pts[i])
-    # cut positions: (position, cut id, the point); an intersection gives two positions, a joint one
-    pos = np.concatenate([i + f, j + g, path.joints.astype(float)])
-    ids = np.concatenate([np.arange(len(i)), np.arange(len(i)), len(i) + np.arange(len(path.joints))])
-    where = np.concatenate([cross, cross, pts[path.joints]])
+    at, through = _crossings_with(pts, closed, others)
+    # cut positions: (position, cut id, the point); an intersection gives two positions, a joint and a
+    # crossing with another polyline one
+    pos = np.concatenate([i + f, j + g, path.joints.astype(float), at])
+    ids = np.concatenate([np.arange(len(i)), np.arange(len(i)), len(i) + np.arange(len(path.joints) + len(at))])
+    where = np.concatenate([cross, cross, pts[path.joints], through])
     if not closed:
         inner = (pos > 0) & (pos < V - 1)
         pos, ids, where = pos[inner], ids[inner], where[inner]
