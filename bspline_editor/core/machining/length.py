@@ -171,13 +171,14 @@ def _rule(speed: Speed, piece: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.n
 def _three_rules(speed: Speed, piece, a, b):
     """The rule on each interval and on its two halves; for whole pieces at the same ``3 NODES`` nodes on
     each (one matrix product), for the others through :meth:`Speed.__call__`."""
-    whole, first, second = np.empty(len(piece)), np.empty(len(piece)), np.empty(len(piece))
     full = (a == 0.0) & (b == 1.0)
+    if full.all():  # whole pieces only (the pieces an edit reaches, a whole curve): no masks
+        rules = _W @ speed.at_nodes(piece).reshape(3, NODES, -1)
+        return rules[0], 0.5 * rules[1], 0.5 * rules[2]
+    whole, first, second = np.empty(len(piece)), np.empty(len(piece)), np.empty(len(piece))
     if np.any(full):
-        values = speed.at_nodes(piece[full])
-        whole[full] = _W @ values[:NODES]
-        first[full] = 0.5 * (_W @ values[NODES : 2 * NODES])
-        second[full] = 0.5 * (_W @ values[2 * NODES :])
+        rules = _W @ speed.at_nodes(piece[full]).reshape(3, NODES, -1)
+        whole[full], first[full], second[full] = rules[0], 0.5 * rules[1], 0.5 * rules[2]
     rest = ~full
     if np.any(rest):
         p, a, b = piece[rest], a[rest], b[rest]
@@ -227,11 +228,12 @@ def length_partition(speed: Speed, t0: float, t1: float):
             out_b += [m, b]
             out_len += [first, second]
             break
-        out_p += [piece[ok], piece[ok]]
-        out_a += [a[ok], m[ok]]
-        out_b += [m[ok], b[ok]]
+        kept, m_kept, bad = piece[ok], m[ok], ~ok
+        out_p += [kept, kept]
+        out_a += [a[ok], m_kept]
+        out_b += [m_kept, b[ok]]
         out_len += [first[ok], second[ok]]
-        piece, a, b, whole, first, second = _split(speed, piece[~ok], a[~ok], b[~ok])
+        piece, a, b, whole, first, second = _split(speed, piece[bad], a[bad], b[bad])
     if not out_p:
         return np.zeros(0, dtype=np.intp), np.zeros(0), np.zeros(0), np.zeros(0)
     piece, a, b, length = (np.concatenate(x) for x in (out_p, out_a, out_b, out_len))
