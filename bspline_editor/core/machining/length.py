@@ -22,8 +22,8 @@ function for a rational curve), so the rule is applied adaptively:
 The speed is that of the curve's Bézier pieces (:class:`Speed`, from
 :func:`~bspline_editor.core.bezier_pieces`: ``|dC/du|`` on ``u in [0, 1]``, whose length is
 the span's length in ``t``): on whole pieces the ``3 NODES`` nodes of the first rules are the
-same on every piece, so their Bernstein values are one small matrix and the speeds one matrix
-product for all spans (what ``curve.evaluate(t, derivative=1)`` would give at ``t`` of the
+same on every piece, so their Bernstein values are one small matrix, made once a degree, and the speeds
+a sum of ``d`` products with the pieces' rows for all spans (what ``curve.evaluate(t, derivative=1)`` would give at ``t`` of the
 nodes, without its span search); refined intervals use de
 Casteljau's algorithm on their pieces. :func:`parameter_at_length` inverts
 ``s = L(t_lo, t)`` on the same partition: the interval holding ``s`` by a search of the
@@ -170,7 +170,7 @@ def _rule(speed: Speed, piece: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.n
 
 def _three_rules(speed: Speed, piece, a, b):
     """The rule on each interval and on its two halves; for whole pieces at the same ``3 NODES`` nodes on
-    each (one matrix product), for the others through :meth:`Speed.__call__`."""
+    each (:meth:`Speed.at_nodes`), for the others through :meth:`Speed.__call__`."""
     full = (a == 0.0) & (b == 1.0)
     if full.all():  # whole pieces only (the pieces an edit reaches, a whole curve): no masks
         rules = _W @ speed.at_nodes(piece).reshape(3, NODES, -1)
