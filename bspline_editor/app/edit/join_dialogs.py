@@ -1,5 +1,7 @@
 """The dialogs of Edit ▸ Join…, Blend… and Merge with…: the other curve, the two ends, the continuity,
-which curve moves (Join) and the bulges (Blend), chosen in combo and spin boxes.
+which curve moves (Join) and the bulges (Blend), chosen in combo and spin boxes, or the curve and the end
+picked by a click on the curve plot (:meth:`JoinDialog.pick_end`; the dialog is not modal, so the plot
+takes clicks while it is open).
 
 A :class:`JoinChoice` is what the user chose; :func:`nearest_ends` the default (the active curve's end
 nearest to another curve's nearest end). :class:`JoinDialog` says every change of the choice
@@ -80,6 +82,10 @@ class JoinDialog(QtWidgets.QDialog):
         self._others = [i for i in range(len(drawing.curves)) if i != drawing.active]
         form = QtWidgets.QFormLayout(self)
         form.addRow(QtWidgets.QLabel(f"Active curve: {drawing.entry.name}"))
+        hint = "Or click near a curve's end in the plot" if kind != "merge" else "Or click near the other curve's end in the plot"
+        self.pick_hint = QtWidgets.QLabel(f"<i>{hint}</i>")
+        self.pick_hint.setObjectName("pickHint")
+        form.addRow(self.pick_hint)
         self.other_combo = self._combo("otherCurveCombo", [(i, drawing.curves[i].name) for i in self._others])
         form.addRow("Other curve:", self.other_combo)
         self.active_end_combo = self.other_end_combo = self.continuity_combo = self.moves_combo = None
@@ -167,7 +173,23 @@ class JoinDialog(QtWidgets.QDialog):
             bulge,
         )
 
+    def pick_end(self, index: int, end: str) -> bool:
+        """A click picked curve ``index``'s ``end``: the active curve's sets the active end, another's sets the
+        other curve and its end (Merge: the other curve). False (nothing changes) for a curve not offered."""
+        current = self.choice()
+        if index == self.drawing.active:
+            if self.active_end_combo is None:
+                return False
+            self.set_choice(replace(current, active_end=end))
+            return True
+        if index not in self._others:
+            return False
+        self.set_choice(replace(current, other=index, other_end=end))
+        return True
+
     def _other_picked(self, _index=None) -> None:
+        if self._setting:
+            return  # (set_choice sets the ends itself)
         nearest = nearest_ends(self.drawing, int(self.other_combo.currentData()))
         current = self.choice()
         self.set_choice(replace(current, active_end=nearest.active_end, other_end=nearest.other_end))

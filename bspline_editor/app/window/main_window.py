@@ -72,7 +72,7 @@ class MainWindow(QtWidgets.QMainWindow):
     (the lines of the curves but the active one, View > Show all control polygons), ``curve_grab``
     (dragging the active curve's line moves the whole curve) and
     ``curve_cycling`` (Tab / Shift+Tab on the plots); ``join_actions`` (Edit ▸ Join…, Blend…, Merge with…,
-    Split at cursor, with their dialog hooks); ``curvature_graph`` (the active curve's κ(t) in the
+    Split at cursor, Split at…, with their dialog hooks and the picks on the curve plot); ``curvature_graph`` (the active curve's κ(t) in the
     basis plot's place) and ``join_labels`` (G0..G3 at the joins), their toggles in the side menu's Joins group;
     ``deviation_view`` (Edit > Deviation from...);
     ``erbs_actions`` (Edit ▸ Make blending spline
@@ -181,7 +181,7 @@ class MainWindow(QtWidgets.QMainWindow):
         self.edit_menu.addSeparator()
         self.edit_menu.addAction("New curve", self.curves_dock.new_curve).setObjectName("newCurveAction")
         self.edit_menu.addAction("Duplicate curve", self.curves_dock.duplicate_curve).setObjectName("duplicateCurveAction")
-        # Edit > Join…, Blend…, Merge with…, Split at cursor (at the parameter cursor's t)
+        # Edit > Join…, Blend…, Merge with…, Split at cursor (at the parameter cursor's t), Split at… (a click)
         self.join_actions = JoinActions(self.document, self.edit_menu, self, status, lambda: self.math.t, self.curve_view)
         self.deviation_view = DeviationView(self.document, self.curve_view, self.edit_menu, status, self)  # Edit > Deviation from...
         self.edit_menu.addSeparator()  # Edit > Make blending spline / Make B-spline; α β γ λ in the side menu
@@ -195,7 +195,11 @@ class MainWindow(QtWidgets.QMainWindow):
             self.resizeDocks([self.math_dock], [max(160, int(0.3 * self.height()))], QtCore.Qt.Orientation.Vertical)
 
     def cancel_drag(self) -> bool:
-        """Esc: abandon the drag in progress (the curve goes back to where it started); True if there was one."""
+        """Esc: abandon the drag in progress (the curve goes back to where it started), or the pick on the plot
+        of Join… / Blend… / Split at… (:meth:`JoinActions.cancel_pick`); True if there was one."""
+        join_actions = getattr(self, "join_actions", None)
+        if join_actions is not None and join_actions.cancel_pick():
+            return True
         gesture = self.document.gesture
         if gesture is None:
             return False
