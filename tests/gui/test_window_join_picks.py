@@ -119,15 +119,54 @@ def test_a_click_on_the_active_curves_end_picks_it_without_dragging_its_point(tw
 def test_a_change_of_the_drawing_while_the_dialog_is_open_cancels_it(two):
     doc = two.document
 
+    seen = {}
+
     def answer(dialog):
         doc.activate_curve(1)  # e.g. a click in the Curves dock
+        seen["open"] = dialog.isVisible()
 
     shown = when_shown(JoinDialog, closing(answer))
     assert two.join_actions.join() is False
     shown.check()
+    assert seen["open"] is False
     assert doc.drawing.active == 1 and doc.undo_label() == "New curve"
     assert "cancelled" in message(two) and two.join_actions.dialog is None
     assert action(two, "joinAction").isEnabled()
+
+
+def test_blend_picks_both_ends_on_the_plot(two, qtbot):
+    seen = {}
+
+    def answer(dialog):
+        qtbot.waitUntil(lambda: two.join_actions.picker.active)
+        click(two.curve_plot, pixel_of(two, end_point(two, 0, "start"), (-2, 2)))
+        click(two.curve_plot, pixel_of(two, end_point(two, 1, "end"), (2, 2)))
+        qtbot.waitUntil(lambda: dialog.choice().other_end == "end")
+        seen["choice"] = dialog.choice()
+        dialog.accept()
+
+    shown = when_shown(JoinDialog, closing(answer))
+    action(two, "blendAction").trigger()
+    shown.check()
+    assert (seen["choice"].active_end, seen["choice"].other, seen["choice"].other_end) == ("start", 1, "end")
+    d = two.document.drawing
+    assert d.names == ("Curve 1", "Curve 2", "Blend 1")
+    assert continuity(d.curves[0].curve, "start", d.curve, "start").level >= 0
+    assert continuity(d.curve, "end", d.curves[1].curve, "end").level >= 1
+
+
+def test_closing_the_window_closes_the_open_dialog(two):
+
+    seen = {}
+
+    def answer(dialog):
+        two.close()
+        seen["open"] = dialog.isVisible()
+
+    shown = when_shown(JoinDialog, closing(answer))
+    assert two.join_actions.join() is False
+    shown.check()
+    assert seen["open"] is False and not two.isVisible() and two.join_actions.dialog is None
 
 
 def middle(window) -> np.ndarray:

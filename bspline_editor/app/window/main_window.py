@@ -223,4 +223,5 @@ class MainWindow(QtWidgets.QMainWindow):
         """Closing asks about unsaved changes (see :meth:`FileActions.handle_close`), then keeps the layout."""
         self.file_actions.handle_close(event)
         if event.isAccepted():
+            self.join_actions.cancel_pick()  # an open Join… dialog goes with the window
             self.window_state.save()
