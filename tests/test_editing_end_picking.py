@@ -83,3 +83,11 @@ def test_the_nearest_of_many_matches_a_brute_force_search():
         k = 2 * got[0] + ("start", "end").index(got[1])
         first = int(np.flatnonzero(np.array(d) <= min(d) + TIE_PX)[0])  # the nearest, or the first of a near tie
         assert k == first
+
+
+def test_an_unclamped_curves_ends_are_its_points_at_the_domain_ends():
+    p = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0], [6.0, 1.0]])
+    curve = Curve(p, 2, np.arange(8.0))  # uniform, not clamped: the ends are not control points
+    ends = curve_ends(Drawing(curves=[CurveEntry(curve, "U")], active=0))
+    assert np.allclose(ends.points, curve.evaluate(np.array(curve.domain)))
+    assert not np.allclose(ends.points[0], p[0])

@@ -5,8 +5,9 @@ An open curve has two ends, ``C(t_d)`` ("start") and ``C(t_N)`` ("end"), the poi
 domain; a closed curve has none and a hidden curve is not on the screen, so neither offers an end.
 Distances are measured on the screen: ``pixel = (data units per pixel in x, in y)``, as the plot's view
 box gives them, so "within :data:`PICK_PX` pixels" means the same at any zoom and with unequal axis
-scales. The ends are worked out once for a drawing (:func:`curve_ends`, one evaluation a curve) and
-then every mouse move is one vectorised distance over all of them (:func:`nearest_end`).
+scales. The ends are worked out once for a drawing (:func:`curve_ends`: a clamped curve's ends are its
+first and last control points, as the joins' labels take them; others are evaluated) and then every
+mouse move is one vectorised distance over all of them (:func:`nearest_end`).
 
 Ends that lie on each other (two curves already joined) are equally near every point; of ends within
 :data:`TIE_PX` of the nearest distance the first in the order asked for wins, so a caller that lists
@@ -20,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..drawing import Drawing
+from .join_finding import _ends_of
 
 __all__ = ["CurveEnds", "PICK_PX", "TIE_PX", "curve_ends", "end_near", "nearest_end"]
 
@@ -53,8 +55,7 @@ def curve_ends(drawing: Drawing, curves=None) -> CurveEnds:
         entry = drawing.curves[int(i)]
         if not entry.visible or entry.curve.closed:
             continue
-        lo, hi = entry.curve.domain
-        points.append(entry.curve.evaluate(np.array([lo, hi], dtype=float)))
+        points.append(_ends_of(entry.curve).points)
         labels += [(int(i), "start"), (int(i), "end")]
     xy = np.concatenate(points).astype(float, copy=False) if points else np.empty((0, 2))
     return CurveEnds(xy, tuple(labels))
