@@ -4,7 +4,7 @@ curve at the t nearest a click (checked against a brute-force search over 10^4 s
 
 import numpy as np
 import pytest
-from PySide6 import QtCore
+from PySide6 import QtCore, QtWidgets
 
 from bspline_editor.app.drive import click, move, settle
 from bspline_editor.app.edit.join_dialogs import JoinDialog
@@ -114,6 +114,23 @@ def test_a_click_on_the_active_curves_end_picks_it_without_dragging_its_point(tw
     assert seen["drawing"] is before  # the click did not drag the control point under it
     assert "nearer a curve's end" in seen["miss"] and seen["choice"].active_end == "start"
     assert doc.drawing is before
+
+
+def test_a_pick_that_the_preview_refuses_keeps_the_reason_in_the_status_bar(two, qtbot):
+    seen = {}
+
+    def answer(dialog):
+        level = dialog.findChild(QtWidgets.QComboBox, "continuityCombo")
+        level.setCurrentIndex(level.findData(3))  # the page's curve is quadratic: no G3 for it
+        click(two.curve_plot, pixel_of(two, end_point(two, 1, "end"), (2, 2)))
+        qtbot.waitUntil(lambda: dialog.choice().other_end == "end")
+        seen["message"] = message(two)
+        dialog.reject()
+
+    shown = when_shown(JoinDialog, closing(answer))
+    action(two, "joinAction").trigger()
+    shown.check()
+    assert "degree 2" in seen["message"]
 
 
 def test_a_change_of_the_drawing_while_the_dialog_is_open_cancels_it(two):

@@ -160,7 +160,8 @@ class JoinActions(QtCore.QObject):
 
         def picked(label) -> None:
             index, end = label
-            if dialog.pick_end(index, end):
+            refused = not dialog.pick_end(index, end) or (self.preview is not None and not self.preview.isVisible())
+            if not refused:  # (a refusal of the preview says why in the status bar: kept)
                 self._message(f"Picked the {end} of {drawing.curves[index].name}")
 
         def missed(_xy) -> None:
