@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from PySide6 import QtCore, QtWidgets
 
-from bspline_editor.app.drive import click, move, settle
+from bspline_editor.app.drive import click, move, pause, press, release, settle
 from bspline_editor.app.edit.join_dialogs import JoinDialog
 from bspline_editor.core import continuity
 from modal import when_shown
@@ -100,7 +100,12 @@ def test_a_click_on_the_active_curves_end_picks_it_without_dragging_its_point(tw
     def answer(dialog):
         start = end_point(two, 0, "start")  # a control point lies there too
         qtbot.waitUntil(lambda: two.join_actions.picker.active)
-        click(two.curve_plot, pixel_of(two, start, (2, 1)))
+        press(two.curve_plot, pixel_of(two, start, (-5, -1)))  # a hand's click moves a little: 12 px here,
+        pause()  # more than the plot's drag threshold, yet press and release both within the pick radius
+        for dx in (-2, 2, 6):
+            move(two.curve_plot, pixel_of(two, start, (dx, 1)))
+            pause()
+        release(two.curve_plot, pixel_of(two, start, (6, 1)))
         qtbot.waitUntil(lambda: dialog.choice().active_end == "start")
         seen["drawing"] = doc.drawing
         click(two.curve_plot, pixel_of(two, middle(two)))  # far from every end: nothing picked
