@@ -64,7 +64,9 @@ def test_only_the_curves_asked_for(drawing):
     assert nearest_end(curve_ends(drawing, []), (0, 0), (1, 1)) is None
 
 
-@pytest.mark.parametrize("xy, pixel", [((np.nan, 0), (1, 1)), ((0, 0), (0, 1)), ((0, 0), (np.inf, 1)), ((0, 0, 0), (1, 1)), ((0, 0), (-1, 1))])
+@pytest.mark.parametrize(
+    "xy, pixel", [((np.nan, 0), (1, 1)), ((0, 0), (0, 1)), ((0, 0), (np.inf, 1)), ((0, 0, 0), (1, 1)), ((0, 0), (-1, 1))]
+)
 def test_bad_points_or_pixel_sizes_pick_nothing(drawing, xy, pixel):
     assert end_near(drawing, xy, pixel) is None
 
