@@ -28,13 +28,21 @@ class when_shown:
         self.deadline = time.monotonic() + timeout_s
         self.answered = False
         self.gave_up: list[str] | None = None
+        self.error: BaseException | None = None
         QtCore.QTimer.singleShot(0, self._look)
 
     def _look(self) -> None:
         found = visible_dialogs(self.kind)
         if found and self.ready(found[-1]):
             self.answered = True
-            self.answer(found[-1])
+            dialog = found[-1]
+            try:
+                self.answer(dialog)
+            except BaseException as exc:  # the call still waits on the dialog: close it, so the test fails, not hangs
+                self.error = exc
+                if dialog.isVisible():
+                    dialog.reject() if hasattr(dialog, "reject") else dialog.close()
+                raise
             return
         if time.monotonic() > self.deadline:
             others = visible_dialogs()
@@ -45,5 +53,7 @@ class when_shown:
         QtCore.QTimer.singleShot(10, self._look)
 
     def check(self) -> None:
+        if self.error is not None:
+            raise AssertionError(f"answering the {self.kind.__name__} failed: {self.error!r}") from self.error
         assert self.gave_up is None, f"no {self.kind.__name__} was shown; visible dialogs: {self.gave_up}"
         assert self.answered
