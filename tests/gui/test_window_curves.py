@@ -285,21 +285,6 @@ def test_the_other_curves_lines_stay_within_half_a_pixel_at_every_zoom(drawing_w
     assert worst <= 0.5
 
 
-def test_keeps_layout_only_for_a_curve_wholly_inside_or_outside_both_views_at_a_near_zoom():
-    from bspline_editor.app.plots.other_curves import ZOOM_IN_SLACK, keeps_layout
-
-    view, pixel = (0.0, 10.0, 0.0, 10.0), (0.01, 0.01)
-    inside, across, outside = (4.0, 5.0, 4.0, 5.0), (9.0, 11.0, 4.0, 5.0), (20.0, 21.0, 4.0, 5.0)
-    panned = (0.5, 10.5, 0.0, 10.0)
-    assert keeps_layout(inside, (view, pixel), panned, pixel)
-    assert keeps_layout(outside, (view, pixel), panned, pixel)
-    assert not keeps_layout(across, (view, pixel), panned, pixel)
-    assert not keeps_layout(inside, None, view, pixel)
-    assert not keeps_layout(inside, (view, pixel), (3.0, 7.0, 3.0, 7.0), (0.01 / (1.01 * ZOOM_IN_SLACK),) * 2)
-    assert keeps_layout(inside, (view, pixel), (3.0, 7.0, 3.0, 7.0), (0.01 / ZOOM_IN_SLACK,) * 2)
-    assert not keeps_layout(inside, (view, pixel), (4.5, 10.5, 0, 10), pixel)  # leaves the view: a part to cut
-
-
 def test_distance_to_a_polyline_in_pixels_skips_cut_segments():
     xy = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]])
     assert distance_px(xy, np.array([True, True, False]), (5.0, 2.0), (1.0, 0.5)) == pytest.approx(4.0)
@@ -401,3 +386,51 @@ def test_tab_and_a_row_click_make_curves_active_without_undo_steps(make_window, 
     QTest.mouseClick(view.viewport(), Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, row_point(w, 0))
     assert w.document.drawing.active == 0 and w.curve is page
     assert not w.document.can_undo() and not w.document.modified and not w.isWindowModified()
+
+
+def _empty_point(window, from_px=30.0):
+    """A viewport point of the curve plot at least ``from_px`` pixels from every curve's drawn line."""
+    box = window.curve_view.view_box
+    scale = box.viewPixelSize()
+    samplers = [window.curve_view.sampler] + [window.other_curves.sampler_of(k) for k in window.other_curves.keys()]
+    x0, x1, y0, y1 = window.curve_view.view_rect()
+    for fx in np.linspace(0.1, 0.9, 9):
+        for fy in np.linspace(0.1, 0.9, 9):
+            xy = (x0 + fx * (x1 - x0), y0 + fy * (y1 - y0))
+            if all(distance_px(s.xy, s.connect, xy, scale) > from_px for s in samplers):
+                return xy_point(window, xy)
+    raise AssertionError("no empty place in the view")
+
+
+def test_a_pan_near_the_view_lays_no_other_curve_out_again_and_the_lines_stay_within_half_a_pixel(make_window, monkeypatch):
+    from lod_oracle import chord_errors
+
+    from bspline_editor.app.drive import wheel
+    from bspline_editor.core import LodSampler
+    from bspline_editor.drawing import CurveEntry, Drawing
+
+    w = make_window(size=(1400, 900))
+    wave = examples.wave(12)
+    waves = [CurveEntry(wave.with_points(wave.points + (0.4 * i, 0.35 * i)), f"Wave {i}") for i in range(8)]
+    w.document.replace(Drawing(curves=waves, active=0))
+    w.curve_view.fit()
+    settle(w)
+    centre = w.curve_plot.viewport().rect().center()
+    wheel(w.curve_plot, centre, 3)  # zoomed in: curves cross the view's edges
+    settle(w)
+    others = {id(w.other_curves.sampler_of(k)) for k in w.other_curves.keys()}
+    laid = []
+    original = LodSampler.set_counts
+    monkeypatch.setattr(LodSampler, "set_counts", lambda self, *a, **k: (laid.append(id(self)), original(self, *a, **k))[1])
+    for dx in (150, -300, 150):  # a sixth of the view right, back and left, and back
+        start = _empty_point(w)
+        before = w.curve_view.view_rect()
+        drag(w.curve_plot, start, start + QtCore.QPoint(dx, 0))
+        settle(w)
+        assert w.curve_view.view_rect() != before  # the view panned
+        view, pixel = w.curve_view.view_rect(), w.curve_view.pixel_size()
+        for key in w.other_curves.keys():
+            sampler = w.other_curves.sampler_of(key)
+            errors = chord_errors(sampler.curve, sampler, view, pixel)
+            assert errors.size == 0 or errors.max() <= 0.5
+    assert not others & set(laid)  # the samples laid out before the pans still draw the view

@@ -16,10 +16,11 @@ document that only changes the active curve (every move of a drag) does not
 touch them, and they are blitted from the item's device cache meanwhile.
 They are drawn again when the drawing's list of curves changes (one of them
 edited, added, removed, shown, hidden, made active...). When the view
-changes, a curve wholly inside the view before and after (or wholly outside)
-keeps its samples unless the zoom goes beyond :data:`ZOOM_IN_SLACK` or
-:data:`ZOOM_OUT_SLACK` (:func:`keeps_layout`); the others are planned anew
-and laid out again when their plan asks for it.
+changes, :class:`~bspline_editor.core.sampling.many_layouts.ManyLayouts`
+decides for all the curves at once (one array of all their spans) which
+layouts no longer draw the view within tolerance, and only those are planned
+anew: a pan within the area laid out (the view and half a view around it) or
+a small zoom costs no new samples at all.
 
 A click within :data:`PICK_PX` pixels of another curve's line (nearer to it
 than to the active curve, and not on a control point) makes that curve active.
@@ -34,7 +35,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...colours import curve_colour, lighter
 from ...core import LodSampler
-from ...core.sampling.level_of_detail import apply_plan, curve_plan
+from ...core.sampling.many_layouts import ManyLayouts
 from ...document import Change
 from .palette import ANTIALIAS_LIMIT, cosmetic_pen
 from .polylines import Polylines
@@ -45,11 +46,6 @@ __all__ = ["OtherCurves", "PICK_PX", "distance_px", "nearest_leg"]
 PICK_PX = 6.0
 #: Under the active curve's polygon (z 0) and line.
 LINE_Z, POLYGON_Z = -2.0, -3.0
-#: A curve wholly inside the view (or wholly outside) keeps its samples while the view pans and zooms in by
-#: at most this factor (the chords' sag, designed at 0.25 px, stays under 0.35 px) or out by at most
-#: :data:`ZOOM_OUT_SLACK` (more samples than needed).
-ZOOM_IN_SLACK = 1.4
-ZOOM_OUT_SLACK = 4.0
 LEFT = QtCore.Qt.MouseButton.LeftButton
 
 
@@ -85,27 +81,6 @@ def distance_px(xy: np.ndarray, connect: np.ndarray, q, scale) -> float:
     return float(min(best, nearest_leg(xy, connect, q, scale)[0]))
 
 
-def keeps_layout(box, laid, view, pixel) -> bool:
-    """Whether samples laid out for ``laid = (view, pixel)`` still draw a curve in control box ``box``
-    (``(x0, x1, y0, y1)``) within tolerance in ``view`` at ``pixel``: the curve is wholly inside both views
-    or wholly outside both, and the zoom is within :data:`ZOOM_IN_SLACK` / :data:`ZOOM_OUT_SLACK`."""
-    if laid is None:
-        return False
-    (old_view, old_pixel) = laid
-    zoom_in = max(old_pixel[0] / pixel[0], old_pixel[1] / pixel[1])
-    zoom_out = max(pixel[0] / old_pixel[0], pixel[1] / old_pixel[1])
-    if not (zoom_in <= ZOOM_IN_SLACK and zoom_out <= ZOOM_OUT_SLACK):
-        return False
-
-    def inside(v):
-        return box[0] >= v[0] and box[1] <= v[1] and box[2] >= v[2] and box[3] <= v[3]
-
-    def outside(v):
-        return box[1] < v[0] or box[0] > v[1] or box[3] < v[2] or box[2] > v[3]
-
-    return (inside(old_view) and inside(view)) or (outside(old_view) and outside(view))
-
-
 @dataclass
 class _Drawn:
     """One other curve as drawn: its entry, its sampler, its colour's index, and its line in the shared items."""
@@ -114,13 +89,6 @@ class _Drawn:
     sampler: LodSampler
     index: int
     slot: int = -1  # its line's number in the shared items (-1: not yet set)
-    laid: tuple | None = None  # (view, pixel) of the last layout
-
-    @property
-    def box(self) -> tuple[float, float, float, float]:
-        p = self.sampler.curve.points
-        lo, hi = p.min(axis=0), p.max(axis=0)
-        return float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1])
 
 
 class OtherCurves(QtCore.QObject):
@@ -138,6 +106,7 @@ class OtherCurves(QtCore.QObject):
         self.view = curve_view
         self._drawn: dict[int, _Drawn] = {}
         self._stale = False
+        self.layouts = ManyLayouts()
         self.lines = Polylines([])
         self.polygons = Polylines([])
         self.lines.setZValue(LINE_Z)
@@ -190,14 +159,18 @@ class OtherCurves(QtCore.QObject):
         wanted = {entry.key: (i, entry) for i, entry in enumerate(drawing.curves) if i != drawing.active and entry.visible}
         old = self._drawn
         self._drawn = {}
+        fresh = []
         for key, (i, entry) in wanted.items():
             drawn = old.get(key)
             if drawn is None:
                 drawn = _Drawn(entry, LodSampler(entry.curve, with_points=True), i)
+                fresh.append(True)
             elif drawn.entry.curve is not entry.curve:
                 drawn.sampler.update(entry.curve)
-                drawn.laid = None
                 drawn.slot = -1  # drawn anew
+                fresh.append(True)
+            else:
+                fresh.append(False)
             drawn.entry = entry
             self._drawn[key] = drawn
         slots_kept = [d.slot for d in self._drawn.values()] == list(range(len(self._drawn)))
@@ -207,28 +180,26 @@ class OtherCurves(QtCore.QObject):
             colours = [curve_colour(d.index) for d in self._drawn.values()]
             self.lines.set_pens([cosmetic_pen(c) for c in colours])
             self.polygons.set_pens([cosmetic_pen(lighter(c, 0.45)) for c in colours])
-        for slot, drawn in enumerate(self._drawn.values()):
+        drawn_list = list(self._drawn.values())
+        self.layouts.set_samplers([d.sampler for d in drawn_list], fresh)
+        changed = set(self.layouts.follow(view, pixel, [k for k, new in enumerate(fresh) if new]))
+        for slot, drawn in enumerate(drawn_list):
             if drawn.slot != slot:
                 drawn.slot = slot
-                self._draw(drawn, view, pixel, force=True)
+                self._set_polygon(drawn)
+                changed.add(slot)
+        for slot in sorted(changed):
+            self._set_line(drawn_list[slot])
         self._finish()
 
-    def _draw(self, drawn: _Drawn, view, pixel, force: bool = False) -> bool:
-        """Lay ``drawn``'s samples out for the view if its plan asks (or ``force``) and set its line (and polygon);
-        True if it did (call :meth:`_finish` after)."""
-        if not force and keeps_layout(drawn.box, drawn.laid, view, pixel):
-            return False
-        plan = curve_plan(drawn.sampler.curve, view, pixel)
-        drawn.laid = (view, pixel)
-        if not apply_plan(drawn.sampler, plan, force) and not force:
-            return False
+    def _set_line(self, drawn: _Drawn) -> None:
         xy = drawn.sampler.xy
         self.lines.set_line(drawn.slot, xy[:, 0], xy[:, 1], drawn.sampler.connect)
-        if force:
-            curve = drawn.sampler.curve
-            p = np.vstack([curve.points, curve.points[:1]]) if curve.closed else curve.points
-            self.polygons.set_line(drawn.slot, p[:, 0], p[:, 1])
-        return True
+
+    def _set_polygon(self, drawn: _Drawn) -> None:
+        curve = drawn.sampler.curve
+        p = np.vstack([curve.points, curve.points[:1]]) if curve.closed else curve.points
+        self.polygons.set_line(drawn.slot, p[:, 0], p[:, 1])
 
     def _finish(self) -> None:
         self.lines.antialias = self.lines.point_count <= ANTIALIAS_LIMIT
@@ -253,9 +224,11 @@ class OtherCurves(QtCore.QObject):
             self._stale = False
             self._sync(self.document.drawing)
             return
-        view = self.view.view_rect()
-        changed = [self._draw(drawn, view, pixel) for drawn in self._drawn.values()]
-        if any(changed):
+        changed = self.layouts.follow(self.view.view_rect(), pixel)
+        if changed:
+            drawn_list = list(self._drawn.values())
+            for slot in changed:
+                self._set_line(drawn_list[slot])
             self._finish()
 
     # -- a click on another curve makes it active ---------------------------------------

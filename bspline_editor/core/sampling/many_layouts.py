@@ -1,0 +1,149 @@
+"""The level of detail of many curves in one view: which of their samplers a pan or zoom lays out again (pure numpy).
+
+A drawing's inactive curves each keep a :class:`~bspline_editor.core.LodSampler`
+laid out by :func:`~bspline_editor.core.curve_plan` (level of detail). Planning
+every curve again at every step of a pan or zoom costs a Python call per curve;
+:class:`ManyLayouts` decides for all the curves at once, from one array of their
+spans, which layouts no longer draw the view within tolerance, and plans only those:
+
+* a curve is laid out for its *planned rect*, the view widened by :data:`PAN_MARGIN`
+  of its size on each side (the spans there are sampled as if on screen), so a pan
+  within that rect needs no new samples;
+* a span laid out whole (drawn, window ``[0, 1]``) is drawn within tolerance
+  anywhere at the zoom it was planned for; a span that is not (left out, or only a
+  window of it sampled) needs a new layout only when its control box meets the view
+  and the view has left the planned rect (a span lies in the convex hull of its
+  Bezier control points: Piegl & Tiller, *The NURBS Book*, chapter 1);
+* a chord's sag grows with the zoom (it is ``h^2/8 max |C''|`` in pixels), so a curve
+  in view is planned again when the view zooms in by more than :data:`ZOOM_IN_SLACK`
+  since its layout (a sag designed at :data:`.level_of_detail.TOLERANCE` stays under
+  ``TOLERANCE * ZOOM_IN_SLACK``) and any curve when it zooms out by more than
+  :data:`ZOOM_OUT_SLACK` (more samples than needed).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..curve.curve import Curve
+from .chords import over_points
+from .level_of_detail import apply_plan, curve_plan
+from .view_cuts import projected
+
+__all__ = ["ManyLayouts", "PAN_MARGIN", "ZOOM_IN_SLACK", "ZOOM_OUT_SLACK", "planned_rect", "span_boxes"]
+
+#: A layout plans for the view widened by this fraction of its width (height) on each side.
+PAN_MARGIN = 0.5
+#: A layout is kept while the view zooms in by at most this factor (the sag, designed at 0.25 px, stays under 0.35 px).
+ZOOM_IN_SLACK = 1.4
+#: ... and while it zooms out by at most this factor (more samples than needed, none too few).
+ZOOM_OUT_SLACK = 4.0
+
+
+def span_boxes(curve: Curve) -> np.ndarray:
+    """``(S, 4)``: ``(x0, x1, y0, y1)`` of the box of each span's (projected) Bezier control points."""
+    P, _ = projected(curve.pieces.bezier(0))
+    lo, hi = over_points(np.minimum, P), over_points(np.maximum, P)
+    return np.column_stack([lo[:, 0], hi[:, 0], lo[:, 1], hi[:, 1]])
+
+
+def planned_rect(view, margin: float = PAN_MARGIN) -> tuple[float, float, float, float]:
+    """``view = (x0, x1, y0, y1)`` widened by ``margin`` of its width and height on each side."""
+    x0, x1, y0, y1 = (float(v) for v in view)
+    dx, dy = margin * (x1 - x0), margin * (y1 - y0)
+    return x0 - dx, x1 + dx, y0 - dy, y1 + dy
+
+
+def _covered(sampler, plan) -> np.ndarray:
+    """Which blocks the sampler, laid out for ``plan`` (or found good for it), draws whole with the counts the
+    plan asks for: within tolerance wherever they are, at the zoom planned for."""
+    w = sampler.windows
+    return sampler.drawn & plan.drawn & (w[:, 0] == 0.0) & (w[:, 1] == 1.0)
+
+
+class ManyLayouts:
+    """The samplers of many curves (a list, by slot) and where each was laid out.
+
+    :meth:`set_samplers` hands it the samplers (those whose curve changed marked
+    fresh), :meth:`follow` lays out for a view those that need it and returns
+    their slots; a slot's samples are ``samplers[slot].xy`` joined by ``.connect``.
+    """
+
+    def __init__(self):
+        self.samplers: list = []
+        self._boxes: list[np.ndarray] = []
+        self._curves: list = []
+        self._covered: list[np.ndarray] = []
+        self._rects = np.zeros((0, 4))
+        self._pixels = np.zeros((0, 2))
+        self._laid = np.zeros(0, dtype=bool)
+        self._joined = None  # (boxes, owner, covered) of all spans, made when first needed after a change
+
+    def set_samplers(self, samplers, fresh) -> None:
+        """Use ``samplers`` (by slot); ``fresh[k]``: slot ``k``'s sampler is new or follows a new curve (its old
+        layout, if any, is not known to be laid out for a view)."""
+        old = {id(s): k for k, s in enumerate(self.samplers)}
+        boxes, curves, covered, rects, pixels, laid = [], [], [], [], [], []
+        for sampler, new in zip(samplers, fresh):
+            k = None if new else old.get(id(sampler))
+            if k is not None and self._curves[k] is sampler.curve:
+                boxes.append(self._boxes[k])
+                covered.append(self._covered[k])
+                rects.append(self._rects[k])
+                pixels.append(self._pixels[k])
+                laid.append(self._laid[k])
+            else:
+                boxes.append(span_boxes(sampler.curve))
+                covered.append(np.zeros(sampler.span_count, dtype=bool))
+                rects.append(np.zeros(4))
+                pixels.append(np.ones(2))
+                laid.append(False)
+            curves.append(sampler.curve)
+        self.samplers = list(samplers)
+        self._boxes, self._curves, self._covered = boxes, curves, covered
+        self._rects = np.array(rects, dtype=float).reshape(-1, 4)
+        self._pixels = np.array(pixels, dtype=float).reshape(-1, 2)
+        self._laid = np.array(laid, dtype=bool)
+        self._joined = None
+
+    def stale(self, view, pixel) -> np.ndarray:
+        """``(C,)``: which slots' layouts do not draw ``view`` at ``pixel`` (data units per pixel) within tolerance."""
+        C = len(self.samplers)
+        if C == 0:
+            return np.zeros(0, dtype=bool)
+        if self._joined is None:
+            owner = np.repeat(np.arange(C), [len(b) for b in self._boxes])
+            self._joined = (np.concatenate(self._boxes), owner, np.concatenate(self._covered))
+        boxes, owner, covered = self._joined
+        x0, x1, y0, y1 = (float(v) for v in view)
+        p = np.asarray(pixel, dtype=float)
+        R = self._rects
+        meets = (boxes[:, 1] >= x0) & (boxes[:, 0] <= x1) & (boxes[:, 3] >= y0) & (boxes[:, 2] <= y1)
+        in_view = np.bincount(owner[meets], minlength=C) > 0
+        open_in_view = np.bincount(owner[meets & ~covered], minlength=C) > 0
+        inside = (R[:, 0] <= x0) & (R[:, 1] >= x1) & (R[:, 2] <= y0) & (R[:, 3] >= y1)
+        zoom_in = (self._pixels / p).max(axis=1)
+        zoom_out = (p / self._pixels).max(axis=1)
+        return ~self._laid | (in_view & (zoom_in > ZOOM_IN_SLACK)) | (zoom_out > ZOOM_OUT_SLACK) | (open_in_view & ~inside)
+
+    def follow(self, view, pixel, force=()) -> list[int]:
+        """Lay out for ``view`` at ``pixel`` every slot that :meth:`stale` says (and the slots ``force``, anew
+        whatever their plan says); the slots whose samples changed, in order."""
+        stale = self.stale(view, pixel)
+        forced = np.zeros(len(stale), dtype=bool)
+        forced[list(force)] = True
+        rect = planned_rect(view)
+        changed = []
+        for k in np.flatnonzero(stale | forced).tolist():
+            sampler = self.samplers[k]
+            plan = curve_plan(sampler.curve, rect, pixel)
+            if not plan.drawable:
+                continue
+            if apply_plan(sampler, plan, bool(forced[k])) or forced[k]:
+                changed.append(k)
+            self._covered[k] = _covered(sampler, plan)
+            self._rects[k] = rect
+            self._pixels[k] = pixel
+            self._laid[k] = True
+            self._joined = None
+        return changed
