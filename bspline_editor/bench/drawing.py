@@ -7,8 +7,8 @@
   curve; the two windows take turns (``--rounds``), and the figure is the ratio of the p95s (the
   inactive curves are still during a drag: they should cost nothing);
 - **pan and zoom of the drawing**: each step sets the plot's range (a pan by a tenth of the view, or a
-  zoom by 1.25 in or out, as a wheel step does) and forces the curve plot's repaint; p95 over the
-  steps, the whole drawing in view at first;
+  zoom by 1.25 in or out, as a wheel step does) and forces the curve plot's repaint; median and p95 over
+  the steps, of the time and of the main thread's CPU time, the active curve fitted to the view at first;
 - **opening a DXF of the drawing's curves to the first paint**, against opening the page's curve: a new
   window made, the file read and imported (:func:`bspline_editor.io.read_dxf_drawing`, as File ▸
   Import DXF does, without its background thread) and both plots painted; the ratio and the
@@ -70,12 +70,13 @@ def _window(state, size=(1400, 900)):
     return window
 
 
-def _view_steps(window, steps: int = VIEW_STEPS) -> list[float]:
-    """Pan and zoom steps of the curve plot, each timed with a forced repaint of the curve plot."""
+def _view_steps(window, steps: int = VIEW_STEPS) -> tuple[list[float], list[float]]:
+    """Pan and zoom steps of the curve plot, each timed with a forced repaint of the curve plot: the seconds
+    each took, and the main thread's CPU seconds (``time.thread_time``: what a loaded machine does not add)."""
     box = window.curve_view.view_box
     window.curve_view.fit()
     _settle()
-    times = []
+    times, cpu = [], []
     for i in range(steps):
         (x0, x1), (y0, y1) = box.viewRange()
         w, h = x1 - x0, y1 - y0
@@ -88,11 +89,12 @@ def _view_steps(window, steps: int = VIEW_STEPS) -> list[float]:
             dx = 0.1 * w * (1 if kind == 2 else -1)
             rng = ((x0 + dx, x1 + dx), (y0, y1))
         _settle(12)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         box.setRange(xRange=rng[0], yRange=rng[1], padding=0.0)
         window.curve_plot.viewport().repaint()
         times.append(time.perf_counter() - t0)
-    return times
+        cpu.append(time.thread_time() - c0)
+    return times, cpu
 
 
 def _open(state_or_path) -> tuple[float, int]:
@@ -143,7 +145,7 @@ def run(curves: int = CURVES, n: int = N, rounds: int = ROUNDS, steps: int = STE
                 times, moved = drag(window, False, steps)
                 pooled.setdefault((name, key), []).extend(times)
                 changed[(name, key)] = changed.get((name, key), 0) + moved
-    view = _view_steps(many, VIEW_STEPS * rounds)
+    view, view_cpu = _view_steps(many, VIEW_STEPS * rounds)
     for window in (many, one):
         window.close()
         window.deleteLater()
@@ -166,6 +168,8 @@ def run(curves: int = CURVES, n: int = N, rounds: int = ROUNDS, steps: int = STE
         "steps_changed": {f"{name}_{key}": count for (name, key), count in changed.items()},
         "view_step_median_ms": round(_stats(view)[0], 3),
         "view_step_p95_ms": round(_stats(view)[1], 3),
+        "view_step_cpu_median_ms": round(_stats(view_cpu)[0], 3),
+        "view_step_cpu_p95_ms": round(_stats(view_cpu)[1], 3),
         "open_dxf_s": round(dxf_s, 3),
         "open_page_curve_s": round(page_s, 3),
         "open_ratio": round(dxf_s / page_s, 3),
@@ -200,7 +204,8 @@ def main(argv=None) -> int:
     for key in ("point", "knot"):
         print(f"  {key} drag p95: {out[key + '_drag_p95_ms']:.2f} ms in the drawing, "
               f"{out[key + '_drag_one_curve_p95_ms']:.2f} ms alone: {out[key + '_drag_ratio']:.2f}x")  # fmt: skip
-    print(f"  pan and zoom step: median {out['view_step_median_ms']:.2f} ms, p95 {out['view_step_p95_ms']:.2f} ms")
+    print(f"  pan and zoom step: median {out['view_step_median_ms']:.2f} ms, p95 {out['view_step_p95_ms']:.2f} ms "
+          f"(the main thread's CPU: median {out['view_step_cpu_median_ms']:.2f} ms, p95 {out['view_step_cpu_p95_ms']:.2f} ms)")  # fmt: skip
     print(f"  open to first paint: the DXF of the drawing {out['open_dxf_s']:.3f} s, the page's curve "
           f"{out['open_page_curve_s']:.3f} s ({out['open_ratio']:.2f}x, +{out['open_extra_s']:.3f} s)")  # fmt: skip
     if "dxf" in out:

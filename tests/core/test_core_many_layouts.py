@@ -17,7 +17,15 @@ import pytest
 
 from bspline_editor import examples
 from bspline_editor.core import Curve, LodSampler
-from bspline_editor.core.sampling.many_layouts import PAN_MARGIN, ZOOM_IN_SLACK, ManyLayouts, planned_rect, span_boxes
+from bspline_editor.core.sampling.many_layouts import (
+    PAN_MARGIN,
+    REFINE_IN,
+    REFINE_OUT,
+    ZOOM_IN_SLACK,
+    ManyLayouts,
+    planned_rect,
+    span_boxes,
+)
 from lod_oracle import LD, chord_errors, sample_parameters, segment_distance, true_points
 
 pytestmark = pytest.mark.filterwarnings("error")
@@ -105,6 +113,9 @@ def test_every_curve_stays_within_half_a_pixel_through_pans_and_zooms(seed):
         cx, cy = float(np.clip(cx, -12, 45)), float(np.clip(cy, -10, 20))
         view, pixel = view_of(cx, cy, width)
         laid += len(layouts.follow(view, pixel))
+        check(layouts, view, pixel)
+        if rng.random() < 0.5:  # the view idle for a while: a few layouts refined
+            layouts.refine(view, pixel, until=0.0, clock=iter(range(1, 100)).__next__ if rng.random() < 0.5 else lambda: 1.0)
         windowed += sum(int(((s.windows[:, 0] > 0) | (s.windows[:, 1] < 1)).sum()) for s in layouts.samplers)
         check(layouts, view, pixel)
     assert laid > 0 and windowed > 0  # the walk did lay curves out again, and sampled parts of spans
@@ -153,3 +164,27 @@ def test_span_boxes_hold_the_spans_and_the_planned_rect_widens_the_view():
     assert boxes[:, 0].min() <= pts[:, 0].min() and boxes[:, 1].max() >= pts[:, 0].max()
     assert boxes[:, 2].min() <= pts[:, 1].min() and boxes[:, 3].max() >= pts[:, 1].max()
     assert planned_rect((0.0, 2.0, 0.0, 1.0), 0.5) == (-1.0, 3.0, -0.5, 1.5)
+
+
+def test_a_zoom_within_the_slack_leaves_the_finer_layouts_to_refine_a_few_at_a_time():
+    curves = drawing()
+    view, pixel = view_of(14.0, 6.0, 30.0)
+    layouts = new_layouts(curves, view, pixel)
+    assert len(layouts.due(view, pixel)) == 0
+    factor = (REFINE_IN + ZOOM_IN_SLACK) / 2
+    view, pixel = view_of(14.0, 6.0, 30.0 / factor)
+    assert layouts.follow(view, pixel) == []  # still within tolerance
+    due = layouts.due(view, pixel)
+    assert len(due) > 1 and not layouts.stale(view, pixel).any()
+    changed, left = layouts.refine(view, pixel, until=0.0, clock=lambda: 1.0)  # time is up after one
+    assert left and len(layouts.due(view, pixel)) == len(due) - 1 and set(changed) <= {int(due[0])}
+    changed, left = layouts.refine(view, pixel)
+    assert not left and len(layouts.due(view, pixel)) == 0
+    check(layouts, view, pixel)
+    # zoomed out: the layouts in view have more samples than needed, and are refined too
+    view, pixel = view_of(14.0, 6.0, 30.0 / factor * 1.01 * REFINE_OUT)
+    assert layouts.follow(view, pixel) == [] and len(layouts.due(view, pixel)) > 0
+    before = sum(s.sample_count for s in layouts.samplers)
+    layouts.refine(view, pixel)
+    assert sum(s.sample_count for s in layouts.samplers) < before
+    check(layouts, view, pixel)

@@ -20,7 +20,9 @@ changes, :class:`~bspline_editor.core.sampling.many_layouts.ManyLayouts`
 decides for all the curves at once (one array of all their spans) which
 layouts no longer draw the view within tolerance, and only those are planned
 anew: a pan within the area laid out (the view and half a view around it) or
-a small zoom costs no new samples at all.
+a small zoom costs no new samples at all. The lines a zoom leaves with more or
+fewer samples than they need, though still within tolerance, are laid out anew
+a few at a time while the view is idle (:meth:`OtherCurves.refining`).
 
 A click within :data:`PICK_PX` pixels of another curve's line (nearer to it
 than to the active curve, and not on a control point) makes that curve active.
@@ -28,6 +30,7 @@ than to the active curve, and not on a control point) makes that curve active.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -44,6 +47,8 @@ __all__ = ["OtherCurves", "PICK_PX", "distance_px", "nearest_leg"]
 
 #: A click this many pixels from a curve's line is on it.
 PICK_PX = 6.0
+#: Milliseconds of laying out lines anew at a turn of the event loop while the view is idle after a zoom.
+REFINE_MS = 4.0
 #: Under the active curve's polygon (z 0) and line.
 LINE_Z, POLYGON_Z = -2.0, -3.0
 LEFT = QtCore.Qt.MouseButton.LeftButton
@@ -107,6 +112,11 @@ class OtherCurves(QtCore.QObject):
         self._drawn: dict[int, _Drawn] = {}
         self._stale = False
         self.layouts = ManyLayouts()
+        self._refining = False  # some layouts are due to be made finer (or coarser) while the view is idle
+        self._refine_timer = QtCore.QTimer(self)
+        self._refine_timer.setSingleShot(True)
+        self._refine_timer.setInterval(0)
+        self._refine_timer.timeout.connect(self._refine)
         self.lines = Polylines([])
         self.polygons = Polylines([])
         self.lines.setZValue(LINE_Z)
@@ -137,7 +147,13 @@ class OtherCurves(QtCore.QObject):
         return self._drawn[key].sampler
 
     # -- the document -> the lines ------------------------------------------------
+    def refining(self) -> bool:
+        """Whether some lines are still to be laid out anew for the view, a few at a time while it is idle."""
+        return self._refining
+
     def _on_change(self, change: Change) -> None:
+        if self._refining and not self._refine_timer.isActive():
+            self._refine_timer.start()  # a gesture held it back
         curves = change.curves
         if change.kind == "saved" or curves.empty:
             return
@@ -191,6 +207,7 @@ class OtherCurves(QtCore.QObject):
         for slot in sorted(changed):
             self._set_line(drawn_list[slot])
         self._finish()
+        self._plan_refinement(view, pixel)
 
     def _set_line(self, drawn: _Drawn) -> None:
         xy = drawn.sampler.xy
@@ -224,12 +241,36 @@ class OtherCurves(QtCore.QObject):
             self._stale = False
             self._sync(self.document.drawing)
             return
-        changed = self.layouts.follow(self.view.view_rect(), pixel)
-        if changed:
+        view = self.view.view_rect()
+        self._show(self.layouts.follow(view, pixel))
+        self._plan_refinement(view, pixel)
+
+    def _show(self, slots) -> None:
+        if slots:
             drawn_list = list(self._drawn.values())
-            for slot in changed:
+            for slot in slots:
                 self._set_line(drawn_list[slot])
             self._finish()
+
+    def _plan_refinement(self, view, pixel) -> None:
+        self._refining = bool(len(self.layouts.due(view, pixel)))
+        if self._refining:
+            self._refine_timer.start()
+
+    def _refine(self) -> None:
+        """Lay out anew, for :data:`REFINE_MS` at most, the lines the view zoomed into or out of (the finest
+        needed first); again at the next turn of the event loop while some are left. Not during a gesture."""
+        pixel = self.view.pixel_size()
+        if pixel is None or self._stale:
+            self._refining = False
+            return
+        if self.document.in_gesture:
+            return  # the next change of the document starts it again
+        changed, left = self.layouts.refine(self.view.view_rect(), pixel, time.perf_counter() + REFINE_MS / 1000.0)
+        self._show(changed)
+        self._refining = left
+        if left:
+            self._refine_timer.start()
 
     # -- a click on another curve makes it active ---------------------------------------
     def curve_at(self, scene_pos) -> int | None:

@@ -15,13 +15,17 @@ spans, which layouts no longer draw the view within tolerance, and plans only th
   and the view has left the planned rect (a span lies in the convex hull of its
   Bezier control points: Piegl & Tiller, *The NURBS Book*, chapter 1);
 * a chord's sag grows with the zoom (it is ``h^2/8 max |C''|`` in pixels), so a curve
-  in view is planned again when the view zooms in by more than :data:`ZOOM_IN_SLACK`
+  in view must be planned again when the view zooms in by more than :data:`ZOOM_IN_SLACK`
   since its layout (a sag designed at :data:`.level_of_detail.TOLERANCE` stays under
   ``TOLERANCE * ZOOM_IN_SLACK``) and any curve when it zooms out by more than
-  :data:`ZOOM_OUT_SLACK` (more samples than needed).
+  :data:`ZOOM_OUT_SLACK` (more samples than needed); well before that (:data:`REFINE_IN`,
+  :data:`REFINE_OUT`) :meth:`ManyLayouts.refine` lays them out again a few at a time,
+  while the view is idle, so that a zoom does not plan all the curves in one step.
 """
 
 from __future__ import annotations
+
+import time
 
 import numpy as np
 
@@ -30,14 +34,27 @@ from .chords import over_points
 from .level_of_detail import apply_plan, curve_plan
 from .view_cuts import projected
 
-__all__ = ["ManyLayouts", "PAN_MARGIN", "ZOOM_IN_SLACK", "ZOOM_OUT_SLACK", "planned_rect", "span_boxes"]
+__all__ = [
+    "ManyLayouts",
+    "PAN_MARGIN",
+    "REFINE_IN",
+    "REFINE_OUT",
+    "ZOOM_IN_SLACK",
+    "ZOOM_OUT_SLACK",
+    "planned_rect",
+    "span_boxes",
+]
 
 #: A layout plans for the view widened by this fraction of its width (height) on each side.
 PAN_MARGIN = 0.5
-#: A layout is kept while the view zooms in by at most this factor (the sag, designed at 0.25 px, stays under 0.35 px).
-ZOOM_IN_SLACK = 1.4
+#: A layout is kept while the view zooms in by at most this factor (the sag, designed at 0.25 px, stays under 0.5 px).
+ZOOM_IN_SLACK = 2.0
 #: ... and while it zooms out by at most this factor (more samples than needed, none too few).
 ZOOM_OUT_SLACK = 4.0
+#: Layouts a view has zoomed into by more than this factor, or out of by more than :data:`REFINE_OUT`, are laid
+#: out again while the view is idle (:meth:`ManyLayouts.refine`), a few at a time, before they must be.
+REFINE_IN = 1.1
+REFINE_OUT = 2.0
 
 
 def span_boxes(curve: Curve) -> np.ndarray:
@@ -106,14 +123,13 @@ class ManyLayouts:
         self._laid = np.array(laid, dtype=bool)
         self._joined = None
 
-    def stale(self, view, pixel) -> np.ndarray:
-        """``(C,)``: which slots' layouts do not draw ``view`` at ``pixel`` (data units per pixel) within tolerance."""
+    def _factors(self, view, pixel):
+        """``(must, zoom_in, zoom_out, in_view)`` per slot for ``view`` at ``pixel``."""
         C = len(self.samplers)
-        if C == 0:
-            return np.zeros(0, dtype=bool)
         if self._joined is None:
             owner = np.repeat(np.arange(C), [len(b) for b in self._boxes])
-            self._joined = (np.concatenate(self._boxes), owner, np.concatenate(self._covered))
+            boxes = np.concatenate(self._boxes) if C else np.zeros((0, 4))
+            self._joined = (boxes, owner, np.concatenate(self._covered) if C else np.zeros(0, dtype=bool))
         boxes, owner, covered = self._joined
         x0, x1, y0, y1 = (float(v) for v in view)
         p = np.asarray(pixel, dtype=float)
@@ -124,7 +140,25 @@ class ManyLayouts:
         inside = (R[:, 0] <= x0) & (R[:, 1] >= x1) & (R[:, 2] <= y0) & (R[:, 3] >= y1)
         zoom_in = (self._pixels / p).max(axis=1)
         zoom_out = (p / self._pixels).max(axis=1)
-        return ~self._laid | (in_view & (zoom_in > ZOOM_IN_SLACK)) | (zoom_out > ZOOM_OUT_SLACK) | (open_in_view & ~inside)
+        must = ~self._laid | (in_view & (zoom_in > ZOOM_IN_SLACK)) | (zoom_out > ZOOM_OUT_SLACK) | (open_in_view & ~inside)
+        return must, zoom_in, zoom_out, in_view
+
+    def stale(self, view, pixel) -> np.ndarray:
+        """``(C,)``: which slots' layouts do not draw ``view`` at ``pixel`` (data units per pixel) within tolerance."""
+        return self._factors(view, pixel)[0]
+
+    def due(self, view, pixel) -> np.ndarray:
+        """The slots that :meth:`refine` would lay out for ``view`` at ``pixel``, the first first: any :meth:`stale`
+        one, the curves in view zoomed into by more than :data:`REFINE_IN` since their layout (the most first), then
+        those zoomed out of by more than :data:`REFINE_OUT`."""
+        return np.concatenate(self._due(view, pixel))
+
+    def _due(self, view, pixel):
+        must, zoom_in, zoom_out, in_view = self._factors(view, pixel)
+        finer = ~must & in_view & (zoom_in > REFINE_IN)
+        fewer = np.flatnonzero(~must & ~finer & (zoom_out > REFINE_OUT))
+        finer = np.flatnonzero(finer)
+        return np.flatnonzero(must), finer[np.argsort(-zoom_in[finer], kind="stable")], fewer
 
     def follow(self, view, pixel, force=()) -> list[int]:
         """Lay out for ``view`` at ``pixel`` every slot that :meth:`stale` says (and the slots ``force``, anew
@@ -132,14 +166,35 @@ class ManyLayouts:
         stale = self.stale(view, pixel)
         forced = np.zeros(len(stale), dtype=bool)
         forced[list(force)] = True
+        return self._lay_out(np.flatnonzero(stale | forced).tolist(), view, pixel, forced)
+
+    def refine(self, view, pixel, until: float | None = None, clock=time.perf_counter) -> tuple[list[int], bool]:
+        """Lay out the slots :meth:`due` for ``view`` at ``pixel``, in that order, until ``clock()`` passes ``until``
+        (``None``: all of them; at least one is laid out); the slots whose samples changed, in order, and
+        whether some are still due. A layout zoomed out of is laid out anew with fewer samples (its plan
+        alone would keep it: too many samples are not too few)."""
+        must, finer, fewer = self._due(view, pixel)
+        due = np.concatenate([must, finer, fewer]).tolist()
+        forced = np.zeros(len(self.samplers), dtype=bool)
+        forced[fewer] = True
+        done, changed = 0, []
+        for k in due:
+            done += 1
+            changed += self._lay_out([k], view, pixel, forced)
+            if until is not None and clock() >= until:
+                break
+        return sorted(changed), done < len(due)
+
+    def _lay_out(self, slots, view, pixel, forced=None) -> list[int]:
         rect = planned_rect(view)
         changed = []
-        for k in np.flatnonzero(stale | forced).tolist():
+        for k in slots:
             sampler = self.samplers[k]
+            force = bool(forced is not None and forced[k])
             plan = curve_plan(sampler.curve, rect, pixel)
             if not plan.drawable:
                 continue
-            if apply_plan(sampler, plan, bool(forced[k])) or forced[k]:
+            if apply_plan(sampler, plan, force) or force:
                 changed.append(k)
             self._covered[k] = _covered(sampler, plan)
             self._rects[k] = rect

@@ -12,12 +12,23 @@ double. An empty span's block is its constant, exactly.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from ..basis_functions.bernstein import bernstein_matrix, window_matrices
 from ..checks import check_sample_counts
 
 __all__ = ["SampleLayout", "expand"]
+
+
+@functools.lru_cache(maxsize=1024)
+def _bernstein(m: int, P: int) -> np.ndarray:
+    """``E_P`` ``(m+1, P)``: ``E[j, p] = B_{m,j}(p/(P-1))``, read-only and shared by every layout (a view laid out
+    anew, e.g. each of a drawing's curves after a zoom, asks for the same few counts again)."""
+    E = np.ascontiguousarray(bernstein_matrix(m, np.linspace(0.0, 1.0, P)).T)
+    E.setflags(write=False)
+    return E
 
 
 def expand(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
@@ -69,7 +80,6 @@ class SampleLayout:
         self.u = v
         self.ends = np.flatnonzero(w[:, 1] == 1.0)  # blocks whose last sample is exactly t_{s+1}
         self._window_matrices: dict[int, np.ndarray] = {}
-        self._bernstein: dict[tuple[int, int], np.ndarray] = {}
         self._block = self._connect = None
 
     @property
@@ -121,10 +131,7 @@ class SampleLayout:
             t[self.last[ends]] = right[ends]
 
     def _bernstein_of(self, m: int, P: int) -> np.ndarray:
-        E = self._bernstein.get((m, P))
-        if E is None:
-            E = self._bernstein[(m, P)] = np.ascontiguousarray(bernstein_matrix(m, np.linspace(0.0, 1.0, P)).T)
-        return E
+        return _bernstein(m, P)
 
     def _windowed_pieces(self, pieces: np.ndarray, m: int, lo: int) -> np.ndarray:
         """``pieces`` (blocks ``lo ..``, Bezier coefficients of degree ``m``) restricted to the blocks' windows."""
