@@ -149,9 +149,11 @@ def test_a_new_or_changed_curve_is_laid_out_and_the_others_keep_theirs():
     moved = curves[2].with_points(curves[2].points + (0.5, 0.5))
     samplers[2].update(moved)
     samplers.append(LodSampler(examples.wave(6)))
-    fresh = [False] * len(curves) + [True]
+    samplers.append(layouts.new_sampler(examples.wave(7, 2), view, pixel))  # laid out for the view already
+    fresh = [False] * len(curves) + [True, False]
     fresh[2] = True
     layouts.set_samplers(samplers, fresh)
+    assert not layouts.stale(view, pixel)[-1]
     assert layouts.follow(view, pixel, [k for k, f in enumerate(fresh) if f]) == [2, len(curves)]
     check(layouts, view, pixel)
 

@@ -402,7 +402,7 @@ def _empty_point(window, from_px=30.0):
     raise AssertionError("no empty place in the view")
 
 
-def test_a_pan_near_the_view_lays_no_other_curve_out_again_and_the_lines_stay_within_half_a_pixel(make_window, monkeypatch):
+def test_a_pan_near_the_view_lays_no_other_curve_out_again_and_the_lines_stay_within_half_a_pixel(make_window, monkeypatch, qtbot):
     from lod_oracle import chord_errors
 
     from bspline_editor.app.drive import wheel
@@ -418,6 +418,7 @@ def test_a_pan_near_the_view_lays_no_other_curve_out_again_and_the_lines_stay_wi
     centre = w.curve_plot.viewport().rect().center()
     wheel(w.curve_plot, centre, 3)  # zoomed in: curves cross the view's edges
     settle(w)
+    qtbot.waitUntil(lambda: not w.other_curves.refining())  # the lines the zoom left coarse, laid out anew meanwhile
     others = {id(w.other_curves.sampler_of(k)) for k in w.other_curves.keys()}
     laid = []
     original = LodSampler.set_counts

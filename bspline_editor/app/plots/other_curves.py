@@ -179,8 +179,8 @@ class OtherCurves(QtCore.QObject):
         for key, (i, entry) in wanted.items():
             drawn = old.get(key)
             if drawn is None:
-                drawn = _Drawn(entry, LodSampler(entry.curve, with_points=True), i)
-                fresh.append(True)
+                drawn = _Drawn(entry, self.layouts.new_sampler(entry.curve, view, pixel), i)
+                fresh.append(False)
             elif drawn.entry.curve is not entry.curve:
                 drawn.sampler.update(entry.curve)
                 drawn.slot = -1  # drawn anew

@@ -32,6 +32,7 @@ import numpy as np
 from ..curve.curve import Curve
 from .chords import over_points
 from .level_of_detail import apply_plan, curve_plan
+from .sampling import LodSampler
 from .view_cuts import projected
 
 __all__ = [
@@ -82,7 +83,7 @@ class ManyLayouts:
     """The samplers of many curves (a list, by slot) and where each was laid out.
 
     :meth:`set_samplers` hands it the samplers (those whose curve changed marked
-    fresh), :meth:`follow` lays out for a view those that need it and returns
+    fresh; :meth:`new_sampler` makes new ones laid out for the view), :meth:`follow` lays out for a view those that need it and returns
     their slots; a slot's samples are ``samplers[slot].xy`` joined by ``.connect``.
     """
 
@@ -95,6 +96,19 @@ class ManyLayouts:
         self._pixels = np.zeros((0, 2))
         self._laid = np.zeros(0, dtype=bool)
         self._joined = None  # (boxes, owner, covered) of all spans, made when first needed after a change
+        self._made: dict[int, tuple] = {}  # id(sampler) -> (curve, covered, rect, pixel) of new_sampler's samplers
+
+    def new_sampler(self, curve: Curve, view, pixel) -> LodSampler:
+        """A sampler of ``curve`` laid out for ``view`` at ``pixel`` at once (one layout, not a default one and then
+        the view's); :meth:`set_samplers` takes it as laid out (hand it in as not fresh)."""
+        rect = planned_rect(view)
+        plan = curve_plan(curve, rect, pixel)
+        if not plan.drawable:
+            return LodSampler(curve)
+        counts, windows, drawn = plan.layout()
+        sampler = LodSampler(curve, counts, windows=windows, drawn=drawn)
+        self._made[id(sampler)] = (sampler, _covered(sampler, plan), rect, pixel)
+        return sampler
 
     def set_samplers(self, samplers, fresh) -> None:
         """Use ``samplers`` (by slot); ``fresh[k]``: slot ``k``'s sampler is new or follows a new curve (its old
@@ -103,7 +117,14 @@ class ManyLayouts:
         boxes, curves, covered, rects, pixels, laid = [], [], [], [], [], []
         for sampler, new in zip(samplers, fresh):
             k = None if new else old.get(id(sampler))
-            if k is not None and self._curves[k] is sampler.curve:
+            made = None if new else self._made.get(id(sampler))
+            if made is not None and made[0] is sampler:
+                boxes.append(span_boxes(sampler.curve))
+                covered.append(made[1])
+                rects.append(made[2])
+                pixels.append(made[3])
+                laid.append(True)
+            elif k is not None and self._curves[k] is sampler.curve:
                 boxes.append(self._boxes[k])
                 covered.append(self._covered[k])
                 rects.append(self._rects[k])
@@ -122,6 +143,7 @@ class ManyLayouts:
         self._pixels = np.array(pixels, dtype=float).reshape(-1, 2)
         self._laid = np.array(laid, dtype=bool)
         self._joined = None
+        self._made = {}
 
     def _factors(self, view, pixel):
         """``(must, zoom_in, zoom_out, in_view)`` per slot for ``view`` at ``pixel``."""
