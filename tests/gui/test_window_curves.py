@@ -435,3 +435,23 @@ def test_a_pan_near_the_view_lays_no_other_curve_out_again_and_the_lines_stay_wi
             errors = chord_errors(sampler.curve, sampler, view, pixel)
             assert errors.size == 0 or errors.max() <= 0.5
     assert not others & set(laid)  # the samples laid out before the pans still draw the view
+
+
+def test_a_click_picks_the_nearest_of_many_other_curves(make_window):
+    from bspline_editor.drawing import CurveEntry, Drawing
+
+    w = make_window(size=(1400, 900))
+    wave = examples.wave(12)
+    waves = [CurveEntry(wave.with_points(wave.points + (0.1 * i, 0.6 * i)), f"Wave {i}") for i in range(9)]
+    w.document.replace(Drawing(curves=waves, active=0))
+    w.curve_view.fit(w.document.drawing.curves)
+    settle(w)
+    scale = w.curve_view.view_box.viewPixelSize()
+    for index in (6, 3, 8):
+        xy = _far_sample(w, index)
+        key = w.document.drawing.curves[index].key
+        others = [w.other_curves.sampler_of(k) for k in w.other_curves.keys() if k != key] + [w.curve_view.sampler]
+        assert all(distance_px(s.xy, s.connect, xy, scale) > 4 for s in others)  # nearer to this curve than to any other
+        click(w.curve_plot, xy_point(w, xy))
+        assert w.document.drawing.active == index
+        settle(w)

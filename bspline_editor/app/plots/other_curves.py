@@ -75,6 +75,18 @@ def nearest_leg(xy: np.ndarray, connect: np.ndarray, q, scale) -> tuple[float, i
     return float(d[k]), int(legs[k]), float(f[k])
 
 
+def _nearest_point(xy: np.ndarray, q, scale) -> tuple[float, int]:
+    """The distance in pixels from ``q`` to the nearest of the points ``xy`` and its index (``(inf, -1)``: none)."""
+    p = (np.asarray(xy, dtype=float) - np.asarray(q, dtype=float)) / np.asarray(scale, dtype=float)
+    with np.errstate(invalid="ignore", over="ignore"):
+        d = np.hypot(p[:, 0], p[:, 1])
+    d = np.where(np.isnan(d), np.inf, d)
+    if not len(d):
+        return np.inf, -1
+    k = int(np.argmin(d))
+    return float(d[k]), k
+
+
 def distance_px(xy: np.ndarray, connect: np.ndarray, q, scale) -> float:
     """The distance in pixels from ``q`` to the polyline ``xy`` (``connect[i]`` joins ``i`` to ``i + 1``),
     with ``scale`` the data units per pixel in x and y (its points alone count too)."""
@@ -285,10 +297,18 @@ class OtherCurves(QtCore.QObject):
         q, scale = (float(p.x()), float(p.y())), view_box.viewPixelSize()
         sampler = self.view.sampler
         best, nearest = distance_px(sampler.xy, sampler.connect, q, scale), None
-        for drawn in self._drawn.values():
-            d = distance_px(drawn.sampler.xy, drawn.sampler.connect, q, scale)
+        drawn = list(self._drawn.values())
+        if drawn:
+            # all the other lines as one: a line's last sample joins nothing, so no leg runs from one line to the next
+            xy = np.concatenate([d.sampler.xy for d in drawn])
+            connect = np.concatenate([d.sampler.connect for d in drawn])
+            owner = np.repeat(np.arange(len(drawn)), [d.sampler.sample_count for d in drawn])
+            d, k = _nearest_point(xy, q, scale)
+            leg_d, leg, _ = nearest_leg(xy, connect, q, scale)
+            if leg_d < d:
+                d, k = leg_d, leg
             if d < best:
-                best, nearest = d, drawn.index
+                best, nearest = d, drawn[int(owner[k])].index
         return nearest if best <= PICK_PX else None
 
     def _clicked(self, ev) -> None:
