@@ -8,7 +8,8 @@
   inactive curves are still during a drag: they should cost nothing);
 - **pan and zoom of the drawing**: each step sets the plot's range (a pan by a tenth of the view, or a
   zoom by 1.25 in or out, as a wheel step does) and forces the curve plot's repaint; median and p95 over
-  the steps, of the time and of the main thread's CPU time, the active curve fitted to the view at first;
+  the steps, of the time and of the main thread's CPU time, the active curve fitted to the view at first,
+  then the same steps with the whole drawing in view at first;
 - **opening a DXF of the drawing's curves to the first paint**, against opening the page's curve: a new
   window made, the file read and imported (:func:`bspline_editor.io.read_dxf_drawing`, as File ▸
   Import DXF does, without its background thread) and both plots painted; the ratio and the
@@ -70,11 +71,12 @@ def _window(state, size=(1400, 900)):
     return window
 
 
-def _view_steps(window, steps: int = VIEW_STEPS) -> tuple[list[float], list[float]]:
+def _view_steps(window, steps: int = VIEW_STEPS, whole: bool = False) -> tuple[list[float], list[float]]:
     """Pan and zoom steps of the curve plot, each timed with a forced repaint of the curve plot: the seconds
-    each took, and the main thread's CPU seconds (``time.thread_time``: what a loaded machine does not add)."""
+    each took, and the main thread's CPU seconds (``time.thread_time``: what a loaded machine does not add).
+    The view is fitted to the active curve at first, or with ``whole`` to the whole drawing."""
     box = window.curve_view.view_box
-    window.curve_view.fit()
+    window.curve_view.fit(window.document.drawing.curves if whole else None)
     _settle()
     times, cpu = [], []
     for i in range(steps):
@@ -146,6 +148,7 @@ def run(curves: int = CURVES, n: int = N, rounds: int = ROUNDS, steps: int = STE
                 pooled.setdefault((name, key), []).extend(times)
                 changed[(name, key)] = changed.get((name, key), 0) + moved
     view, view_cpu = _view_steps(many, VIEW_STEPS * rounds)
+    whole, whole_cpu = _view_steps(many, VIEW_STEPS * rounds, whole=True)
     for window in (many, one):
         window.close()
         window.deleteLater()
@@ -170,6 +173,10 @@ def run(curves: int = CURVES, n: int = N, rounds: int = ROUNDS, steps: int = STE
         "view_step_p95_ms": round(_stats(view)[1], 3),
         "view_step_cpu_median_ms": round(_stats(view_cpu)[0], 3),
         "view_step_cpu_p95_ms": round(_stats(view_cpu)[1], 3),
+        "whole_view_step_median_ms": round(_stats(whole)[0], 3),
+        "whole_view_step_p95_ms": round(_stats(whole)[1], 3),
+        "whole_view_step_cpu_median_ms": round(_stats(whole_cpu)[0], 3),
+        "whole_view_step_cpu_p95_ms": round(_stats(whole_cpu)[1], 3),
         "open_dxf_s": round(dxf_s, 3),
         "open_page_curve_s": round(page_s, 3),
         "open_ratio": round(dxf_s / page_s, 3),
@@ -206,6 +213,9 @@ def main(argv=None) -> int:
               f"{out[key + '_drag_one_curve_p95_ms']:.2f} ms alone: {out[key + '_drag_ratio']:.2f}x")  # fmt: skip
     print(f"  pan and zoom step: median {out['view_step_median_ms']:.2f} ms, p95 {out['view_step_p95_ms']:.2f} ms "
           f"(the main thread's CPU: median {out['view_step_cpu_median_ms']:.2f} ms, p95 {out['view_step_cpu_p95_ms']:.2f} ms)")  # fmt: skip
+    print(f"  the same, the whole drawing in view: median {out['whole_view_step_median_ms']:.2f} ms, p95 "
+          f"{out['whole_view_step_p95_ms']:.2f} ms (CPU: median {out['whole_view_step_cpu_median_ms']:.2f} ms, "
+          f"p95 {out['whole_view_step_cpu_p95_ms']:.2f} ms)")  # fmt: skip
     print(f"  open to first paint: the DXF of the drawing {out['open_dxf_s']:.3f} s, the page's curve "
           f"{out['open_page_curve_s']:.3f} s ({out['open_ratio']:.2f}x, +{out['open_extra_s']:.3f} s)")  # fmt: skip
     if "dxf" in out:

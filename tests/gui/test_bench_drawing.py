@@ -18,7 +18,7 @@ def test_the_drawing_bench_runs_and_reports_every_figure():
     assert out["curves"] == 6 and out["n"] == 12 and out["steps"] == 4
     assert out["steps_changed"]["drawing_point"] == 4 and out["steps_changed"]["one_point"] == 4
     assert out["steps_changed"]["drawing_knot"] >= 1 and out["steps_changed"]["one_knot"] >= 1
-    for key in ("point_drag_ratio", "knot_drag_ratio", "view_step_p95_ms", "view_step_cpu_p95_ms", "open_dxf_s", "open_page_curve_s", "open_ratio"):
+    for key in ("point_drag_ratio", "knot_drag_ratio", "view_step_p95_ms", "view_step_cpu_p95_ms", "whole_view_step_cpu_p95_ms", "open_dxf_s", "open_page_curve_s", "open_ratio"):
         assert out[key] > 0, key
 
 
