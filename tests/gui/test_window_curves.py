@@ -402,7 +402,9 @@ def _empty_point(window, from_px=30.0):
     raise AssertionError("no empty place in the view")
 
 
-def test_a_pan_near_the_view_lays_no_other_curve_out_again_and_the_lines_stay_within_half_a_pixel(make_window, monkeypatch, qtbot):
+def test_a_pan_near_the_view_lays_no_other_curve_out_again_and_the_lines_stay_within_half_a_pixel(
+    make_window, monkeypatch, qtbot
+):
     from lod_oracle import chord_errors
 
     from bspline_editor.app.drive import wheel

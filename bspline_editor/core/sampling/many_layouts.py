@@ -83,8 +83,10 @@ class ManyLayouts:
     """The samplers of many curves (a list, by slot) and where each was laid out.
 
     :meth:`set_samplers` hands it the samplers (those whose curve changed marked
-    fresh; :meth:`new_sampler` makes new ones laid out for the view), :meth:`follow` lays out for a view those that need it and returns
-    their slots; a slot's samples are ``samplers[slot].xy`` joined by ``.connect``.
+    fresh; :meth:`new_sampler` makes new ones laid out for the view),
+    :meth:`follow` lays out for a view those that must be and returns their
+    slots, :meth:`refine` those a zoom left finer or coarser than needed; a
+    slot's samples are ``samplers[slot].xy`` joined by ``.connect``.
     """
 
     def __init__(self):
