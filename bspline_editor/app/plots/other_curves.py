@@ -16,10 +16,13 @@ document that only changes the active curve (every move of a drag) does not
 touch them, and they are blitted from the item's device cache meanwhile.
 They are drawn again when the drawing's list of curves changes (one of them
 edited, added, removed, shown, hidden, made active...). When the view
-changes, a curve wholly inside the view before and after (or wholly outside)
-keeps its samples unless the zoom goes beyond :data:`ZOOM_IN_SLACK` or
-:data:`ZOOM_OUT_SLACK` (:func:`keeps_layout`); the others are planned anew
-and laid out again when their plan asks for it.
+changes, :class:`~bspline_editor.core.sampling.many_layouts.ManyLayouts`
+decides for all the curves at once (one array of all their spans) which
+layouts no longer draw the view within tolerance, and only those are planned
+anew: a pan within the area laid out (the view and half a view around it) or
+a small zoom costs no new samples at all. The lines a zoom leaves with more or
+fewer samples than they need, though still within tolerance, are laid out anew
+a few at a time while the view is idle (:meth:`OtherCurves.refining`).
 
 A click within :data:`PICK_PX` pixels of another curve's line (nearer to it
 than to the active curve, and not on a control point) makes that curve active.
@@ -27,6 +30,7 @@ than to the active curve, and not on a control point) makes that curve active.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -34,7 +38,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...colours import curve_colour, lighter
 from ...core import LodSampler
-from ...core.sampling.level_of_detail import apply_plan, curve_plan
+from ...core.sampling.many_layouts import ManyLayouts
 from ...document import Change
 from .palette import ANTIALIAS_LIMIT, cosmetic_pen
 from .polylines import Polylines
@@ -43,13 +47,10 @@ __all__ = ["OtherCurves", "PICK_PX", "distance_px", "nearest_leg"]
 
 #: A click this many pixels from a curve's line is on it.
 PICK_PX = 6.0
+#: Milliseconds of laying out lines anew at a turn of the event loop while the view is idle after a zoom.
+REFINE_MS = 4.0
 #: Under the active curve's polygon (z 0) and line.
 LINE_Z, POLYGON_Z = -2.0, -3.0
-#: A curve wholly inside the view (or wholly outside) keeps its samples while the view pans and zooms in by
-#: at most this factor (the chords' sag, designed at 0.25 px, stays under 0.35 px) or out by at most
-#: :data:`ZOOM_OUT_SLACK` (more samples than needed).
-ZOOM_IN_SLACK = 1.4
-ZOOM_OUT_SLACK = 4.0
 LEFT = QtCore.Qt.MouseButton.LeftButton
 
 
@@ -74,6 +75,18 @@ def nearest_leg(xy: np.ndarray, connect: np.ndarray, q, scale) -> tuple[float, i
     return float(d[k]), int(legs[k]), float(f[k])
 
 
+def _nearest_point(xy: np.ndarray, q, scale) -> tuple[float, int]:
+    """The distance in pixels from ``q`` to the nearest of the points ``xy`` and its index (``(inf, -1)``: none)."""
+    p = (np.asarray(xy, dtype=float) - np.asarray(q, dtype=float)) / np.asarray(scale, dtype=float)
+    with np.errstate(invalid="ignore", over="ignore"):
+        d = np.hypot(p[:, 0], p[:, 1])
+    d = np.where(np.isnan(d), np.inf, d)
+    if not len(d):
+        return np.inf, -1
+    k = int(np.argmin(d))
+    return float(d[k]), k
+
+
 def distance_px(xy: np.ndarray, connect: np.ndarray, q, scale) -> float:
     """The distance in pixels from ``q`` to the polyline ``xy`` (``connect[i]`` joins ``i`` to ``i + 1``),
     with ``scale`` the data units per pixel in x and y (its points alone count too)."""
@@ -85,27 +98,6 @@ def distance_px(xy: np.ndarray, connect: np.ndarray, q, scale) -> float:
     return float(min(best, nearest_leg(xy, connect, q, scale)[0]))
 
 
-def keeps_layout(box, laid, view, pixel) -> bool:
-    """Whether samples laid out for ``laid = (view, pixel)`` still draw a curve in control box ``box``
-    (``(x0, x1, y0, y1)``) within tolerance in ``view`` at ``pixel``: the curve is wholly inside both views
-    or wholly outside both, and the zoom is within :data:`ZOOM_IN_SLACK` / :data:`ZOOM_OUT_SLACK`."""
-    if laid is None:
-        return False
-    (old_view, old_pixel) = laid
-    zoom_in = max(old_pixel[0] / pixel[0], old_pixel[1] / pixel[1])
-    zoom_out = max(pixel[0] / old_pixel[0], pixel[1] / old_pixel[1])
-    if not (zoom_in <= ZOOM_IN_SLACK and zoom_out <= ZOOM_OUT_SLACK):
-        return False
-
-    def inside(v):
-        return box[0] >= v[0] and box[1] <= v[1] and box[2] >= v[2] and box[3] <= v[3]
-
-    def outside(v):
-        return box[1] < v[0] or box[0] > v[1] or box[3] < v[2] or box[2] > v[3]
-
-    return (inside(old_view) and inside(view)) or (outside(old_view) and outside(view))
-
-
 @dataclass
 class _Drawn:
     """One other curve as drawn: its entry, its sampler, its colour's index, and its line in the shared items."""
@@ -114,13 +106,6 @@ class _Drawn:
     sampler: LodSampler
     index: int
     slot: int = -1  # its line's number in the shared items (-1: not yet set)
-    laid: tuple | None = None  # (view, pixel) of the last layout
-
-    @property
-    def box(self) -> tuple[float, float, float, float]:
-        p = self.sampler.curve.points
-        lo, hi = p.min(axis=0), p.max(axis=0)
-        return float(lo[0]), float(hi[0]), float(lo[1]), float(hi[1])
 
 
 class OtherCurves(QtCore.QObject):
@@ -138,6 +123,12 @@ class OtherCurves(QtCore.QObject):
         self.view = curve_view
         self._drawn: dict[int, _Drawn] = {}
         self._stale = False
+        self.layouts = ManyLayouts()
+        self._refining = False  # some layouts are due to be made finer (or coarser) while the view is idle
+        self._refine_timer = QtCore.QTimer(self)
+        self._refine_timer.setSingleShot(True)
+        self._refine_timer.setInterval(0)
+        self._refine_timer.timeout.connect(self._refine)
         self.lines = Polylines([])
         self.polygons = Polylines([])
         self.lines.setZValue(LINE_Z)
@@ -168,7 +159,13 @@ class OtherCurves(QtCore.QObject):
         return self._drawn[key].sampler
 
     # -- the document -> the lines ------------------------------------------------
+    def refining(self) -> bool:
+        """Whether some lines are still to be laid out anew for the view, a few at a time while it is idle."""
+        return self._refining
+
     def _on_change(self, change: Change) -> None:
+        if self._refining and not self._refine_timer.isActive():
+            self._refine_timer.start()  # a gesture held it back
         curves = change.curves
         if change.kind == "saved" or curves.empty:
             return
@@ -190,14 +187,18 @@ class OtherCurves(QtCore.QObject):
         wanted = {entry.key: (i, entry) for i, entry in enumerate(drawing.curves) if i != drawing.active and entry.visible}
         old = self._drawn
         self._drawn = {}
+        fresh = []
         for key, (i, entry) in wanted.items():
             drawn = old.get(key)
             if drawn is None:
-                drawn = _Drawn(entry, LodSampler(entry.curve, with_points=True), i)
+                drawn = _Drawn(entry, self.layouts.new_sampler(entry.curve, view, pixel), i)
+                fresh.append(False)
             elif drawn.entry.curve is not entry.curve:
                 drawn.sampler.update(entry.curve)
-                drawn.laid = None
                 drawn.slot = -1  # drawn anew
+                fresh.append(True)
+            else:
+                fresh.append(False)
             drawn.entry = entry
             self._drawn[key] = drawn
         slots_kept = [d.slot for d in self._drawn.values()] == list(range(len(self._drawn)))
@@ -207,28 +208,27 @@ class OtherCurves(QtCore.QObject):
             colours = [curve_colour(d.index) for d in self._drawn.values()]
             self.lines.set_pens([cosmetic_pen(c) for c in colours])
             self.polygons.set_pens([cosmetic_pen(lighter(c, 0.45)) for c in colours])
-        for slot, drawn in enumerate(self._drawn.values()):
+        drawn_list = list(self._drawn.values())
+        self.layouts.set_samplers([d.sampler for d in drawn_list], fresh)
+        changed = set(self.layouts.follow(view, pixel, [k for k, new in enumerate(fresh) if new]))
+        for slot, drawn in enumerate(drawn_list):
             if drawn.slot != slot:
                 drawn.slot = slot
-                self._draw(drawn, view, pixel, force=True)
+                self._set_polygon(drawn)
+                changed.add(slot)
+        for slot in sorted(changed):
+            self._set_line(drawn_list[slot])
         self._finish()
+        self._plan_refinement(view, pixel)
 
-    def _draw(self, drawn: _Drawn, view, pixel, force: bool = False) -> bool:
-        """Lay ``drawn``'s samples out for the view if its plan asks (or ``force``) and set its line (and polygon);
-        True if it did (call :meth:`_finish` after)."""
-        if not force and keeps_layout(drawn.box, drawn.laid, view, pixel):
-            return False
-        plan = curve_plan(drawn.sampler.curve, view, pixel)
-        drawn.laid = (view, pixel)
-        if not apply_plan(drawn.sampler, plan, force) and not force:
-            return False
+    def _set_line(self, drawn: _Drawn) -> None:
         xy = drawn.sampler.xy
         self.lines.set_line(drawn.slot, xy[:, 0], xy[:, 1], drawn.sampler.connect)
-        if force:
-            curve = drawn.sampler.curve
-            p = np.vstack([curve.points, curve.points[:1]]) if curve.closed else curve.points
-            self.polygons.set_line(drawn.slot, p[:, 0], p[:, 1])
-        return True
+
+    def _set_polygon(self, drawn: _Drawn) -> None:
+        curve = drawn.sampler.curve
+        p = np.vstack([curve.points, curve.points[:1]]) if curve.closed else curve.points
+        self.polygons.set_line(drawn.slot, p[:, 0], p[:, 1])
 
     def _finish(self) -> None:
         self.lines.antialias = self.lines.point_count <= ANTIALIAS_LIMIT
@@ -254,9 +254,35 @@ class OtherCurves(QtCore.QObject):
             self._sync(self.document.drawing)
             return
         view = self.view.view_rect()
-        changed = [self._draw(drawn, view, pixel) for drawn in self._drawn.values()]
-        if any(changed):
+        self._show(self.layouts.follow(view, pixel))
+        self._plan_refinement(view, pixel)
+
+    def _show(self, slots) -> None:
+        if slots:
+            drawn_list = list(self._drawn.values())
+            for slot in slots:
+                self._set_line(drawn_list[slot])
             self._finish()
+
+    def _plan_refinement(self, view, pixel) -> None:
+        self._refining = bool(len(self.layouts.due(view, pixel)))
+        if self._refining:
+            self._refine_timer.start()
+
+    def _refine(self) -> None:
+        """Lay out anew, for :data:`REFINE_MS` at most, the lines the view zoomed into or out of (the finest
+        needed first); again at the next turn of the event loop while some are left. Not during a gesture."""
+        pixel = self.view.pixel_size()
+        if pixel is None or self._stale:
+            self._refining = False
+            return
+        if self.document.in_gesture:
+            return  # the next change of the document starts it again
+        changed, left = self.layouts.refine(self.view.view_rect(), pixel, time.perf_counter() + REFINE_MS / 1000.0)
+        self._show(changed)
+        self._refining = left
+        if left:
+            self._refine_timer.start()
 
     # -- a click on another curve makes it active ---------------------------------------
     def curve_at(self, scene_pos) -> int | None:
@@ -271,10 +297,18 @@ class OtherCurves(QtCore.QObject):
         q, scale = (float(p.x()), float(p.y())), view_box.viewPixelSize()
         sampler = self.view.sampler
         best, nearest = distance_px(sampler.xy, sampler.connect, q, scale), None
-        for drawn in self._drawn.values():
-            d = distance_px(drawn.sampler.xy, drawn.sampler.connect, q, scale)
+        drawn = list(self._drawn.values())
+        if drawn:
+            # all the other lines as one: a line's last sample joins nothing, so no leg runs from one line to the next
+            xy = np.concatenate([d.sampler.xy for d in drawn])
+            connect = np.concatenate([d.sampler.connect for d in drawn])
+            owner = np.repeat(np.arange(len(drawn)), [d.sampler.sample_count for d in drawn])
+            d, k = _nearest_point(xy, q, scale)
+            leg_d, leg, _ = nearest_leg(xy, connect, q, scale)
+            if leg_d < d:
+                d, k = leg_d, leg
             if d < best:
-                best, nearest = d, drawn.index
+                best, nearest = d, drawn[int(owner[k])].index
         return nearest if best <= PICK_PX else None
 
     def _clicked(self, ev) -> None:
