@@ -29,6 +29,7 @@ import tempfile
 import time
 
 from .drag import _knot_drag, _point_drag, _settle, _stats
+from .window_settings import own_settings
 
 __all__ = ["main", "run"]
 
@@ -61,6 +62,7 @@ def _window(state, size=(1400, 900)):
 
     from ..app import MainWindow
 
+    own_settings()  # not the user's settings: their layout would change what is timed
     window = MainWindow()
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.resize(*size)
@@ -110,6 +112,7 @@ def _open(state_or_path) -> tuple[float, int]:
 
     app = QtWidgets.QApplication.instance()
     t0 = time.perf_counter()
+    own_settings()  # not the user's settings: their layout would change what is timed
     window = MainWindow()
     window.resize(1400, 900)
     window.show()
