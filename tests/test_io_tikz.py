@@ -113,6 +113,29 @@ def test_other_curves_are_cubics_within_the_measured_deviation_the_header_states
     assert nearest.max() <= result.max_deviation * scale + 1.5e-4 + spacing
 
 
+def test_the_drawings_other_curves_are_drawn_behind_in_their_colours_where_they_are():
+    page = examples.figure_6_7()
+    arc = Curve(page.points[:4] + [1.0, 5.0], 3)
+    circle = examples.circle(2.0).with_points(examples.circle(2.0).points + [12.0, -3.0])  # rational: cubics
+    text, result = tikz_document(page, others=[(arc, 1), (circle, 4)])
+    _check_syntax(text)
+    assert result.exact  # the result is the active curve's
+    assert "curve 2: exact: 1 cubic Béziers" in text and re.search(r"curve 5: approximated by \d+ cubic", text)
+    scale, offset, _ = _page_map(page, text)
+    drawn = re.findall(r"\\draw\[othercurve, (curve\d)\](.*?);", text, re.S)
+    assert [colour for colour, _ in drawn] == ["curve1", "curve4"]
+    assert text.index("othercurve, curve1") < text.index("\\draw[curve]")  # behind the active curve
+    for (_, path), curve in zip(drawn, (arc, circle)):
+        points = np.concatenate([_bezier(q, np.linspace(0, 1, 40)) for q in _cubics(path)])
+        lo, hi = curve.domain
+        true = curve.evaluate(np.linspace(lo, hi, 200_001)) * scale + offset
+        nearest, _ = cKDTree(true).query(points)
+        assert nearest.max() <= 1e-4 * 15 * scale + 3e-4  # within the default 1e-4 of the size, rounded to 1e-4 cm
+    everything = np.concatenate([page.points, circle.evaluate(np.linspace(0, 1, 100) * circle.domain[1])])
+    width = float(np.ptp(everything, axis=0).max())
+    assert scale == pytest.approx(WIDTH_CM / width, rel=0.02)  # one picture, one scale, all of it on the page
+
+
 def test_the_basis_functions_are_drawn_where_they_are():
     curve = examples.figure_6_7()  # the page's Figure 6.6: degree 2, knots {0,0,0,1,...,7,8,8,8}
     text, _ = tikz_document(curve)

@@ -38,7 +38,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..colours import BASIS_COLOURS, KNOT_RED, function_colours
+from ..colours import BASIS_COLOURS, CURVE_PALETTE, KNOT_RED, function_colours
 from ..core import Curve, basis_matrix, bezier_pieces, sample_parameters
 from ..core.fitting.approximation import cubics_within, curve_size
 from .export_result import ExportResult
@@ -124,14 +124,20 @@ def _curve_pieces(curve: Curve, tolerance) -> tuple[np.ndarray, bool, ExportResu
 
 def _colour_definitions() -> str:
     lines = [f"\\definecolor{{basis{i}}}{{RGB}}{{{r},{g},{b}}}" for i, (r, g, b) in enumerate(BASIS_COLOURS)]
+    lines += [f"\\definecolor{{curve{i}}}{{RGB}}{{{r},{g},{b}}}" for i, (r, g, b) in enumerate(CURVE_PALETTE)]
     r, g, b = KNOT_RED
     lines.append(f"\\definecolor{{knotred}}{{RGB}}{{{r},{g},{b}}}")
     return "\n".join(lines)
 
 
-def _curve_picture(curve: Curve, pieces: np.ndarray, lines: bool) -> tuple[str, float]:
-    """The curve plot's ``tikzpicture`` and the scale (cm per curve unit)."""
-    extent = np.concatenate([curve.evaluate(sample_parameters(curve, 64)), curve.points])
+def _extent(curve: Curve) -> np.ndarray:
+    return np.concatenate([curve.evaluate(sample_parameters(curve, 64)), curve.points])
+
+
+def _curve_picture(curve: Curve, pieces: np.ndarray, lines: bool, others=()) -> tuple[str, float]:
+    """The curve plot's ``tikzpicture`` and the scale (cm per curve unit); ``others``: ``(pieces, lines,
+    colour index, curve)`` of the drawing's other curves, drawn first, thin, in their colours."""
+    extent = np.concatenate([_extent(curve)] + [_extent(other[3]) for other in others])
     lo, hi = extent.min(axis=0), extent.max(axis=0)
     size = float(max(hi[0] - lo[0], hi[1] - lo[1]))
     scale = WIDTH_CM / size if size > 0 else 1.0
@@ -139,7 +145,14 @@ def _curve_picture(curve: Curve, pieces: np.ndarray, lines: bool) -> tuple[str, 
     def page(p):
         return (np.asarray(p, dtype=float) - lo) * scale
 
+    def path(pieces):
+        return _bezier_path(page(pieces.reshape(-1, 2)).reshape(pieces.shape), lines, False)
+
     polygon = " -- ".join(_xy(p) for p in page(curve.points)) + (" -- cycle" if curve.closed else "")
+    drawn_others = "".join(
+        f"  \\draw[othercurve, curve{k}] {_bezier_path(page(q.reshape(-1, 2)).reshape(q.shape), straight, False)};\n"
+        for q, straight, k, _ in others
+    )
     points = "\n".join(f"  \\node[controlpoint] at {_xy(p)} {{}};" for p in page(curve.points))
     knots = "\n".join(f"  \\node[knotmarker] at {_xy(p)} {{}};" for p in page(curve.knot_points()))
     body = (
@@ -147,9 +160,11 @@ def _curve_picture(curve: Curve, pieces: np.ndarray, lines: bool) -> tuple[str, 
         "    curve/.style={line width=0.6pt, line join=round, line cap=round},\n"
         "    polygon/.style={line width=0.3pt},\n"
         "    controlpoint/.style={regular polygon, regular polygon sides=5, fill=black, inner sep=0pt, minimum size=5pt},\n"
+        "    othercurve/.style={line width=0.4pt, line join=round, line cap=round},\n"
         "    knotmarker/.style={circle, fill=knotred, inner sep=0pt, minimum size=3pt}]\n"
+        f"{drawn_others}"
         f"  \\draw[polygon] {polygon};\n"
-        f"  \\draw[curve] {_bezier_path(page(pieces.reshape(-1, 2)).reshape(pieces.shape), lines, False)};\n"
+        f"  \\draw[curve] {path(pieces)};\n"
         f"{points}\n{knots}\n"
         "\\end{tikzpicture}"
     )
@@ -225,21 +240,30 @@ def _basis_picture(curve: Curve) -> str:
     )
 
 
-def tikz_document(curve: Curve, tolerance=None, *, basis: bool = True) -> tuple[str, ExportResult]:
+def _how(result: ExportResult) -> str:
+    if result.exact:
+        return f"exact: {result.count} {result.items}, the curve's own spans"
+    return (
+        f"approximated by {result.count} cubic Béziers, measured maximum deviation "
+        f"{result.max_deviation:.6g} (tolerance {result.tolerance:.6g}) in the curve's units"
+    )
+
+
+def tikz_document(curve: Curve, tolerance=None, *, basis: bool = True, others=()) -> tuple[str, ExportResult]:
     """The LaTeX text of :func:`export_tikz` and what it holds (the result's ``path`` is empty)."""
-    if not isinstance(curve, Curve):
-        raise ValueError(f"expected a Curve, got {type(curve).__name__}")
+    for item in (curve, *(other for other, _ in others)):
+        if not isinstance(item, Curve):
+            raise ValueError(f"expected a Curve, got {type(item).__name__}")
     pieces, lines, result = _curve_pieces(curve, tolerance)
-    picture, scale = _curve_picture(curve, pieces, lines)
+    drawn_others, notes = [], []
+    for other, index in others:
+        q, straight, other_result = _curve_pieces(other, None)  # each within its own size's default tolerance
+        drawn_others.append((q, straight, int(index) % len(CURVE_PALETTE), other))
+        notes.append(f"%   curve {int(index) + 1}: {_how(other_result)}.\n")
+    picture, scale = _curve_picture(curve, pieces, lines, drawn_others)
     kind = "closed" if curve.closed else "open"
     rational = "rational " if curve.rational else ""
-    if result.exact:
-        how = f"exact: {result.count} {result.items}, the curve's own spans"
-    else:
-        how = (
-            f"approximated by {result.count} cubic Béziers, measured maximum deviation "
-            f"{result.max_deviation:.6g} (tolerance {result.tolerance:.6g}) in the curve's units"
-        )
+    how = _how(result)
     basis_how = (
         f"polylines of {BASIS_SAMPLES} points a span" if curve.rational or curve.degree > 3 else "exact Bézier pieces"
     )
@@ -247,6 +271,8 @@ def tikz_document(curve: Curve, tolerance=None, *, basis: bool = True) -> tuple[
     text = (
         f"% B-spline curve: {kind} {rational}degree {curve.degree}, {curve.n} control points.\n"
         f"% Page 1, the curve plot: {how}; 1 curve unit = {scale:.6g} cm.\n"
+        + (f"% Behind it the drawing's other shown curves ({len(others)}), thin, in their colours:\n" if others else "")
+        + "".join(notes)
         + (f"% Page 2, the basis functions: {basis_how}.\n" if basis else "")
         + "% Written by bspline-editor; compiles with pdflatex. Each page is as large as its picture.\n"
         "\\documentclass{article}\n"
@@ -261,13 +287,16 @@ def tikz_document(curve: Curve, tolerance=None, *, basis: bool = True) -> tuple[
     return text, result
 
 
-def export_tikz(curve: Curve, path, tolerance=None, *, basis: bool = True) -> ExportResult:
+def export_tikz(curve: Curve, path, tolerance=None, *, basis: bool = True, others=()) -> ExportResult:
     """Write the curve plot (and with ``basis`` the basis plot) as a LaTeX file at ``path``, atomically.
 
-    See the module's docstring for what is exact and what is approximated. ``ValueError``
-    for a bad tolerance, ``OSError`` when the file cannot be written.
+    ``others``: ``(curve, index)`` pairs, the drawing's other shown curves and their indices in it, drawn
+    behind ``curve`` as thin lines in the colours the editor gives them (each exact or within
+    ``1e-4`` of its size, as ``curve``), one picture for all at one scale. See the module's
+    docstring for what is exact and what is approximated. ``ValueError`` for a bad tolerance,
+    ``OSError`` when the file cannot be written.
     """
-    text, result = tikz_document(curve, tolerance, basis=basis)
+    text, result = tikz_document(curve, tolerance, basis=basis, others=others)
     path = os.fspath(path)
     write_atomic(path, text)
     return replace(result, path=path)

@@ -28,6 +28,20 @@ def test_tikz_from_the_export_menu(window, tmp_path):
     assert "Exported TikZ, exact" in window.statusBar().currentMessage()
 
 
+def test_tikz_draws_the_other_shown_curves_of_the_drawing_too(window, tmp_path):
+    document = window.document
+    document.duplicate_curve(0, offset=(0.0, 4.0))
+    document.duplicate_curve(0, offset=(0.0, -4.0))
+    document.show_curve(2, False)  # hidden: not on the slide either
+    document.activate_curve(0)
+    target = tmp_path / "drawing"
+    window.file_actions.ask_save_path = lambda caption, suggested, filters: str(target)
+    _menu_action(window, "TikZ (LaTeX)…").trigger()
+    text = (tmp_path / "drawing.tex").read_text(encoding="utf-8")
+    assert re.findall(r"\\draw\[othercurve, (curve\d)\]", text) == ["curve1"]  # curve 2, in its colour in the editor
+    assert "curve 2: exact" in text and "curve 3" not in text
+
+
 def test_construction_frames_at_the_cursor_as_svgs_and_as_one_pdf(window, tmp_path):
     t = window.math.t
     window.figure_exports.ask_frames = lambda: ("de Boor", window.math.t)

@@ -121,8 +121,10 @@ class FigureExports:
             return False
         self._finish_gesture()
         try:
-            curve, blend = entry_bspline(self.host.document.drawing.entry)  # a blending spline: its cubic B-spline
-            result = with_blend(export_tikz(curve, path), blend)
+            drawing = self.host.document.drawing
+            curve, blend = entry_bspline(drawing.entry)  # a blending spline: its cubic B-spline
+            others = [(entry_bspline(e)[0], i) for i, e in enumerate(drawing.curves) if e.visible and i != drawing.active]
+            result = with_blend(export_tikz(curve, path, others=others), blend)
         except (OSError, ValueError) as exc:
             self.host.show_error("Cannot export TikZ", f"{path}: {exc}")
             return False
