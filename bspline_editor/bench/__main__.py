@@ -2,7 +2,8 @@
 with ``--import`` the import benchmark (the window's event loop while a large file is read), or with
 ``--import-points`` File ▸ Import points… of a large file end to end, or with ``--drawing`` (also beside ``--drag``)
 the drags, pan, zoom and opening of a drawing of many curves, or with ``--erbs`` ERBS sampling against
-the B-spline of the same knots, or with ``--length`` what the length readouts add to a drag step."""
+the B-spline of the same knots, or with ``--length`` what the length readouts add to a drag step, or with
+``--joins`` the deviation between two 1000-point curves."""
 
 from __future__ import annotations
 
@@ -16,6 +17,10 @@ def main(argv=None) -> int:
         from . import erbs
 
         return erbs.main([a for a in argv if a != "--erbs"])
+    if "--joins" in argv:
+        from . import joins
+
+        return joins.main([a for a in argv if a != "--joins"])
     if "--import-points" in argv:
         from . import import_points_end_to_end
 
