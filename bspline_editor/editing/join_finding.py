@@ -97,7 +97,8 @@ def _ends_of(curve: Curve) -> _Ends:
         ends = p[[0, -1]]
     else:
         ends = curve.evaluate(np.array(curve.domain))
-    return _Ends(curve, ends, np.concatenate([p.min(axis=0), p.max(axis=0)]))
+    x, y = p[:, 0], p[:, 1]  # (a column at a time: a reduction along the short axis is several times slower)
+    return _Ends(curve, ends, np.array([x.min(), y.min(), x.max(), y.max()]))
 
 
 class JoinFinder:

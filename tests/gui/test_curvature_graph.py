@@ -128,3 +128,13 @@ def test_a_new_y_range_keeps_the_samples_and_a_new_t_range_plans_them_again(wind
     lo, hi = window.document.curve.domain
     graph.view_box.setXRange(lo, lo + 0.3 * (hi - lo), padding=0.0)
     assert plans and kappa_matches(window)
+
+
+def test_the_fit_quantiles_are_numpys_to_the_bit():
+    from bspline_editor.app.plots.curvature_graph import FIT_QUANTILE, _quantiles
+
+    rng = np.random.default_rng(5)
+    for n in [*range(1, 40), 1994, 4097]:
+        values = rng.standard_cauchy(n)
+        q = (FIT_QUANTILE, 1.0 - FIT_QUANTILE)
+        assert np.array_equal(_quantiles(values, q), np.quantile(values, q))

@@ -55,6 +55,19 @@ KNOT_GREY = (200, 200, 200)
 KNOT_LINES_UP_TO = 200
 
 
+def _quantiles(values: np.ndarray, qs) -> np.ndarray:
+    """``np.quantile(values, qs)`` (its default, linear method, to the bit) from one ``np.partition``: the
+    same numbers without ``np.quantile``'s general machinery, which costs a drag step more than the work."""
+    n = len(values)
+    at = np.asarray(qs, dtype=float) * (n - 1)
+    lower = np.floor(at).astype(int)
+    upper = np.minimum(lower + 1, n - 1)
+    part = np.partition(values, np.unique(np.concatenate([lower, upper])))
+    a, b, t = part[lower], part[upper], at - lower
+    diff = b - a
+    return np.where(t >= 0.5, b - diff * (1 - t), a + diff * t)  # numpy's own lerp, from the nearer end
+
+
 class CurvatureGraph(PlotView):
     """The signed curvature of ``document``'s active curve against t (see the module's docstring)."""
 
@@ -126,11 +139,13 @@ class CurvatureGraph(PlotView):
         if kappa.size == 0:
             lo, hi = -1.0, 1.0
         else:
-            lo, hi = (float(v) for v in np.quantile(kappa, (FIT_QUANTILE, 1.0 - FIT_QUANTILE)))
+            lo, hi = (float(v) for v in _quantiles(kappa, (FIT_QUANTILE, 1.0 - FIT_QUANTILE)))
             lo, hi = min(lo, 0.0), max(hi, 0.0)  # κ = 0 always in view
             pad = FIT_PADDING * (hi - lo) or 1.0
             lo, hi = lo - pad, hi + pad
         if widen_only:
+            if lo >= y0 and hi <= y1:
+                return  # the fit lies inside the range shown (the samples beyond it are the spike left out)
             lo, hi = min(lo, y0), max(hi, y1)
         self.view_box.setYRange(lo, hi, padding=0.0)
 

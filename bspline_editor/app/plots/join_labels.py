@@ -77,6 +77,8 @@ class JoinLabels(QtCore.QObject):
         while len(self.labels) < len(self.joins):
             label = PlainLabel(self.view.view_box, anchor=ANCHOR)
             label.setZValue(LABEL_Z)
+            # painted once into a pixmap, then blitted: a label moves but seldom changes (its text, its colour)
+            label.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
             self.labels.append(label)
         names = drawing.names
         for join, label in zip(self.joins, self.labels):

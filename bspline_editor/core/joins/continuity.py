@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..curve.curve import Curve, check_curve
+from ..basis_functions.rational import project_derivatives
 from ..sampling.differential import singular_speed
 
 __all__ = ["Continuity", "continuity", "curvature"]
@@ -67,6 +68,36 @@ def curvature(curve: Curve, t) -> np.ndarray:
     return kappa.reshape(t.shape)
 
 
+def _clamped_end_derivatives(curve: Curve, end: str, up_to: int) -> list[np.ndarray] | None:
+    """``[C, C', .., C^(up_to)]`` at a clamped end from the last (or first) ``up_to + 1`` control points: the
+    derivative control points ``P^(r)_i = (d − r + 1) (P^(r−1)_{i+1} − P^(r−1)_i) / (u_{i+d+1} − u_{i+r})``
+    (Piegl & Tiller eq. 3.8, Algorithm A3.3), whose last (first) one is ``C^(r)`` at the clamped end; for a
+    rational curve those of its homogeneous points, then the quotient rule (eq. 4.8). ``None`` where the end
+    is not clamped or a knot difference vanishes (the general evaluation then)."""
+    k, d = curve.knots, curve.degree
+    at_end = end == "end"
+    if not (k[-1] == k[-d - 1] if at_end else k[0] == k[d]):
+        return None
+    rows = curve.homogeneous if curve.rational else curve.points
+    first = len(rows) - 1 - up_to if at_end else 0
+    if first < 0:
+        return None
+    # a handful of numbers: plain floats (numpy's cost is in the calls here, not in the arithmetic)
+    q = rows[first : first + up_to + 1].tolist()
+    u = k[first : first + up_to + d + 2].tolist()  # u[j] is the knot u_{first + j}
+    out = [q[-1] if at_end else q[0]]
+    for r in range(1, up_to + 1):
+        steps = [u[j + d + 1] - u[j + r] for j in range(len(q) - 1)]
+        if not all(step > 0 for step in steps):
+            return None
+        q = [[(d - r + 1) * (b - a) / step for a, b in zip(q[j], q[j + 1])] for j, step in enumerate(steps)]
+        out.append(q[-1] if at_end else q[0])
+    out = [np.array(v) for v in out]
+    if curve.rational:
+        return [v[0] for v in project_derivatives([v[None, :] for v in out])]
+    return out
+
+
 def _end_values(curve: Curve, end: str, outward: bool):
     """At ``curve``'s ``end``: the point, the unit tangent of the path, κ and κ_s along it, and whether
     the curvature is defined. ``outward``: the path leaves the curve at this end (``a``'s end);
@@ -74,8 +105,12 @@ def _end_values(curve: Curve, end: str, outward: bool):
     lo, hi = curve.domain
     t = hi if end == "end" else lo
     d = curve.degree
-    # one evaluation for all the orders (a drag's join labels call this at every move)
-    D = [v[0] for v in curve.derivatives(np.array([t]), min(d, 3))] + [np.zeros(2)] * max(0, 3 - d)
+    # a drag's join labels call this at every move: at a clamped end from the control points next to it,
+    # else one evaluation for all the orders
+    D = _clamped_end_derivatives(curve, end, min(d, 3))
+    if D is None:
+        D = [v[0] for v in curve.derivatives(np.array([t]), min(d, 3))]
+    D = D + [np.zeros(2)] * max(0, 3 - d)
     # the path runs with the curve's parameter at a's end and at b's start, against it otherwise
     sign = 1.0 if (end == "end") == outward else -1.0
     speed = float(np.hypot(*D[1]))
@@ -130,8 +165,10 @@ def continuity(
             raise ValueError(f"{name}_end must be 'start' or 'end', got {end!r}")
         if curve.closed:
             raise ValueError(f"curve {name} is closed: it has no ends to join")
-    points = np.concatenate([a.points, b.points])
-    size = float(np.hypot(*(points.max(axis=0) - points.min(axis=0)))) or 1.0
+    ca, cb = a.points, b.points  # the box of both control polygons, a column at a time
+    width = max(ca[:, 0].max(), cb[:, 0].max()) - min(ca[:, 0].min(), cb[:, 0].min())
+    height = max(ca[:, 1].max(), cb[:, 1].max()) - min(ca[:, 1].min(), cb[:, 1].min())
+    size = float(np.hypot(width, height)) or 1.0
     if gap_tolerance is None:
         gap_tolerance = 1e-9 * size
     for label, value in (("gap", gap_tolerance), ("angle", angle_tolerance), ("curvature", curvature_tolerance)):

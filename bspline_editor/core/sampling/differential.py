@@ -59,7 +59,8 @@ def singular_speed(curve: Curve) -> float:
     domain length, so the threshold scales with the curve and its parameter.
     """
     p = curve.points
-    size = float(np.hypot(*(p.max(axis=0) - p.min(axis=0))))
+    x, y = p[:, 0], p[:, 1]  # (a column at a time: a reduction along the short axis is several times slower)
+    size = float(np.hypot(x.max() - x.min(), y.max() - y.min()))
     lo, hi = curve.domain
     typical = size / (hi - lo) if size > 0 else 1.0
     return SINGULAR_RELATIVE_SPEED * typical
