@@ -5,7 +5,9 @@ control point from the joined end dragged, so the first join's label changes at 
 
 Two windows take turns: one with the labels and the curvature graph shown, one with both off.
 ``python -m bspline_editor.bench.joins_drag [--json] [--n 1000] [--steps 200] [--rounds 3]`` prints the
-median and the 95th percentile per step of each and the difference of the p95s (``added_p95_ms``).
+median and the 95th percentile per step of each and the difference of the p95s (``added_p95_ms``), and the
+same of the main thread's CPU time a step (``cpu``: ``time.thread_time``, which what other processes take
+from a step on a busy machine does not reach).
 """
 
 from __future__ import annotations
@@ -63,7 +65,7 @@ def _repaint(window) -> None:
     window.side_menu.knot_text.viewport().repaint()
 
 
-def _drag(window, steps: int):
+def _drag(window, steps: int, cpu_times=None):
     from ..app import drive
     from . import drag
 
@@ -71,7 +73,7 @@ def _drag(window, steps: int):
     start = drive.viewport_point(window.curve_plot, window.curve_view.point_scene_position(index))
     real, drag._repaint = drag._repaint, _repaint  # the graph's plot is repainted in the basis plot's place
     try:
-        return _timed_steps(window, window.curve_plot, start, _circle(steps))
+        return _timed_steps(window, window.curve_plot, start, _circle(steps), cpu_times=cpu_times)
     finally:
         drag._repaint = real
 
@@ -81,11 +83,11 @@ def run(n: int = 1000, steps: int = 200, rounds: int = 3) -> dict:
 
     _app = QtWidgets.QApplication.instance() or QtWidgets.QApplication(sys.argv[:1])
     windows = {shown: _window(n, shown) for shown in (True, False)}
-    times = {True: [], False: []}
+    times, cpu = {True: [], False: []}, {True: [], False: []}
     labels = []
     for _ in range(rounds):
         for shown, window in windows.items():
-            step_times, _changed = _drag(window, steps)
+            step_times, _changed = _drag(window, steps, cpu[shown])
             times[shown] += step_times
             window.document.undo()
             _settle()
@@ -95,6 +97,11 @@ def run(n: int = 1000, steps: int = 200, rounds: int = 3) -> dict:
         "n": n, "joins": JOINS, "steps": steps, "rounds": rounds,
         "shown": {"median_ms": on_median, "p95_ms": on_p95}, "off": {"median_ms": off_median, "p95_ms": off_p95},
         "added_p95_ms": on_p95 - off_p95,
+    }  # fmt: skip
+    (cpu_on_median, cpu_on_p95), (cpu_off_median, cpu_off_p95) = _stats(cpu[True]), _stats(cpu[False])
+    result["cpu"] = {
+        "shown": {"median_ms": cpu_on_median, "p95_ms": cpu_on_p95}, "off": {"median_ms": cpu_off_median, "p95_ms": cpu_off_p95},
+        "added_median_ms": cpu_on_median - cpu_off_median, "added_p95_ms": cpu_on_p95 - cpu_off_p95,
     }  # fmt: skip
     result["labels"] = labels[-1]
     for window in windows.values():
@@ -119,6 +126,8 @@ def main(argv=None) -> int:
             s = result[name]
             print(f"  labels and graph {name:5}: median {s['median_ms']:.2f}  p95 {s['p95_ms']:.2f}")
         print(f"  added to the p95: {result['added_p95_ms']:.2f} ms")
+        cpu = result["cpu"]
+        print(f"  main thread's CPU time: added {cpu['added_median_ms']:.2f} ms to the median, {cpu['added_p95_ms']:.2f} ms to the p95")
     return 0
 
 

@@ -11,7 +11,8 @@ largest tolerance in x, found by binary search), then each candidate is judged b
 
 :class:`JoinFinder` keeps what it worked out for each curve (its ends, its control box) and for
 each join (its :class:`~bspline_editor.core.Continuity`) while the curves stay the same objects,
-so a drag of one curve computes only that curve's ends and the joins it takes part in.
+and the candidate pairs while the ends stay where they were, so a drag of one curve computes only
+that curve's ends and the joins it takes part in.
 """
 
 from __future__ import annotations
@@ -107,6 +108,7 @@ class JoinFinder:
     def __init__(self):
         self._ends: dict[int, _Ends] = {}
         self._judged: dict[tuple, tuple[Curve, Curve, Continuity]] = {}
+        self._pairs: tuple[np.ndarray, float, np.ndarray] | None = None  # the ends, the tolerance, their near pairs
         #: How many candidate joins (ends that meet) the last call found, before ``limit`` kept the active curve's.
         self.candidates = 0
 
@@ -130,7 +132,13 @@ class JoinFinder:
         boxes = np.array([ends[entry.key].box for _, entry in entries])
         size = float(np.hypot(*(boxes[:, 2:].max(axis=0) - boxes[:, :2].min(axis=0)))) or 1.0
         judged, found = {}, []
-        pairs = near_pairs(points, GAP_RELATIVE * size)  # (the largest tolerance of any two curves)
+        tolerance = GAP_RELATIVE * size  # (the largest tolerance of any two curves)
+        last = self._pairs
+        if last is not None and last[1] == tolerance and np.array_equal(last[0], points):
+            pairs = last[2]  # the same ends (a drag of a point inside a curve): the same candidates
+        else:
+            pairs = near_pairs(points, tolerance)
+            self._pairs = (points, tolerance, pairs)
         self.candidates = len(pairs)
         if limit is not None and len(pairs) > limit:
             at = [k for k, (i, _) in enumerate(entries) if i == drawing.active]

@@ -24,4 +24,7 @@ def test_the_joins_drag_benchmark_runs_and_reports_both_windows():
     out = json.loads(result.stdout)
     assert out["n"] == 20 and out["joins"] == 10 and out["steps"] == 4
     assert out["shown"]["p95_ms"] > 0 and out["off"]["p95_ms"] > 0 and "added_p95_ms" in out
+    cpu = out["cpu"]  # the main thread's CPU time a step, beside the wall-clock time
+    assert 0 < cpu["shown"]["p95_ms"] <= out["shown"]["p95_ms"] * 1.5 and 0 < cpu["off"]["p95_ms"]
+    assert {"added_median_ms", "added_p95_ms"} <= set(cpu)
     assert len(out["labels"]) == 10 and out["labels"][1:] == ["G2"] * 9  # the chain's other joins stay G2
