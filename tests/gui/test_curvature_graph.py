@@ -138,3 +138,16 @@ def test_the_fit_quantiles_are_numpys_to_the_bit():
         values = rng.standard_cauchy(n)
         q = (FIT_QUANTILE, 1.0 - FIT_QUANTILE)
         assert np.array_equal(_quantiles(values, q), np.quantile(values, q))
+
+
+def test_the_graph_line_is_drawn_without_antialiasing_only_while_a_drag_moves_the_curve(window, qtbot):
+    graph = window.curvature_graph
+    click_toggle(window, qtbot)
+    qtbot.waitUntil(lambda: graph.plot_widget.isVisible())
+    settle(window)
+    assert graph.graph.antialias  # (the page's curve: a few hundred samples)
+    start = viewport_point(window.curve_plot, window.curve_view.point_scene_position(3))
+    smooth = []
+    drag(window.curve_plot, start, start + QtCore.QPoint(40, -30), steps=6, during=lambda i: smooth.append(graph.graph.antialias))
+    assert smooth and not any(smooth[1:])  # level of detail while the point moves (the first step starts the drag)
+    assert graph.graph.antialias and kappa_matches(window)  # smooth again at the drag's end, the dragged curve's κ

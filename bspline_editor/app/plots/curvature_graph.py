@@ -14,7 +14,8 @@ layout depends on the t axis only: a point drag never lays it out again.
 The knots in the domain are red dots on the line ``κ = 0`` (as the basis plot's on the t axis) and, up
 to :data:`KNOT_LINES_UP_TO` of them, thin vertical grey lines too (a multiple knot where ``κ`` may jump
 shows a vertical step on one); a thousand full-height lines cost a repaint 5 ms, the dots a blit.
-The graph computes nothing while it is hidden (:attr:`CurvatureGraph.shown`
+While a drag moves the curve the line is drawn without antialiasing (level of detail: its repaint costs
+half as much), smooth again at the drag's end. The graph computes nothing while it is hidden (:attr:`CurvatureGraph.shown`
 False) and catches up when shown.
 
 :attr:`CurvatureGraph.stack` holds the basis plot and the graph, one shown at a
@@ -87,6 +88,7 @@ class CurvatureGraph(PlotView):
         self.kappa = np.zeros(0)  #: ``κ`` at the sampler's ``t`` (what the graph draws)
         self.still_items = (self.knot_lines, self.axis_line, self.knot_dots)  # blitted while only points move
         self._drawn_arrays = None  # the (t, κ) arrays the graph line holds
+        self._dragging = False  # a drag is moving the curve (the line is drawn without antialiasing)
         self.shown = False
         self.sampler = LodSampler(document.curve, with_points=True, derivatives=2)
         self._stale = True
@@ -164,6 +166,7 @@ class CurvatureGraph(PlotView):
 
     def _follow(self, change: Change) -> None:
         diff, curve = change.diff, change.curve
+        self._set_dragging(change.kind == "preview")
         if diff.empty:
             return
         lo, hi = self.sampler.update(curve, diff)
@@ -180,6 +183,15 @@ class CurvatureGraph(PlotView):
         if hi > lo:
             part = self.sampler.block_samples(lo, hi) if not laid_out else slice(None)
             self.fit_y(widen_only=change.kind == "preview", samples=part)
+
+    def _set_dragging(self, dragging: bool) -> None:
+        """Level of detail: while a drag moves the curve the graph's line is drawn without antialiasing (its
+        repaint at every move costs half as much); the drag's end draws it smooth again."""
+        self._dragging = dragging
+        smooth = not dragging and len(self.kappa) <= ANTIALIAS_LIMIT
+        if self.graph.antialias != smooth:
+            self.graph.antialias = smooth
+            self.graph.update()
 
     def _leaves_still(self, diff) -> bool:
         return not (diff.layout or diff.knots.size)
@@ -235,7 +247,7 @@ class CurvatureGraph(PlotView):
         if self._drawn_arrays is not None and self._drawn_arrays[0] is s.t and self._drawn_arrays[1] is self.kappa:
             self.graph.samples_changed(int(s.offsets[lo]), int(s.offsets[hi]))  # the same arrays, new values
             return
-        self.graph.antialias = len(self.kappa) <= ANTIALIAS_LIMIT
+        self.graph.antialias = len(self.kappa) <= ANTIALIAS_LIMIT and not self._dragging
         self.graph.set_data(s.t, self.kappa, s.connect)
         self._drawn_arrays = (s.t, self.kappa)
 
