@@ -125,13 +125,11 @@ def _repaint(window) -> None:
         rows.repaint()
 
 
-def _timed_steps(window, widget, start, offsets, event_loop=False, cpu_times=None):
+def _timed_steps(window, widget, start, offsets, event_loop=False):
     """Press at ``start``, then one timed step per offset; release.
 
     A step is the move and a forced repaint, or with ``event_loop`` the move and
     one turn of the event loop (Qt paints what changed and runs deferred work).
-    ``cpu_times``, a list, gets each step's CPU time of this thread too (``time.thread_time``: what
-    other processes on a busy machine take from the step is not in it).
     """
     from PySide6 import QtCore, QtWidgets
 
@@ -153,15 +151,13 @@ def _timed_steps(window, widget, start, offsets, event_loop=False, cpu_times=Non
         while time.perf_counter() - last < 0.012:
             time.sleep(0.0005)
         before = window.curve
-        c0, t0 = time.thread_time(), time.perf_counter()
+        t0 = time.perf_counter()
         drive.move(widget, QtCore.QPoint(start.x() + dx, start.y() + dy))
         if event_loop:
             app.processEvents()
         else:
             _repaint(window)
         times.append(time.perf_counter() - t0)
-        if cpu_times is not None:
-            cpu_times.append(time.thread_time() - c0)
         changed += window.curve is not before
     drive.release(widget, start)
     _settle(15)

@@ -65,17 +65,32 @@ def _repaint(window) -> None:
     window.side_menu.knot_text.viewport().repaint()
 
 
-def _drag(window, steps: int, cpu_times=None):
+def _drag(window, steps: int, cpu_times: list):
+    """The timed drag; ``cpu_times`` gets each step's CPU time of this thread (``time.thread_time``, from the
+    move to the end of the repaint: what other processes take from the step is not in it)."""
+    import time
+
     from ..app import drive
     from . import drag
 
     index = window.curve.n - 3
     start = drive.viewport_point(window.curve_plot, window.curve_view.point_scene_position(index))
-    real, drag._repaint = drag._repaint, _repaint  # the graph's plot is repainted in the basis plot's place
+    moved = [0.0]
+
+    def move(*args, **kwargs):
+        moved[0] = time.thread_time()
+        return real_move(*args, **kwargs)
+
+    def repaint(window):
+        _repaint(window)
+        cpu_times.append(time.thread_time() - moved[0])
+
+    # the graph's plot is repainted in the basis plot's place; a step's CPU time from its move to its repaint
+    (real, drag._repaint), (real_move, drive.move) = (drag._repaint, repaint), (drive.move, move)
     try:
-        return _timed_steps(window, window.curve_plot, start, _circle(steps), cpu_times=cpu_times)
+        return _timed_steps(window, window.curve_plot, start, _circle(steps))
     finally:
-        drag._repaint = real
+        drag._repaint, drive.move = real, real_move
 
 
 def run(n: int = 1000, steps: int = 200, rounds: int = 3) -> dict:
