@@ -167,7 +167,8 @@ def nearest_in_groups(points: np.ndarray, samples: Samples) -> np.ndarray:
     gap = values[nearest_samples(centre, samples)] - centre
     spread = np.hypot(*(points - centre[:, None]).transpose(2, 0, 1)).max(axis=1)
     reach = (np.hypot(gap[:, 0], gap[:, 1]) + 2 * spread) * (1 + 1e-12) + 1e-300  # rounding: never too small
-    level = np.maximum(0, np.ceil(np.log(reach / samples.h0) / np.log(4.0))).astype(int)
+    octaves = (np.log(np.maximum(reach, samples.h0)) - np.log(samples.h0)) / np.log(4.0)  # (no overflow)
+    level = np.minimum(np.ceil(octaves), MAX_LEVEL + 1).astype(int)
     best = np.full(groups * k, -1, dtype=int)
     for lev in np.unique(level):
         own = np.flatnonzero(level == lev)
