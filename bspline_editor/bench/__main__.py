@@ -3,7 +3,8 @@ with ``--import`` the import benchmark (the window's event loop while a large fi
 ``--import-points`` File ▸ Import points… of a large file end to end, or with ``--drawing`` (also beside ``--drag``)
 the drags, pan, zoom and opening of a drawing of many curves, or with ``--erbs`` ERBS sampling against
 the B-spline of the same knots (with ``--erbs --drag`` a blending spline's local-point drag against the
-B-spline's control-point drag), or with ``--length`` what the length readouts add to a drag step."""
+B-spline's control-point drag), or with ``--length`` what the length readouts add to a drag step, or with
+``--joins`` the deviation between two 1000-point curves."""
 
 from __future__ import annotations
 
@@ -21,6 +22,10 @@ def main(argv=None) -> int:
         from . import erbs
 
         return erbs.main([a for a in argv if a != "--erbs"])
+    if "--joins" in argv:
+        from . import joins
+
+        return joins.main([a for a in argv if a != "--joins"])
     if "--import-points" in argv:
         from . import import_points_end_to_end
 

@@ -5,7 +5,9 @@ control point from the joined end dragged, so the first join's label changes at 
 
 Two windows take turns: one with the labels and the curvature graph shown, one with both off.
 ``python -m bspline_editor.bench.joins_drag [--json] [--n 1000] [--steps 200] [--rounds 3]`` prints the
-median and the 95th percentile per step of each and the difference of the p95s (``added_p95_ms``).
+median and the 95th percentile per step of each and the difference of the p95s (``added_p95_ms``), and the
+same of the main thread's CPU time a step (``cpu``: ``time.thread_time``, which what other processes take
+from a step on a busy machine does not reach).
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import json
 import sys
 
 from .drag import _circle, _settle, _stats, _timed_steps
+from .window_settings import own_settings
 
 __all__ = ["main", "run"]
 
@@ -45,6 +48,7 @@ def _window(n: int, shown: bool):
 
     from ..app import MainWindow
 
+    own_settings()  # not the user's settings: their layout would change what is timed
     window = MainWindow()
     window.setAttribute(QtCore.Qt.WidgetAttribute.WA_DontShowOnScreen, True)
     window.resize(1400, 900)
@@ -63,17 +67,32 @@ def _repaint(window) -> None:
     window.side_menu.knot_text.viewport().repaint()
 
 
-def _drag(window, steps: int):
+def _drag(window, steps: int, cpu_times: list):
+    """The timed drag; ``cpu_times`` gets each step's CPU time of this thread (``time.thread_time``, from the
+    move to the end of the repaint: what other processes take from the step is not in it)."""
+    import time
+
     from ..app import drive
     from . import drag
 
     index = window.curve.n - 3
     start = drive.viewport_point(window.curve_plot, window.curve_view.point_scene_position(index))
-    real, drag._repaint = drag._repaint, _repaint  # the graph's plot is repainted in the basis plot's place
+    moved = [0.0]
+
+    def move(*args, **kwargs):
+        moved[0] = time.thread_time()
+        return real_move(*args, **kwargs)
+
+    def repaint(window):
+        _repaint(window)
+        cpu_times.append(time.thread_time() - moved[0])
+
+    # the graph's plot is repainted in the basis plot's place; a step's CPU time from its move to its repaint
+    (real, drag._repaint), (real_move, drive.move) = (drag._repaint, repaint), (drive.move, move)
     try:
         return _timed_steps(window, window.curve_plot, start, _circle(steps))
     finally:
-        drag._repaint = real
+        drag._repaint, drive.move = real, real_move
 
 
 def run(n: int = 1000, steps: int = 200, rounds: int = 3) -> dict:
@@ -81,11 +100,11 @@ def run(n: int = 1000, steps: int = 200, rounds: int = 3) -> dict:
 
     _app = QtWidgets.QApplication.instance() or QtWidgets.QApplication(sys.argv[:1])
     windows = {shown: _window(n, shown) for shown in (True, False)}
-    times = {True: [], False: []}
+    times, cpu = {True: [], False: []}, {True: [], False: []}
     labels = []
     for _ in range(rounds):
         for shown, window in windows.items():
-            step_times, _changed = _drag(window, steps)
+            step_times, _changed = _drag(window, steps, cpu[shown])
             times[shown] += step_times
             window.document.undo()
             _settle()
@@ -95,6 +114,11 @@ def run(n: int = 1000, steps: int = 200, rounds: int = 3) -> dict:
         "n": n, "joins": JOINS, "steps": steps, "rounds": rounds,
         "shown": {"median_ms": on_median, "p95_ms": on_p95}, "off": {"median_ms": off_median, "p95_ms": off_p95},
         "added_p95_ms": on_p95 - off_p95,
+    }  # fmt: skip
+    (cpu_on_median, cpu_on_p95), (cpu_off_median, cpu_off_p95) = _stats(cpu[True]), _stats(cpu[False])
+    result["cpu"] = {
+        "shown": {"median_ms": cpu_on_median, "p95_ms": cpu_on_p95}, "off": {"median_ms": cpu_off_median, "p95_ms": cpu_off_p95},
+        "added_median_ms": cpu_on_median - cpu_off_median, "added_p95_ms": cpu_on_p95 - cpu_off_p95,
     }  # fmt: skip
     result["labels"] = labels[-1]
     for window in windows.values():
@@ -119,6 +143,8 @@ def main(argv=None) -> int:
             s = result[name]
             print(f"  labels and graph {name:5}: median {s['median_ms']:.2f}  p95 {s['p95_ms']:.2f}")
         print(f"  added to the p95: {result['added_p95_ms']:.2f} ms")
+        cpu = result["cpu"]
+        print(f"  main thread's CPU time: added {cpu['added_median_ms']:.2f} ms to the median, {cpu['added_p95_ms']:.2f} ms to the p95")
     return 0
 
 

@@ -128,3 +128,26 @@ def test_a_new_y_range_keeps_the_samples_and_a_new_t_range_plans_them_again(wind
     lo, hi = window.document.curve.domain
     graph.view_box.setXRange(lo, lo + 0.3 * (hi - lo), padding=0.0)
     assert plans and kappa_matches(window)
+
+
+def test_the_fit_quantiles_are_numpys_to_the_bit():
+    from bspline_editor.app.plots.curvature_graph import FIT_QUANTILE, _quantiles
+
+    rng = np.random.default_rng(5)
+    for n in [*range(1, 40), 1994, 4097]:
+        values = rng.standard_cauchy(n)
+        q = (FIT_QUANTILE, 1.0 - FIT_QUANTILE)
+        assert np.array_equal(_quantiles(values, q), np.quantile(values, q))
+
+
+def test_the_graph_line_is_drawn_without_antialiasing_only_while_a_drag_moves_the_curve(window, qtbot):
+    graph = window.curvature_graph
+    click_toggle(window, qtbot)
+    qtbot.waitUntil(lambda: graph.plot_widget.isVisible())
+    settle(window)
+    assert graph.graph.antialias  # (the page's curve: a few hundred samples)
+    start = viewport_point(window.curve_plot, window.curve_view.point_scene_position(3))
+    smooth = []
+    drag(window.curve_plot, start, start + QtCore.QPoint(40, -30), steps=6, during=lambda i: smooth.append(graph.graph.antialias))
+    assert smooth and not any(smooth[1:])  # level of detail while the point moves (the first step starts the drag)
+    assert graph.graph.antialias and kappa_matches(window)  # smooth again at the drag's end, the dragged curve's κ
