@@ -29,7 +29,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtWidgets
 
 from ...colours import ACTIVE_CURVE
 from ...core import LodSampler
