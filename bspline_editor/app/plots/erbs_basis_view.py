@@ -28,7 +28,8 @@ from ...core import erbs_basis
 from ...document import Change
 from ...editing.erbs_drag import ErbsKnotDrag
 from .markers import Markers
-from .palette import KNOT_RED, cosmetic_pen
+from .palette import ANTIALIAS_LIMIT, KNOT_RED, cosmetic_pen
+from .plot_view import cache_still
 from .polylines import Polylines
 
 __all__ = ["ErbsBasisView", "basis_lines", "draw_in_colours"]
@@ -63,6 +64,7 @@ def draw_in_colours(polylines: Polylines, lines: list[tuple[np.ndarray, np.ndarr
         connect = np.ones(len(x), dtype=bool)
         connect[np.cumsum([len(t) for t, _ in mine]) - 1] = False
         polylines.set_line(g, x, y, connect)
+    polylines.antialias = sum(len(t) for t, _ in lines) <= 2 * ANTIALIAS_LIMIT  # all colours together, as the B-spline basis
     polylines.finish()
 
 
@@ -85,6 +87,8 @@ class ErbsBasisView(QtCore.QObject):
             item.setZValue(z)
             item.hide()
             basis_view.add_item(item)
+        basis_view.view_box.sigRangeChanged.connect(self._view_changed)
+        basis_view.view_box.sigResized.connect(self._view_changed)
         self._follow(document.drawing)
         document.subscribe(self._on_change)
 
@@ -129,9 +133,13 @@ class ErbsBasisView(QtCore.QObject):
                 self.view.show_own_title()
             self.drawn = None
             return
-        if erbs is not self.drawn and (
-            self.drawn is None or not np.array_equal(erbs.knots, self.drawn.knots) or erbs.parameters != self.drawn.parameters
-        ):
+        still = self.drawn is not None and (
+            erbs is self.drawn or (np.array_equal(erbs.knots, self.drawn.knots) and erbs.parameters == self.drawn.parameters)
+        )
+        # unchanged functions and knot dots (a local-point or local-curve drag) are blitted from their device
+        # cache, as the B-spline basis during a point drag; a change that reaches them draws them directly
+        cache_still((self.curves, self.knot_dots), still)
+        if not still:
             self.drawn = erbs
             self._draw()
         self.drawn = erbs
@@ -141,6 +149,9 @@ class ErbsBasisView(QtCore.QObject):
             for item in (self.curves, self.knot_dots):
                 item.show()
         self.view.show_title("ERBS basis B<sub>k</sub>(t): B(&omega;) up, 1 &minus; B(&omega;) down, two spans each")
+
+    def _view_changed(self, *args) -> None:
+        cache_still((self.curves, self.knot_dots), False)  # a cache would be rendered anew at every step of a zoom
 
     def _draw(self) -> None:
         draw_in_colours(self.curves, self.functions())

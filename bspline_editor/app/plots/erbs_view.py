@@ -27,7 +27,7 @@ all local control points (a local curve's points may lie far beyond the blend).
 from __future__ import annotations
 
 import numpy as np
-from PySide6 import QtCore
+from PySide6 import QtCore, QtGui
 
 from ...colours import ACTIVE_CURVE, BASIS_COLOURS, lighter
 from ...core import sample_erbs
@@ -35,9 +35,10 @@ from ...core.basis_functions.bernstein import bernstein_matrix
 from ...document import Change
 from ...editing.erbs_drag import LocalCurveDrag, LocalPointDrag
 from ...editing.erbs_moves import knot_points
-from .local_curve_handles import LocalCurveHandle
+from .local_curve_handles import CACHE_KB, LocalCurveHandle
 from .markers import Markers
 from .palette import ANTIALIAS_LIMIT, KNOT_RED, cosmetic_pen
+from .plot_view import cache_still
 from .polylines import Polylines
 
 __all__ = ["ErbsView", "LOCAL_SAMPLES", "SPAN_SAMPLES", "local_curve_points"]
@@ -94,6 +95,7 @@ class ErbsView(QtCore.QObject):
         self.gesture = None
         self.handles: list[LocalCurveHandle] = []  #: one per local curve, at its knot point
         self._placed = None  # the ErbsCurve the handles were placed for
+        self._handles_cached = False  # the handles are drawn from their device cache
         self.drawn = None  #: the ErbsCurve drawn, or None
         self.blend_item = Polylines([cosmetic_pen(ACTIVE_CURVE)])
         self.local_item = Polylines([cosmetic_pen(c) for c in BASIS_COLOURS])
@@ -111,6 +113,8 @@ class ErbsView(QtCore.QObject):
             markers.dragStarted.connect(lambda index, x, y, g=group: self._drag_started(g, index, x, y))
             markers.dragMoved.connect(self._drag_moved)
             markers.dragFinished.connect(self._drag_finished)
+        curve_view.view_box.sigRangeChanged.connect(self._view_changed)
+        curve_view.view_box.sigResized.connect(self._view_changed)
         self._follow(document.drawing)
         document.subscribe(self._on_change)
 
@@ -143,6 +147,17 @@ class ErbsView(QtCore.QObject):
     def _on_change(self, change: Change) -> None:
         if change.kind != "saved":
             self._follow(change.drawing)
+            # the handles are blitted from their device cache: a thousand handles painted one by one cost
+            # some 90 ms a repaint; a drag re-renders only the few it moves or turns (and the hovered one)
+            self._cache_handles(True)
+
+    def _view_changed(self, *args) -> None:
+        self._cache_handles(False)  # a zoom or pan would render every cache anew at every step
+
+    def _cache_handles(self, cached: bool) -> None:
+        if cached != self._handles_cached:
+            self._handles_cached = cached
+            cache_still(self.handles, cached)
 
     def _follow(self, drawing) -> None:
         entry = drawing.entry
@@ -176,6 +191,7 @@ class ErbsView(QtCore.QObject):
             handle.setZValue(self._handle_z)  # over the local curves' items; a nearer control point takes a press
             handle.competitor = self._point_distance
             handle.setVisible(self.shown)
+            cache_still([handle], self._handles_cached)
             handle.dragStarted.connect(self._handle_started)
             handle.dragMoved.connect(self._drag_moved)
             handle.dragFinished.connect(self._drag_finished)
@@ -183,6 +199,11 @@ class ErbsView(QtCore.QObject):
             self.handles.append(handle)
         while len(self.handles) > count:
             self.view.plot_widget.removeItem(self.handles.pop())
+        # room in Qt's pixmap cache (10 MB by default) for every handle's device cache, or they evict each other
+        ratio = self.view.plot_widget.devicePixelRatioF()
+        needed = int(10240 + count * CACHE_KB * ratio * ratio)
+        if QtGui.QPixmapCache.cacheLimit() < needed:
+            QtGui.QPixmapCache.setCacheLimit(needed)
         old, self._placed = self._placed, erbs
         if old is None or len(old.local_curves) != count or old.knots.shape != erbs.knots.shape:
             changed = np.arange(count)

@@ -28,10 +28,12 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6 import QtCore, QtGui
 
-__all__ = ["LocalCurveHandle", "TIP"]
+__all__ = ["CACHE_KB", "LocalCurveHandle", "TIP"]
 
 #: The arms' lengths (pixels) and the parts' size and pick radius.
 TURN_ARM, SCALE_ARM, SIZE, PICK = 30.0, 20.0, 7.0, 6.0
+#: Kilobytes of the device cache of one handle (its bounding square, 32-bit pixels, at a device pixel ratio of 1).
+CACHE_KB = 4 * (2 * (TURN_ARM + PICK + 2.0) + 2) ** 2 / 1024
 #: Half the side of the open square round the knot point (pixels): it is grabbed on its outline.
 FRAME = 7.0
 #: The tooltip of every handle.
@@ -60,6 +62,7 @@ class LocalCurveHandle(pg.GraphicsObject):
         self._hover: str | None = None
         self._direction = (1.0, 0.0)  # the tangent on the screen (y down)
         self._parts = None  # the parts in item coordinates, for the current view
+        self._outline = None  # (bounding rect, shape) in item coordinates, for the current view
         #: ``competitor(scene_pos)``: how far (pixels) the nearest item that a press there could also take is;
         #: the handle takes the press only when one of its parts is nearer
         self.competitor = None
@@ -128,7 +131,7 @@ class LocalCurveHandle(pg.GraphicsObject):
 
     def _changed(self) -> None:
         self.prepareGeometryChange()
-        self._parts = None
+        self._parts = self._outline = None
         self.update()
 
     def viewTransformChanged(self):
@@ -138,29 +141,34 @@ class LocalCurveHandle(pg.GraphicsObject):
 
     # -- drawing (in pixels: the painter's transform put aside) ---------------
     def boundingRect(self) -> QtCore.QRectF:
-        dt = self.deviceTransform_()
-        inverse, ok = (None, False) if dt is None else dt.inverted()
-        if not ok:
-            return QtCore.QRectF()
-        r = TURN_ARM + PICK + 2.0
-        origin = dt.map(QtCore.QPointF(0.0, 0.0))
-        return inverse.mapRect(QtCore.QRectF(origin.x() - r, origin.y() - r, 2 * r, 2 * r))
+        return self._outlines()[0]
 
     def shape(self) -> QtGui.QPainterPath:
         """The parts only (with a pick margin): a press elsewhere goes on to the items below."""
+        return self._outlines()[1]
+
+    def _outlines(self) -> tuple[QtCore.QRectF, QtGui.QPainterPath]:
+        """The bounding rect and the shape in item coordinates, kept until the view's transform or the arm's
+        direction changes (Qt asks for them at every repaint and hover search: a thousand handles would
+        map them through the device transform thousands of times a frame)."""
+        if self._outline is not None:
+            return self._outline
         dt = self.deviceTransform_()
         inverse, ok = (None, False) if dt is None else dt.inverted()
+        if not ok:
+            return QtCore.QRectF(), QtGui.QPainterPath()  # no view yet: nothing kept
+        origin = dt.map(QtCore.QPointF(0.0, 0.0))
+        r = TURN_ARM + PICK + 2.0
+        rect = inverse.mapRect(QtCore.QRectF(origin.x() - r, origin.y() - r, 2 * r, 2 * r))
         path = QtGui.QPainterPath()
-        if ok:
-            origin = dt.map(QtCore.QPointF(0.0, 0.0))
-            for kind, offset in self.part_offsets().items():
-                if kind == "move":
-                    r = FRAME + PICK / 2
-                    path.addRect(QtCore.QRectF(origin.x() - r, origin.y() - r, 2 * r, 2 * r))
-                else:
-                    path.addEllipse(origin + offset, PICK, PICK)
-            path = inverse.map(path)
-        return path
+        for kind, offset in self.part_offsets().items():
+            if kind == "move":
+                r = FRAME + PICK / 2
+                path.addRect(QtCore.QRectF(origin.x() - r, origin.y() - r, 2 * r, 2 * r))
+            else:
+                path.addEllipse(origin + offset, PICK, PICK)
+        self._outline = rect, inverse.map(path)
+        return self._outline
 
     def paint(self, painter, option, widget=None):
         origin = painter.transform().map(QtCore.QPointF(0.0, 0.0))

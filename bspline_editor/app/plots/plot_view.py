@@ -36,7 +36,16 @@ from ...core.sampling.level_of_detail import Plan, apply_plan
 from ...document import Change, Document
 from .style import book_plot, set_title
 
-__all__ = ["PlotView"]
+__all__ = ["PlotView", "cache_still"]
+
+
+def cache_still(items, still: bool) -> None:
+    """Draw ``items`` from their device cache if ``still`` (a change left them as they are), else directly."""
+    modes = QtWidgets.QGraphicsItem.CacheMode
+    mode = modes.DeviceCoordinateCache if still else modes.NoCache
+    for item in items:
+        if item.cacheMode() != mode:
+            item.setCacheMode(mode)
 
 
 class PlotView(QtCore.QObject):
@@ -124,11 +133,7 @@ class PlotView(QtCore.QObject):
 
     def _cache_still(self, still: bool) -> None:
         """Draw :attr:`still_items` from their device cache if ``still``, else directly."""
-        modes = QtWidgets.QGraphicsItem.CacheMode
-        mode = modes.DeviceCoordinateCache if still else modes.NoCache
-        for item in self.still_items:
-            if item.cacheMode() != mode:
-                item.setCacheMode(mode)
+        cache_still(self.still_items, still)
 
     def _redraw_all(self) -> None:
         raise NotImplementedError

@@ -1,0 +1,65 @@
+"""What a drag of a blending spline leaves as it is is blitted from its device cache, not painted again at
+every move: a local-point drag leaves the ERBS basis (its functions and knot dots) and the other local curves'
+handles; a knot drag changes the functions, so they are drawn directly. The picture from the cache is the one
+the items paint themselves."""
+
+import numpy as np
+import pytest
+from PySide6 import QtCore, QtWidgets
+
+from bspline_editor.app.drive import move, pause, press, release, settle, viewport_point
+from bspline_editor.app.plots.polylines import Polylines
+from test_plots_drag import _drawn_the_same_without_cache
+from test_window_erbs_views import lonely_point
+
+CACHED = QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache
+
+
+@pytest.fixture
+def blend_window(make_window):
+    w = make_window(size=(1300, 900), active=True)
+    w.erbs_actions.make_erbs(3)
+    settle(w)
+    return w
+
+
+def test_a_local_point_drag_does_not_paint_the_erbs_basis_again(blend_window, monkeypatch):
+    w = blend_window
+    basis = w.erbs_basis_view
+    items = (basis.curves, basis.knot_dots)
+    painted = []
+    paint = Polylines.paint
+
+    def counting(item, *args):
+        painted.append(item)
+        return paint(item, *args)
+
+    monkeypatch.setattr(Polylines, "paint", counting)
+    erbs = w.document.drawing.entry.erbs
+    j = 4
+    start = viewport_point(w.curve_plot, w.erbs_view.local_point_scene_position(j, lonely_point(erbs, j)))
+    press(w.curve_plot, start)
+    for step, dx in enumerate((4, 10, 20, 30, 40)):
+        pause(15)
+        move(w.curve_plot, QtCore.QPoint(start.x() + dx, start.y() - dx // 2))
+        w.basis_plot.viewport().repaint()
+        if step == 1:
+            painted.clear()  # the first moves render the caches
+    assert w.document.drawing.entry.erbs is not erbs  # the drag is live
+    assert all(item.cacheMode() == CACHED for item in items)
+    assert not any(item is basis.curves for item in painted)  # blitted, not painted
+    assert all(handle.cacheMode() == CACHED for handle in w.erbs_view.handles)
+    assert _drawn_the_same_without_cache(w.basis_plot, items)
+    assert _drawn_the_same_without_cache(w.curve_plot, w.erbs_view.handles)
+    release(w.curve_plot, QtCore.QPoint(start.x() + 40, start.y() - 20))
+    settle(w)
+    # a knot drag moves the functions: drawn directly
+    start = viewport_point(w.basis_plot, basis.knot_scene_position(3))
+    knots = w.document.drawing.entry.erbs.domain_knots.copy()
+    press(w.basis_plot, start)
+    for dx in (3, 6, 10, 14):
+        pause(15)
+        move(w.basis_plot, QtCore.QPoint(start.x() + dx, start.y()))
+    assert not np.array_equal(w.document.drawing.entry.erbs.domain_knots, knots)
+    assert not any(item.cacheMode() == CACHED for item in items)
+    release(w.basis_plot, QtCore.QPoint(start.x() + 14, start.y()))
