@@ -35,17 +35,19 @@ from ...core.basis_functions.bernstein import bernstein_matrix
 from ...document import Change
 from ...editing.erbs_drag import LocalCurveDrag, LocalPointDrag
 from ...editing.erbs_moves import knot_points
+from .chunked_items import ChunkedLines, joined
 from .local_curve_handles import CACHE_KB, LocalCurveHandle
 from .markers import Markers
 from .palette import ANTIALIAS_LIMIT, KNOT_RED, cosmetic_pen
 from .plot_view import cache_still
-from .polylines import Polylines
 
 __all__ = ["ErbsView", "LOCAL_SAMPLES", "SPAN_SAMPLES", "local_curve_points"]
 
 #: Samples of the blend per span, and of each local curve over its interval.
 SPAN_SAMPLES = 48
 LOCAL_SAMPLES = 64
+#: Spans of the blend, and local curves, drawn by one item: a drag rebuilds and repaints one or two of them.
+CHUNK = 32
 _GROUPS = len(BASIS_COLOURS)
 
 
@@ -67,21 +69,24 @@ def local_curve_points(erbs, samples: int = LOCAL_SAMPLES) -> np.ndarray:
     return out
 
 
-def _joined(parts: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """Polylines ``parts`` as one array and a connect array broken between them."""
-    if not parts:
-        return np.zeros((0, 2)), np.zeros(0, dtype=bool)
-    xy = np.concatenate(parts)
-    connect = np.ones(len(xy), dtype=bool)
-    connect[np.cumsum([len(p) for p in parts]) - 1] = False
-    return xy, connect
-
-
 def _owners(curves: np.ndarray, counts: np.ndarray) -> np.ndarray:
     """``(sum(counts), 2)``: ``(j, i)`` for every point ``i`` of every curve ``j`` of ``curves``, in order."""
     total = int(counts.sum())
     begin = np.repeat(np.cumsum(counts) - counts, counts)
     return np.column_stack([np.repeat(curves, counts), np.arange(total) - begin]).astype(int)
+
+
+class _Polygons:
+    """The control polygons of ``curves`` as a sequence, each fetched when asked (a drag asks for a few)."""
+
+    def __init__(self, curves):
+        self.curves = curves
+
+    def __len__(self) -> int:
+        return len(self.curves)
+
+    def __getitem__(self, j: int) -> np.ndarray:
+        return self.curves[j].points
 
 
 class ErbsView(QtCore.QObject):
@@ -97,18 +102,22 @@ class ErbsView(QtCore.QObject):
         self._placed = None  # the ErbsCurve the handles were placed for
         self._handles_cached = False  # the handles are drawn from their device cache
         self.drawn = None  #: the ErbsCurve drawn, or None
-        self.blend_item = Polylines([cosmetic_pen(ACTIVE_CURVE)])
-        self.local_item = Polylines([cosmetic_pen(c) for c in BASIS_COLOURS])
-        self.polygon_item = Polylines([cosmetic_pen(lighter(c, 0.35), style=QtCore.Qt.PenStyle.DashLine) for c in BASIS_COLOURS])
+        self._samples = np.zeros((0, SPAN_SAMPLES, 2))  # the blend drawn, span by span
+        dashed = [cosmetic_pen(lighter(c, 0.35), style=QtCore.Qt.PenStyle.DashLine) for c in BASIS_COLOURS]
+        # over the B-spline items (hidden meanwhile), under the selection ring
+        self.polygon_chunks = ChunkedLines(curve_view, dashed, 3.5, CHUNK)
+        self.local_chunks = ChunkedLines(curve_view, [cosmetic_pen(c) for c in BASIS_COLOURS], 3.51, CHUNK)
+        self.blend_chunks = ChunkedLines(curve_view, [cosmetic_pen(ACTIVE_CURVE)], 3.52, CHUNK, continuous=True)
+        self._chunks = (self.polygon_chunks, self.local_chunks, self.blend_chunks)
         self.knot_markers = Markers("o", 8, brush=KNOT_RED)
         self.point_markers = [Markers("s", 9, brush=c, pen="k", draggable=True) for c in BASIS_COLOURS]
         self._owners: list[np.ndarray] = [np.zeros((0, 2), dtype=int)] * _GROUPS  # (j, i) of each marker
-        items = [self.polygon_item, self.local_item, self.blend_item, self.knot_markers, *self.point_markers]
-        for z, item in enumerate(items):
-            item.setZValue(3.5 + 0.01 * z)  # over the B-spline items (hidden meanwhile), under the selection ring
+        items = [self.knot_markers, *self.point_markers]
+        for z, item in enumerate(items, start=3):
+            item.setZValue(3.5 + 0.01 * z)
             item.hide()
             curve_view.add_item(item)
-        self._handle_z = 3.5 + 0.01 * len(items)  # the handles over all of them
+        self._handle_z = 3.5 + 0.01 * (len(items) + 3)  # the handles over all of them
         for group, markers in enumerate(self.point_markers):
             markers.dragStarted.connect(lambda index, x, y, g=group: self._drag_started(g, index, x, y))
             markers.dragMoved.connect(self._drag_moved)
@@ -121,7 +130,7 @@ class ErbsView(QtCore.QObject):
     # -- public -------------------------------------------------------------
     @property
     def shown(self) -> bool:
-        return self.blend_item.isVisible()
+        return self.blend_chunks.visible
 
     def fit(self) -> None:
         """Fit the view to the blend and every local control point (a local curve reaches beyond the blend)."""
@@ -140,8 +149,7 @@ class ErbsView(QtCore.QObject):
 
     def blend_samples(self) -> np.ndarray:
         """The drawn samples of the blend, ``(S, SPAN_SAMPLES, 2)`` (span by span)."""
-        x, y = self.blend_item.line(0)
-        return np.column_stack([x, y]).reshape(-1, SPAN_SAMPLES, 2)
+        return self._samples
 
     # -- document -> plot ---------------------------------------------------
     def _on_change(self, change: Change) -> None:
@@ -153,6 +161,8 @@ class ErbsView(QtCore.QObject):
 
     def _view_changed(self, *args) -> None:
         self._cache_handles(False)  # a zoom or pan would render every cache anew at every step
+        for chunks in self._chunks:
+            chunks.uncache()
 
     def _cache_handles(self, cached: bool) -> None:
         if cached != self._handles_cached:
@@ -178,7 +188,9 @@ class ErbsView(QtCore.QObject):
                              "local curves c<sub>k</sub> in colour; red: c(t<sub>k</sub>)")  # fmt: skip
 
     def _set_shown(self, shown: bool) -> None:
-        for item in (self.polygon_item, self.local_item, self.blend_item, self.knot_markers, *self.point_markers, *self.handles):
+        for chunks in self._chunks:
+            chunks.set_visible(shown)
+        for item in (self.knot_markers, *self.point_markers, *self.handles):
             item.setVisible(shown)
 
     def _place_handles(self, erbs) -> None:
@@ -199,9 +211,12 @@ class ErbsView(QtCore.QObject):
             self.handles.append(handle)
         while len(self.handles) > count:
             self.view.plot_widget.removeItem(self.handles.pop())
-        # room in Qt's pixmap cache (10 MB by default) for every handle's device cache, or they evict each other
+        # room in Qt's pixmap cache (10 MB by default) for every handle's device cache and the chunks' of the
+        # blend, the local curves and their polygons (about the plot's area each), or they evict each other
         ratio = self.view.plot_widget.devicePixelRatioF()
-        needed = int(10240 + count * CACHE_KB * ratio * ratio)
+        viewport = self.view.plot_widget.viewport()
+        area_kb = 4 * viewport.width() * viewport.height() / 1024
+        needed = int(10240 + (count * CACHE_KB + 3 * area_kb) * ratio * ratio)
         if QtGui.QPixmapCache.cacheLimit() < needed:
             QtGui.QPixmapCache.setCacheLimit(needed)
         old, self._placed = self._placed, erbs
@@ -217,34 +232,38 @@ class ErbsView(QtCore.QObject):
                 self.handles[j].place(p, d)
 
     def _draw(self, erbs) -> None:
-        """Draw ``erbs``; of the local curves only the groups (colours) of those that changed since the last one."""
+        """Draw ``erbs``; of the blend only the items of the spans whose samples changed since the last one,
+        of the local curves only the items and colour groups of those that are other objects."""
         old, self.drawn = self.drawn, erbs
         curves = erbs.local_curves
-        groups = range(_GROUPS)
+        changed = None
         if old is not None and len(old.local_curves) == len(curves):  # e.g. a drag: one local curve is another
             changed = [j for j, (a, b) in enumerate(zip(old.local_curves, curves)) if a is not b]
-            groups = sorted({j % _GROUPS for j in changed})
-        samples = sample_erbs(erbs, SPAN_SAMPLES).flat_xy()
-        self.blend_item.antialias = len(samples) <= ANTIALIAS_LIMIT
-        self.blend_item.set_line(0, samples[:, 0], samples[:, 1])
-        self.blend_item.finish()
-        at = samples[::SPAN_SAMPLES] if erbs.closed else np.vstack([samples[::SPAN_SAMPLES], samples[-1:]])  # c(t_k)
+        samples = sample_erbs(erbs, SPAN_SAMPLES).flat_xy().reshape(-1, SPAN_SAMPLES, 2)
+        spans = None
+        if changed is not None and samples.shape == self._samples.shape:  # the same parameters: bit for bit elsewhere
+            spans = np.flatnonzero((samples != self._samples).any(axis=(1, 2)))
+        self._samples = samples
+        self.blend_chunks.antialias = samples.size <= 2 * ANTIALIAS_LIMIT
+        if spans is None or spans.size:
+            self.blend_chunks.draw(samples, np.zeros(len(samples), dtype=int), spans)
+        flat = samples.reshape(-1, 2)
+        at = flat[::SPAN_SAMPLES] if erbs.closed else np.vstack([flat[::SPAN_SAMPLES], flat[-1:]])  # c(t_k)
         self.knot_markers.set_positions(at[:, 0], at[:, 1])
         self._place_handles(erbs)
-        if not groups:
+        if changed is not None and not changed:
             return
         lines = local_curve_points(erbs)
-        self.local_item.antialias = self.polygon_item.antialias = lines.size <= ANTIALIAS_LIMIT
+        colours = np.arange(len(curves)) % _GROUPS
+        self.local_chunks.antialias = self.polygon_chunks.antialias = lines.size <= ANTIALIAS_LIMIT
+        self.local_chunks.draw(lines, colours, changed)
+        self.polygon_chunks.draw(_Polygons(curves), colours, changed)
+        groups = range(_GROUPS) if changed is None else sorted({j % _GROUPS for j in changed})
         for group in groups:
             mine = range(group, len(curves), _GROUPS)
-            xy, connect = _joined([lines[j] for j in mine])
-            self.local_item.set_line(group, xy[:, 0], xy[:, 1], connect)
-            xy, connect = _joined([curves[j].points for j in mine])
-            self.polygon_item.set_line(group, xy[:, 0], xy[:, 1], connect)
+            xy, _ = joined([curves[j].points for j in mine])
             self.point_markers[group].set_positions(xy[:, 0], xy[:, 1])
             self._owners[group] = _owners(np.asarray(mine), np.array([curves[j].n for j in mine], dtype=int))
-        self.local_item.finish()
-        self.polygon_item.finish()
 
     # -- mouse -> gesture -----------------------------------------------------
     def _drag_started(self, group: int, index: int, x: float, y: float) -> None:
