@@ -36,6 +36,7 @@ class ChunkedLines:
         self.size = int(size)
         self.continuous = continuous
         self.items: list[Polylines] = []
+        self._cached: list[bool] = []  # which items are drawn from their device cache (asking Qt costs more)
         self.visible = False
         self.antialias = True
 
@@ -46,7 +47,13 @@ class ChunkedLines:
 
     def uncache(self) -> None:
         """Every item drawn directly (a zoom would render the caches anew at every step)."""
-        cache_still(self.items, False)
+        self._cache(range(len(self.items)), False)
+
+    def _cache(self, chunks, cached: bool) -> None:
+        turn = [c for c in chunks if self._cached[c] != cached]
+        for c in turn:
+            self._cached[c] = cached
+        cache_still([self.items[c] for c in turn], cached)
 
     def draw(self, lines, pens_of, changed=None) -> None:
         """Draw the pieces ``lines`` (``lines[j]`` a ``(P_j, 2)`` array) in pens ``pens_of``; only the items
@@ -58,8 +65,10 @@ class ChunkedLines:
             item.setVisible(self.visible)
             self.view.add_item(item)
             self.items.append(item)
+            self._cached.append(False)
         while len(self.items) > count:
             self.view.plot_widget.removeItem(self.items.pop())
+            self._cached.pop()
         pens_of = np.asarray(pens_of)
         every = range(len(self.pens))
         if changed is None:
@@ -68,7 +77,7 @@ class ChunkedLines:
             redo = {}  # the items that change and, in each, the pens (lines) of the pieces that changed
             for j in changed:
                 redo.setdefault(int(j) // self.size, set()).add(int(pens_of[j]))
-            cache_still([item for c, item in enumerate(self.items) if c not in redo], True)
+            self._cache([c for c in range(count) if c not in redo], True)
         for c, pens in redo.items():  # a loop over the items that change, each a few lines
             item = self.items[c]
             item.antialias = self.antialias
@@ -84,4 +93,4 @@ class ChunkedLines:
                     xy, connect = joined(mine)
                     item.set_line(g, xy[:, 0], xy[:, 1], connect)
             item.finish()
-            cache_still([item], False)
+        self._cache(redo, False)
