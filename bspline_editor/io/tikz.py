@@ -145,12 +145,12 @@ def _curve_picture(curve: Curve, pieces: np.ndarray, lines: bool, others=()) -> 
     def page(p):
         return (np.asarray(p, dtype=float) - lo) * scale
 
-    def path(pieces):
-        return _bezier_path(page(pieces.reshape(-1, 2)).reshape(pieces.shape), lines, False)
+    def path(pieces, straight):
+        return _bezier_path(page(pieces.reshape(-1, 2)).reshape(pieces.shape), straight, False)
 
     polygon = " -- ".join(_xy(p) for p in page(curve.points)) + (" -- cycle" if curve.closed else "")
     drawn_others = "".join(
-        f"  \\draw[othercurve, curve{k}] {_bezier_path(page(q.reshape(-1, 2)).reshape(q.shape), straight, False)};\n"
+        f"  \\draw[othercurve, curve{k}] {path(q, straight)};\n"
         for q, straight, k, _ in others
     )
     points = "\n".join(f"  \\node[controlpoint] at {_xy(p)} {{}};" for p in page(curve.points))
@@ -164,7 +164,7 @@ def _curve_picture(curve: Curve, pieces: np.ndarray, lines: bool, others=()) -> 
         "    knotmarker/.style={circle, fill=knotred, inner sep=0pt, minimum size=3pt}]\n"
         f"{drawn_others}"
         f"  \\draw[polygon] {polygon};\n"
-        f"  \\draw[curve] {path(pieces)};\n"
+        f"  \\draw[curve] {path(pieces, lines)};\n"
         f"{points}\n{knots}\n"
         "\\end{tikzpicture}"
     )
