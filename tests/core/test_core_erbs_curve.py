@@ -227,6 +227,28 @@ def test_random_knots_and_counts_build_a_curve_or_raise_value_error(knots, count
     assert np.all(np.isfinite(erbs.evaluate(np.linspace(lo, hi, 7), 3)))
 
 
+@pytest.mark.parametrize(
+    "knots",
+    [
+        [-1.0, 0.0, 9.036771805713528e-167, 1.0, 1.5, 2.0, 3.0, 4.0, 4.0],  # found by the test above, in CI
+        [0.0, 0.0, 1.9554088237410337e-126, 0.5, 1.0, 1.5, 2.0, 3.0, 3.0],  # the same
+        [0.0, 0.0, 1e-200, 2e-200, 3e-200, 4e-200, 5e-200, 6e-200, 6e-200],  # a whole domain too short to resolve
+        [0.0, 1e6, 1e6 + 1e-6, 1e6 + 1.0, 1e6 + 2.0, 1e6 + 3.0, 1e6 + 4.0, 1e6 + 5.0, 1e6 + 6.0],  # far from 0
+    ],
+)
+def test_knots_repeated_to_rounding_are_refused_by_name(knots):
+    """Their third derivative would be 1/dt^3 = inf: a knot closer than 1e-9 max(1, |t|) is a repeated one."""
+    with pytest.raises(ValueError, match=r"knots \d+ and \d+ are .* apart, closer than"):
+        ErbsCurve(knots, _curves(7))
+
+
+def test_the_shortest_interval_allowed_evaluates_every_derivative_finitely():
+    knots = [0.0, 0.0, 1e-9, 0.2, 0.4, 0.6, 0.8, 1.0, 1.0]
+    erbs = ErbsCurve(knots, _curves(7))
+    assert np.all(np.isfinite(erbs.evaluate(np.linspace(0.0, 1.0, 13), 3)))
+    assert np.all(np.isfinite(erbs.evaluate(np.linspace(0.0, 1e-9, 5), 3)))
+
+
 def test_a_rational_local_curve_goes_through_its_own_evaluation():
     erbs = _random_erbs(9)
     quarter = Curve([[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], 2, [0, 0, 0, 1, 1, 1], weights=[1.0, 2**-0.5, 1.0])

@@ -27,6 +27,11 @@ __all__ = ["ErbsCurve"]
 #: How far (relative to the period) a closed curve's outer knots may be from their periodic values.
 PERIODIC_TOLERANCE = 1e-12
 
+#: The shortest domain interval, as a fraction of ``max(1, largest |knot|)``. ``B(w)`` with
+#: ``w = (t - t_k) / dt`` resolves ``dt`` only to the rounding of ``t`` (about 1e-16 |t|), and the
+#: ``r``-th derivative scales as ``dt^-r``: a shorter interval is a knot repeated to rounding.
+MIN_INTERVAL = 1e-9
+
 
 def _check_knots(knots, closed: bool) -> np.ndarray:
     try:
@@ -52,6 +57,13 @@ def _check_knots(knots, closed: bool) -> np.ndarray:
         i = int(np.flatnonzero(inner <= 0)[0]) + 1
         raise ValueError(
             f"the domain knots knots[1:-1] must be strictly increasing, knot {i + 1} = {k[i + 1]} repeats knot {i}"
+        )
+    shortest = MIN_INTERVAL * max(1.0, float(np.abs(k).max()))
+    if np.any(inner < shortest):
+        i = int(np.flatnonzero(inner < shortest)[0]) + 1
+        raise ValueError(
+            f"knots {i} and {i + 1} are {inner[i - 1]:.3g} apart, closer than the {shortest:.3g} "
+            f"({MIN_INTERVAL:g} of max(1, largest |knot|)) that a domain interval needs"
         )
     if closed:
         n = k.size - 2
