@@ -141,9 +141,19 @@ def test_bad_parameters_t_are_refused(t, message):
         erbs_basis(t)
 
 
-def test_a_kernel_too_flat_to_tabulate_is_refused_not_hung():
-    with pytest.raises(ValueError, match="too steep to tabulate"):
-        erbs_basis([0.5], alpha=0.3)
+@pytest.mark.parametrize(
+    "kwargs, why",
+    [
+        ({"alpha": 0.3}, "a cusp at lam"),  # alpha (1 + gamma) = 0.6
+        ({"alpha": 0.4}, "a cusp at lam"),
+        ({"gamma": 0.103}, "at 1e-12 from t = 1: it falls to 0 only within rounding"),  # phi(1 - 1e-15) = 4e-7
+        ({"gamma": 0.05, "lam": 0.2}, "at 1e-12 from t = 1"),
+    ],
+)
+def test_a_kernel_too_flat_to_tabulate_is_refused_not_hung_and_says_why(kwargs, why):
+    with pytest.raises(ValueError, match="too steep to tabulate") as caught:
+        erbs_basis([0.5], **kwargs)
+    assert why in str(caught.value)
 
 
 _NOT_FINITE = st.sampled_from([math.nan, math.inf, -math.inf])

@@ -17,9 +17,12 @@ adds it up (below ``4e-15`` for the parameter sets of the tests), and measured a
 Clenshaw–Curtis-type quadrature on a fixed, parameter-dependent panel layout (Trefethen,
 *Approximation Theory and Approximation Practice*, ch. 19); near 0 and 1, where ``phi``
 has an essential zero, the bisection stops as soon as ``phi`` is small enough. A kernel
-that needs more than 4096 panels (seen for ``alpha (1 + gamma) < 1`` with a small
-``alpha``, e.g. ``alpha = 0.3``: a cusp at ``lam`` and a very flat zero at the ends) is
-refused with a ``ValueError`` rather than tabulated slowly.
+that needs more than 4096 panels is refused with a ``ValueError`` rather than tabulated
+slowly. Two kinds are seen: ``alpha (1 + gamma) < 1`` with a small ``alpha`` (e.g.
+``alpha = 0.3`` or ``0.4`` at ``gamma = 1``: a cusp at ``lam``), and a small positive
+``gamma`` (about ``0 < gamma < 0.3`` at ``alpha = beta = 1``), whose zero at ``t = 1`` is so
+flat that ``phi`` is still ``4e-7`` at ``1 - 1e-15``: in floating point it jumps to 0 at
+the end. The message says which of the two it is.
 
 The derivatives are closed-form: ``B' = phi / S``, ``B'' = phi' / S``,
 ``B''' = phi'' / S`` with ``S = int_0^1 phi`` (:mod:`.phi`). Outside ``[0, 1]`` the
@@ -95,6 +98,19 @@ class ErbsTable(NamedTuple):
     error: float
 
 
+def _untabulable(phi, panels: int, gamma: float) -> str:
+    """The message for a kernel the table refuses: which end of the kernel is to blame (module docstring)."""
+    ends = phi(np.array([1e-12, 1.0 - 1e-12]))
+    if np.max(ends) > 1e-30:
+        side = "1" if ends[1] >= ends[0] else "0"
+        why = f"phi is still {np.max(ends):.2g} at 1e-12 from t = {side}: it falls to 0 only within rounding"
+        if gamma > 0 and side == "1":
+            why += " (a gamma of about 0.3 or more steepens it; gamma = 0 leaves phi(1) above 0)"
+    else:
+        why = "phi has a cusp at lam too sharp for the table (alpha (1 + gamma) below 1; a larger alpha smooths it)"
+    return f"the ERBS kernel with these parameters is too steep to tabulate ({panels} panels): {why}"
+
+
 @lru_cache(maxsize=64)
 def _table(alpha: float, beta: float, gamma: float, lam: float) -> ErbsTable:
     def phi(t):
@@ -118,7 +134,7 @@ def _table(alpha: float, beta: float, gamma: float, lam: float) -> ErbsTable:
         floor = _NOISE * size.max(axis=1)
         ok = (err <= np.maximum(tol, floor)) | (depth == MAX_DEPTH)
         if len(left) > _MAX_PANELS:  # e.g. alpha = 0.3: an essential zero too flat for a table
-            raise ValueError(f"the ERBS kernel with these parameters is too steep to tabulate ({len(left)} panels)")
+            raise ValueError(_untabulable(phi, len(left), gamma))
         done_a.append(left[ok])
         done_b.append(right[ok])
         done_c.append(c[ok])
