@@ -4,11 +4,15 @@ One gesture, one undo step (see :mod:`.gestures`): made at the press, ``move(..)
 mouse move, ``finish()`` on release; Esc's ``cancel()`` puts the curve back.
 
 * :class:`LocalPointDrag` ``(document, j, i, press)``: point ``i`` of local curve ``j`` keeps its
-  offset from where it was grabbed and stops at the editor's coordinate limit;
+  offset from where it was grabbed (on the grid's nearest crossing when points snap) and stops at
+  the editor's coordinate limit;
 * :class:`LocalCurveDrag` ``(document, j, kind, press)``: the whole local curve ``j`` moved, turned
   or scaled about its knot point (``kind``; the rule is :mod:`.erbs_moves`);
 * :class:`ErbsKnotDrag` ``(document, k, press_t)``: domain knot ``k`` between its neighbours
-  (:func:`~.erbs_moves.moved_erbs_knot`).
+  (:func:`~.erbs_moves.moved_erbs_knot`), on the nearest multiple of the knot step when knots snap
+  (or as near it as the neighbours allow).
+
+``snap`` is the views' :class:`~.snapping.Snapping` (or ``None``), as for a B-spline's drags.
 
 The first two change only local curve ``j``, so the blend changes only on the two spans
 around its knot (:meth:`~bspline_editor.core.ErbsCurve.with_local_curve`). The previews change
@@ -26,6 +30,7 @@ from ..core.erbs.approximation import updated_bspline
 from .erbs_moves import erbs_knot_range, knot_point, local_curve_transform, moved_erbs_knot, transformed_local_curve
 from .gestures import Gesture
 from .limits import clamp_position
+from .snapping import Snapping, nearest_multiple
 
 __all__ = ["ErbsGesture", "active_erbs", "ErbsKnotDrag", "LocalCurveDrag", "LocalPointDrag"]
 
@@ -79,11 +84,15 @@ class LocalPointDrag(ErbsGesture):
         self.press = np.asarray(press, dtype=float)
         super().__init__(document, f"Move point {self.i} of local curve {self.j}")
 
-    def move(self, xy) -> None:
-        """The mouse at ``xy``: the point moved by ``xy - press`` from where it was at the press."""
+    def move(self, xy, snap: Snapping | None = None) -> None:
+        """The mouse at ``xy``: the point moved by ``xy - press`` from where it was at the press
+        (with ``snap``, to the grid's nearest crossing)."""
         if not self.active:
             return
-        position = clamp_position(self.start_point + (np.asarray(xy, dtype=float) - self.press))
+        position = self.start_point + (np.asarray(xy, dtype=float) - self.press)
+        if snap is not None and np.isfinite(position).all():
+            position = snap.point(position)
+        position = clamp_position(position)
         if not np.isfinite(position).all():
             return
         try:
@@ -142,11 +151,15 @@ class ErbsKnotDrag(ErbsGesture):
         self.press_t = float(press_t)
         super().__init__(document, f"Move knot {self.k} of the blending spline")
 
-    def move(self, t: float) -> None:
-        """The mouse at ``t``: the knot moved by ``t - press_t`` from where it was, kept between its neighbours."""
+    def move(self, t: float, snap: Snapping | None = None) -> None:
+        """The mouse at ``t``: the knot moved by ``t - press_t`` from where it was, kept between its neighbours
+        (with ``snap`` and a knot step, on the nearest multiple of the step, or as near it as they allow)."""
         if not self.active:
             return
+        target = self.start_value + (float(t) - self.press_t)
+        if snap is not None and snap.knot_step is not None and np.isfinite(target):
+            target = nearest_multiple(target, snap.knot_step)  # clamped between the neighbours below, as a B-spline's
         try:
-            self._preview(moved_erbs_knot(self.start_erbs, self.k, self.start_value + (float(t) - self.press_t)))
+            self._preview(moved_erbs_knot(self.start_erbs, self.k, target))
         except ValueError:
             return

@@ -52,3 +52,14 @@ def make_window(qtbot):
 def window(make_window):
     """The editor window on the page's curve, 1200 x 800."""
     return make_window()
+
+
+@pytest.fixture
+def blend_window(make_window):
+    """The editor window, 1300 x 900 and active, on the page's curve made a blending spline of local cubics."""
+    from bspline_editor.app.drive import settle
+
+    w = make_window(size=(1300, 900), active=True)
+    w.erbs_actions.make_erbs(3)
+    settle(w)
+    return w

@@ -177,7 +177,7 @@ class ErbsBasisView(QtCore.QObject):
     def _drag_moved(self, k: int, x: float, y: float) -> None:
         gesture = self.gesture
         if gesture is not None and gesture.active:
-            gesture.move(x)
+            gesture.move(x, snap=self.view.snapping)
             if self.status_bar is not None:
                 value = self.document.drawing.entry.erbs.domain_knots[gesture.k]
                 text = f"Knot {gesture.k} of the blending spline at t = {value:.6g} (Esc puts it back)"

@@ -311,7 +311,10 @@ class ErbsView(QtCore.QObject):
     def _drag_moved(self, index: int, x: float, y: float) -> None:
         gesture = self.gesture
         if gesture is not None and gesture.active:
-            gesture.move((x, y))
+            if isinstance(gesture, LocalPointDrag):
+                gesture.move((x, y), snap=self.view.snapping)  # a point snaps as a B-spline's does
+            else:
+                gesture.move((x, y))
             if isinstance(gesture, LocalCurveDrag) and self.status_bar is not None:
                 self.status_bar.showMessage(_said(gesture), 8000)
 
