@@ -16,6 +16,7 @@ import numpy as np
 from PySide6 import QtCore, QtWidgets
 
 from ...drawing import Drawing
+from ..widgets.boxes import ok_cancel_buttons
 
 __all__ = ["JoinChoice", "JoinDialog", "KINDS", "MOVES", "nearest_ends"]
 
@@ -105,11 +106,7 @@ class JoinDialog(QtWidgets.QDialog):
             self.bulge_spins = (self._spin("bulgeActiveSpin"), self._spin("bulgeOtherSpin"))
             form.addRow("Bulge at the active curve:", self.bulge_spins[0])
             form.addRow("Bulge at the other curve:", self.bulge_spins[1])
-        buttons = QtWidgets.QDialogButtonBox(
-            QtWidgets.QDialogButtonBox.StandardButton.Ok | QtWidgets.QDialogButtonBox.StandardButton.Cancel
-        )
-        buttons.accepted.connect(self.accept)
-        buttons.rejected.connect(self.reject)
+        buttons = ok_cancel_buttons(self)
         form.addRow(buttons)
         self._setting = False
         self.set_choice(choice)

@@ -20,6 +20,7 @@ from ...core import offset
 from ...drawing import MAX_NAME, unique_name
 from ...editing.drawing_operations import added
 from ..files.curve_export import suggested_tolerance
+from ..widgets.boxes import ok_cancel_buttons
 from ..widgets.menus import add_action
 from ..widgets.number_box import NumberBox
 
@@ -61,11 +62,7 @@ class OffsetDialog(QtWidgets.QDialog):
         form.addRow("Distance:", self.distance)
         form.addRow("Side (of the direction of travel):", self.side)
         form.addRow("Largest distance from the exact offset:", self.tolerance)
-        buttons = QtWidgets.QDialogButtonBox(
-            QtWidgets.QDialogButtonBox.StandardButton.Ok | QtWidgets.QDialogButtonBox.StandardButton.Cancel
-        )
-        buttons.accepted.connect(self.accept)
-        buttons.rejected.connect(self.reject)
+        buttons = ok_cancel_buttons(self)
         form.addRow(buttons)
 
     def options(self) -> OffsetOptions:

@@ -21,6 +21,7 @@ from ...io import files
 from ...io.construction_frames import CONSTRUCTIONS, construction_frames, export_frames
 from ...io.erbs_export import entry_bspline, with_blend
 from ...io.tikz import export_tikz
+from ..widgets.boxes import ok_cancel_buttons
 from ..widgets.menus import add_action
 from ..widgets.number_box import NumberBox
 from .host import FileHost
@@ -72,11 +73,7 @@ class FramesDialog(QtWidgets.QDialog):
         form = QtWidgets.QFormLayout(self)
         form.addRow("Construction:", self.construction)
         form.addRow("At t:", self.t_box)
-        buttons = QtWidgets.QDialogButtonBox(
-            QtWidgets.QDialogButtonBox.StandardButton.Ok | QtWidgets.QDialogButtonBox.StandardButton.Cancel
-        )
-        buttons.accepted.connect(self.accept)
-        buttons.rejected.connect(self.reject)
+        buttons = ok_cancel_buttons(self)
         form.addRow(buttons)
 
 

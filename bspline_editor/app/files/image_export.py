@@ -19,6 +19,7 @@ from typing import NamedTuple
 from PySide6 import QtCore, QtGui, QtWidgets
 
 from ... import io
+from ..widgets.boxes import ok_cancel_buttons
 
 __all__ = ["ExportImageDialog", "ExportImageRequest", "IMAGE_PARTS", "Plots", "export_image", "natural_size", "png_bytes"]
 
@@ -185,11 +186,7 @@ class ExportImageDialog(QtWidgets.QDialog):
         form.addRow("PNG width", self.width_spin)
         form.addRow("PNG height", self.height_spin)
         form.addRow(QtWidgets.QLabel("SVG files are vector images; their size only sets the proportions."))
-        buttons = QtWidgets.QDialogButtonBox(
-            QtWidgets.QDialogButtonBox.StandardButton.Ok | QtWidgets.QDialogButtonBox.StandardButton.Cancel
-        )
-        buttons.accepted.connect(self.accept)
-        buttons.rejected.connect(self.reject)
+        buttons = ok_cancel_buttons(self)
         form.addRow(buttons)
         self.part_combo.currentIndexChanged.connect(self._part_changed)
         self.width_spin.valueChanged.connect(self._width_changed)

@@ -28,7 +28,7 @@ from PySide6 import QtWidgets
 from ...drawing import PARAMETRIZATIONS
 from ...editing.imported import IMPORT_METHODS, ImportChoice, fit_problem, import_fit
 from ...editing.through_points import data_size
-from ..widgets.boxes import double_spin_box, spin_box
+from ..widgets.boxes import double_spin_box, ok_cancel_buttons, spin_box
 from .fit_worker import FitWorker
 
 __all__ = ["BACKGROUND_POINTS", "LARGE_CONTROL", "LARGE_POINTS", "ImportPointsDialog", "format_error"]
@@ -113,11 +113,7 @@ class ImportPointsDialog(QtWidgets.QDialog):
         form.addRow("max error", self.max_error_label)
         form.addRow("rms error", self.rms_error_label)
         form.addRow(self.message_label)
-        buttons = QtWidgets.QDialogButtonBox(
-            QtWidgets.QDialogButtonBox.StandardButton.Ok | QtWidgets.QDialogButtonBox.StandardButton.Cancel
-        )
-        buttons.accepted.connect(self.accept)
-        buttons.rejected.connect(self.reject)
+        buttons = ok_cancel_buttons(self)
         self.ok_button = buttons.button(QtWidgets.QDialogButtonBox.StandardButton.Ok)
         form.addRow(buttons)
         for signal in (

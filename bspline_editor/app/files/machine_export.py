@@ -22,6 +22,7 @@ from PySide6 import QtWidgets
 
 from ... import io
 from ...io.gcode import UNITS, export_gcode
+from ..widgets.boxes import ok_cancel_buttons
 from ..widgets.menus import add_action
 from ..widgets.number_box import NumberBox
 from .curve_export import suggested_tolerance
@@ -82,11 +83,7 @@ class MachineDialog(QtWidgets.QDialog):
         form.addRow(self.use_z)
         form.addRow("Safe height:", self.safe_z)
         form.addRow("Units:", self.units)
-        buttons = QtWidgets.QDialogButtonBox(
-            QtWidgets.QDialogButtonBox.StandardButton.Ok | QtWidgets.QDialogButtonBox.StandardButton.Cancel
-        )
-        buttons.accepted.connect(self.accept)
-        buttons.rejected.connect(self.reject)
+        buttons = ok_cancel_buttons(self)
         form.addRow(buttons)
         self.format.currentIndexChanged.connect(lambda _: self._enable())
         self._enable()

@@ -22,7 +22,7 @@ from PySide6 import QtCore, QtWidgets
 
 from .number_box import NumberBox
 
-__all__ = ["NumberBox", "double_spin_box", "guard_wheel", "guard_wheel_within", "spin_box"]
+__all__ = ["NumberBox", "double_spin_box", "guard_wheel", "guard_wheel_within", "ok_cancel_buttons", "spin_box"]
 
 #: The widgets whose value the wheel changes (a scroll bar is a slider too, but scrolling is its job).
 WHEEL_VALUE_WIDGETS = (QtWidgets.QAbstractSpinBox, QtWidgets.QComboBox, QtWidgets.QAbstractSlider)
@@ -89,3 +89,12 @@ def double_spin_box(
     if tip:
         box.setToolTip(tip)
     return guard_wheel(box)
+
+
+def ok_cancel_buttons(dialog: QtWidgets.QDialog) -> QtWidgets.QDialogButtonBox:
+    """A dialog's OK and Cancel buttons (in the platform's order), wired to its ``accept`` and ``reject``."""
+    standard = QtWidgets.QDialogButtonBox.StandardButton
+    buttons = QtWidgets.QDialogButtonBox(standard.Ok | standard.Cancel)
+    buttons.accepted.connect(dialog.accept)
+    buttons.rejected.connect(dialog.reject)
+    return buttons
