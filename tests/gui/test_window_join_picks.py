@@ -248,3 +248,65 @@ def test_split_at_a_click_away_from_the_curve_waits_and_esc_cancels(two, qtbot):
     click(two.curve_plot, pixel_of(two, middle(two)))
     assert len(doc.drawing.curves) == 2  # no pick any more: the click is the plot's again
     assert action(two, "joinAction").isEnabled()
+
+
+def _marked(window):
+    item = window.join_actions.chosen_ends
+    x, y = item.getData()
+    return item.isVisible(), np.column_stack([x, y]) if x is not None else np.empty((0, 2))
+
+
+def _orange_near(window, xy, radius=2) -> bool:
+    """Whether the curve plot shows a filled orange mark at ``xy`` (what is drawn): most pixels within
+    ``radius`` of it orange, which the preview's 1-px dashed line through the same end is not."""
+    image = window.curve_plot.grab().toImage()
+    p = pixel_of(window, xy)
+    ratio = window.curve_plot.devicePixelRatioF()
+    orange = 0
+    for dx in range(-radius, radius + 1):
+        for dy in range(-radius, radius + 1):
+            c = image.pixelColor(int((p.x() + dx) * ratio), int((p.y() + dy) * ratio))
+            orange += abs(c.red() - 200) < 40 and abs(c.green() - 90) < 40 and c.blue() < 60
+    return orange >= 0.8 * (2 * radius + 1) ** 2
+
+
+def test_the_chosen_ends_stay_marked_while_the_dialog_is_open_and_follow_a_pick(two, qtbot):
+    seen = {}
+
+    def answer(dialog):
+        seen["default"] = _marked(two)
+        seen["drawn"] = _orange_near(two, end_point(two, 1, "start"))
+        far = end_point(two, 1, "end")
+        qtbot.waitUntil(lambda: two.join_actions.picker.active)
+        move(two.curve_plot, pixel_of(two, far, (3, -2)))
+        click(two.curve_plot, pixel_of(two, far, (3, -2)))
+        qtbot.waitUntil(lambda: dialog.choice().other_end == "end")
+        move(two.curve_plot, pixel_of(two, far, (80, 80)))  # the mouse away: the ring goes, the marks stay
+        qtbot.waitUntil(lambda: not two.join_actions.picker.ring.isVisible())
+        seen["picked"] = _marked(two)
+        seen["drawn_far"] = _orange_near(two, far)
+        dialog.reject()
+
+    shown = when_shown(JoinDialog, closing(answer))
+    action(two, "joinAction").trigger()
+    shown.check()
+    visible, points = seen["default"]
+    assert visible and np.allclose(points, [end_point(two, 0, "end"), end_point(two, 1, "start")])
+    visible, points = seen["picked"]
+    assert visible and np.allclose(points, [end_point(two, 0, "end"), end_point(two, 1, "end")])
+    assert seen["drawn"] and seen["drawn_far"]
+    assert not two.join_actions.chosen_ends.isVisible()  # gone with the dialog
+
+
+def test_merge_marks_the_two_ends_that_meet(two, qtbot):
+    seen = {}
+
+    def answer(dialog):
+        seen["marked"] = _marked(two)
+        dialog.reject()
+
+    shown = when_shown(JoinDialog, closing(answer))
+    action(two, "mergeAction").trigger()
+    shown.check()
+    visible, points = seen["marked"]
+    assert visible and np.allclose(points, [end_point(two, 0, "end"), end_point(two, 1, "start")])

@@ -7,7 +7,8 @@ Each is one undo step of the document (the rules in :mod:`bspline_editor.editing
 core refuses (a gap, a degree too low, a t at an end) is said in the status bar and changes
 nothing. The choices are asked through hooks that tests replace (:meth:`JoinActions.ask_join`,
 :meth:`~JoinActions.ask_blend`, :meth:`~JoinActions.ask_merge`); while a dialog is open, the
-result is previewed in the curve plot as a thin dashed line (``joinPreview``).
+result is previewed in the curve plot as a thin dashed line (``joinPreview``), and the two ends it
+joins are marked with small filled squares (``joinChosenEnds``) until the dialog closes.
 
 The dialogs are not modal: while one is open the curve plot picks ends (a :class:`.PlotPicker`:
 the end nearest the mouse is ringed, a left click sets it in the dialog and the preview follows),
@@ -22,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore, QtGui, QtWidgets
 
 from ...document import Change
 from ...drawing import Drawing
@@ -31,7 +32,7 @@ from ...editing.end_picking import PICK_PX, curve_ends, nearest_end
 from ...editing.nearest import dense_parameters, nearest_parameter
 from ..plots.palette import cosmetic_pen
 from ..widgets.menus import add_action
-from .join_dialogs import JoinChoice, JoinDialog, nearest_ends
+from .join_dialogs import JoinChoice, JoinDialog, chosen_end_points, nearest_ends
 from .plot_picker import PlotPicker
 
 __all__ = ["JoinActions", "join_arguments", "joined_drawing"]
@@ -78,6 +79,14 @@ class JoinActions(QtCore.QObject):
             self.preview.setZValue(50)
             self.preview.hide()
             curve_view.add_item(self.preview, ignore_bounds=True)
+            self.chosen_ends = pg.ScatterPlotItem(
+                size=8, symbol="s", pen=cosmetic_pen(PREVIEW_COLOUR, 1.0), brush=QtGui.QBrush(QtGui.QColor(*PREVIEW_COLOUR)),
+                pxMode=True,
+            )
+            self.chosen_ends.setObjectName("joinChosenEnds")
+            self.chosen_ends.setZValue(59)  # under the pick ring
+            self.chosen_ends.hide()
+            curve_view.add_item(self.chosen_ends, ignore_bounds=True)
         menu.addSeparator()
 
         def action(name, text, slot, tip):
@@ -116,7 +125,9 @@ class JoinActions(QtCore.QObject):
         dialog = JoinDialog(kind, drawing, default, self.parent_widget)
         dialog.setModal(False)
         dialog.choiceChanged.connect(lambda choice: self.show_preview(kind, drawing, choice))
+        dialog.choiceChanged.connect(lambda choice: self._mark_ends(kind, drawing, choice))
         self.show_preview(kind, drawing, dialog.choice())
+        self._mark_ends(kind, drawing, dialog.choice())
         loop = QtCore.QEventLoop()
         dialog.finished.connect(loop.quit)
         self.dialog = dialog
@@ -215,6 +226,15 @@ class JoinActions(QtCore.QObject):
         if self.preview is not None:
             self.preview.hide()
             self.preview.setData([], [])
+            self.chosen_ends.hide()
+
+    def _mark_ends(self, kind: str, drawing: Drawing, choice: JoinChoice) -> None:
+        """Mark the two ends ``choice`` joins (the marks stay while the dialog is open)."""
+        if self.preview is None:
+            return
+        p = chosen_end_points(kind, drawing, choice)
+        self.chosen_ends.setData(p[:, 0], p[:, 1])
+        self.chosen_ends.show()
 
     # -- the actions ------------------------------------------------------------------
     def _message(self, text: str) -> None:

@@ -46,6 +46,15 @@ def _ends(curve) -> np.ndarray:
     return curve.evaluate(np.array([lo, hi]))
 
 
+def chosen_end_points(kind: str, drawing: Drawing, choice: JoinChoice) -> np.ndarray:
+    """Where the two ends ``choice`` names lie, shape ``(2, 2)``: the active curve's, then the other's
+    (for ``"merge"``, whose dialog names no ends, the two that lie nearest each other)."""
+    if kind == "merge":
+        choice = nearest_ends(drawing, choice.other) or choice
+    mine, theirs = _ends(drawing.curve), _ends(drawing.curves[choice.other].curve)
+    return np.array([mine[int(choice.active_end == "end")], theirs[int(choice.other_end == "end")]])
+
+
 def nearest_ends(drawing: Drawing, other: int | None = None) -> JoinChoice | None:
     """The pair of ends, one of the active curve and one of ``other`` (of any other curve when ``None``), that
     lie nearest each other, as a choice (``None`` when the drawing has one curve)."""
