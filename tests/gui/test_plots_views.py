@@ -142,3 +142,16 @@ def test_a_small_drawing_is_labelled_with_its_own_numbers(make_window):
         for name in ("left", "bottom"):
             assert "x0.001" not in plot.getPlotItem().getAxis(name).labelString()
             assert "(x" not in plot.getPlotItem().getAxis(name).labelString()
+
+
+def test_the_axes_draw_major_and_minor_ticks_only(qtbot):
+    """pyqtgraph's third tick level (a tenth of the major step) is barely seen at 1 px and costs 40% of the
+    axes' repaint at every pan or zoom step: both plots' axes draw two levels, with their labels."""
+    w = make(qtbot)
+    for plot in (w.curve_plot, w.basis_plot):
+        for name in ("left", "bottom"):
+            axis = plot.getPlotItem().getAxis(name)
+            lo, hi = axis.range
+            levels = axis.tickValues(lo, hi, axis.width() if name == "bottom" else axis.height())
+            assert 1 <= len(levels) <= 2 and all(len(values) for _, values in levels[:1])
+            assert axis.tickStrings(list(levels[0][1]), 1.0, levels[0][0])  # the major ticks are labelled

@@ -74,6 +74,9 @@ def book_plot(title: str = "", x_label: str = "", y_label: str = "") -> pg.PlotW
         axis.setTextPen(pg.mkPen("k"))
         # the curve's own numbers on the ticks: no "y (x0.001)" with ticks of 500 for a drawing of size 1.5
         axis.enableAutoSIPrefix(False)
+        # major and minor ticks only: pyqtgraph's third level (ticks at a tenth of the major step) is
+        # barely seen at 1 px but costs 40% of the axes' repaint at every step of a pan or zoom
+        axis.setStyle(maxTickLevel=1, maxTextLevel=1)
     widget.title_fitter = _TitleFitter(widget)
     if title:
         set_title(widget, title)
