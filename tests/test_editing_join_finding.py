@@ -116,3 +116,25 @@ def test_with_a_limit_a_drawing_of_more_joins_has_only_the_active_curve_s_judged
     assert len(finder.joins(drawing)) == 299  # no limit: every join
     few = _chain(50, 10)
     assert len(finder.joins(few, limit=200)) == 49 and finder.candidates == 49
+
+
+def test_a_finder_kept_through_changes_of_the_drawing_s_size_finds_what_a_new_one_finds():
+    """The candidates kept between calls (within twice the tolerance) give the same joins as a new search
+    while a far control point grows and shrinks the drawing, and with it the gap tolerance, past a pair's gap."""
+    from bspline_editor.editing.join_finding import GAP_RELATIVE
+
+    line = Curve([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]], 1)
+    far = Curve([[0.0, 5.0], [1.0, 5.0], [2.0, 5.0]], 1)
+    size = float(np.hypot(2.0, 5.0))
+    near = Curve(line.points[-1] + [[1.2 * GAP_RELATIVE * size, 0.0], [1.0, 0.5], [2.0, 0.0]], 1)  # just beyond
+    finder = JoinFinder()
+    seen = set()
+    for y in [5.0, 7.0, 9.0, 6.0, 5.0, 4.0, 12.0, 5.5, 30.0, 5.0]:
+        moved = far.with_point(1, [1.0, y])
+        drawing = Drawing(curves=[CurveEntry(line, "L"), CurveEntry(near, "N"), CurveEntry(moved, "F")])
+        kept = [(j.a, j.a_end, j.b, j.b_end, j.label) for j in finder.joins(drawing)]
+        fresh_finder = JoinFinder()
+        fresh = [(j.a, j.a_end, j.b, j.b_end, j.label) for j in fresh_finder.joins(drawing)]
+        assert kept == fresh and finder.candidates == fresh_finder.candidates
+        seen.add(fresh_finder.candidates)
+    assert seen == {0, 1}  # the pair's gap was within the tolerance at some sizes and beyond it at others

@@ -108,7 +108,7 @@ class JoinFinder:
     def __init__(self):
         self._ends: dict[int, _Ends] = {}
         self._judged: dict[tuple, tuple[Curve, Curve, Continuity]] = {}
-        self._pairs: tuple[np.ndarray, float, np.ndarray] | None = None  # the ends, the tolerance, their near pairs
+        self._pairs: tuple[np.ndarray, float, np.ndarray] | None = None  # the ends, a tolerance, their near pairs
         #: How many candidate joins (ends that meet) the last call found, before ``limit`` kept the active curve's.
         self.candidates = 0
 
@@ -134,11 +134,14 @@ class JoinFinder:
         judged, found = {}, []
         tolerance = GAP_RELATIVE * size  # (the largest tolerance of any two curves)
         last = self._pairs
-        if last is not None and last[1] == tolerance and np.array_equal(last[0], points):
-            pairs = last[2]  # the same ends (a drag of a point inside a curve): the same candidates
-        else:
-            pairs = near_pairs(points, tolerance)
-            self._pairs = (points, tolerance, pairs)
+        if last is None or tolerance > last[1] or not np.array_equal(last[0], points):
+            # candidates within twice the tolerance: a drag of a point inside a curve keeps the ends, and the
+            # tolerance moves with the drawing's size; while it stays under that, the candidates stay
+            wide = 2.0 * tolerance
+            self._pairs = last = (points, wide, near_pairs(points, wide))
+        pairs = last[2]
+        if len(pairs):
+            pairs = pairs[np.hypot(*(points[pairs[:, 0]] - points[pairs[:, 1]]).T) <= tolerance]
         self.candidates = len(pairs)
         if limit is not None and len(pairs) > limit:
             at = [k for k, (i, _) in enumerate(entries) if i == drawing.active]

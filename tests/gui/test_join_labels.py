@@ -93,3 +93,22 @@ def test_a_drawing_of_thousands_of_joins_labels_only_the_active_curve_s(make_win
     assert [(j.a, j.b) for j in labels.joins] == [(0, 1)] and sum(label.isVisible() for label in labels.labels) == 1
     w.document.replace(Drawing(curves=entries[:20], active=0))
     assert not labels.limited and len(labels.joins) == 19
+
+
+def test_during_a_drag_the_label_follows_and_its_tooltip_follows_at_the_release(joined_window):
+    """The text, colour and place follow every move; the tooltip's four numbers (unseen while a button is
+    down) are written once, at the release, and then name the curve as it is."""
+    w = joined_window
+    labels = w.join_labels
+    label = labels.labels[0]
+    tip = label.toolTip()
+    a, b = (entry.curve for entry in w.document.drawing.curves)
+    start = viewport_point(w.curve_plot, w.curve_view.point_scene_position(a.n - 3))
+    seen = []
+    drag(w.curve_plot, start, start + QtCore.QPoint(0, -40), steps=5,
+         during=lambda i: seen.append((labels.texts(), label.toolTip(), label.data_pos())))
+    assert seen[-1][0] == ["G1"] and all(t == tip for _, t, _ in seen)  # live text, the tooltip waits
+    assert all(np.allclose(p, b.points[0]) for _, _, p in seen)
+    moved = w.document.curve
+    expected = continuity(moved, "end", b, "start")
+    assert label.toolTip() != tip and f"{np.degrees(expected.angle):.3g}" in label.toolTip()

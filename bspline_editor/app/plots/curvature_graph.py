@@ -88,6 +88,7 @@ class CurvatureGraph(PlotView):
         self.kappa = np.zeros(0)  #: ``κ`` at the sampler's ``t`` (what the graph draws)
         self.still_items = (self.knot_lines, self.axis_line, self.knot_dots)  # blitted while only points move
         self._drawn_arrays = None  # the (t, κ) arrays the graph line holds
+        self._drawn_cache = None  # (drawn, counts, the indices of the samples drawn)
         self._dragging = False  # a drag is moving the curve (the line is drawn without antialiasing)
         self.shown = False
         self.sampler = LodSampler(document.curve, with_points=True, derivatives=2)
@@ -232,7 +233,12 @@ class CurvatureGraph(PlotView):
         self._mark_knots()
 
     def _drawn_samples(self) -> np.ndarray:
-        return np.repeat(self.sampler.drawn, self.sampler.counts)
+        """The indices of the samples drawn (kept while the layout's arrays stay: a drag's steps reuse them)."""
+        s = self.sampler
+        kept = self._drawn_cache
+        if kept is None or kept[0] is not s.drawn or kept[1] is not s.counts:
+            kept = self._drawn_cache = (s.drawn, s.counts, np.repeat(s.drawn, s.counts))
+        return kept[2]
 
     def _draw(self, lo: int, hi: int) -> None:
         """κ on blocks ``lo .. hi-1`` from the sampler's derivatives, and the graph drawn."""

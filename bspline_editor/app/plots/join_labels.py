@@ -7,6 +7,8 @@ judges again only the joins that curve takes part in, so the labels follow every
 sees G2 fall to G1 as the third control point from the end moves). Each label is a
 :class:`.plain_label.PlainLabel` (fixed size on screen, a few pixels right of and above its join),
 coloured by its level; :attr:`JoinLabels.toggle` (object name ``joinLabelsToggle``) shows or hides them.
+During a drag (the document's previews) a label's text, colour and place follow every move, its tooltip
+(four formatted numbers, not seen while a button is down) follows at the release.
 A drawing with more than :data:`MAX_LABELS` joins has only the active curve's labelled (``limited``).
 """
 
@@ -68,9 +70,10 @@ class JoinLabels(QtCore.QObject):
     def _on_change(self, change: Change) -> None:
         if change.kind == "saved" or change.curves.empty:
             return
-        self._update(change.drawing)
+        self._update(change.drawing, tips=change.kind != "preview")
 
-    def _update(self, drawing) -> None:
+    def _update(self, drawing, tips: bool = True) -> None:
+        """The labels for ``drawing``'s joins; their tooltips too if ``tips`` (else they are marked stale)."""
         self.joins = self.finder.joins(drawing, MAX_LABELS) if self.shown else []
         #: True when the drawing has more joins than :data:`MAX_LABELS` and only the active curve's are labelled.
         self.limited = self.shown and self.finder.candidates > MAX_LABELS
@@ -79,11 +82,14 @@ class JoinLabels(QtCore.QObject):
             label.setZValue(LABEL_Z)
             # painted once into a pixmap, then blitted: a label moves but seldom changes (its text, its colour)
             label.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
+            label.tip_stale = None
             self.labels.append(label)
         names = drawing.names
         for join, label in zip(self.joins, self.labels):
             shows = (join.continuity, join.point, names[join.a], join.a_end, names[join.b], join.b_end)
             if getattr(label, "shows", None) == shows and label.isVisible():
+                if tips and label.tip_stale:
+                    self._set_tip(label, join, names)
                 continue  # (the finder kept this join's continuity: a drag of another curve)
             label.shows = shows
             label.setText(join.label)
@@ -91,12 +97,21 @@ class JoinLabels(QtCore.QObject):
             if label.colour != colour:
                 label.colour = colour
                 label.update()
-            label.set_data_pos(*join.point)
-            tip = f"{names[join.a]} ({join.a_end}) \u2192 {names[join.b]} ({join.b_end})\n{join.describe()}"
-            if label.toolTip() != tip:
-                label.setToolTip(tip)
+            if label.tip_stale is None or label.data_pos() != join.point:  # (None: a new label, never placed)
+                label.set_data_pos(*join.point)
+            if tips:
+                self._set_tip(label, join, names)
+            else:
+                label.tip_stale = True
             if not label.isVisible():
                 label.show()
         for label in self.labels[len(self.joins) :]:
             if label.isVisible():
                 label.hide()
+
+    @staticmethod
+    def _set_tip(label: PlainLabel, join: Join, names) -> None:
+        tip = f"{names[join.a]} ({join.a_end}) \u2192 {names[join.b]} ({join.b_end})\n{join.describe()}"
+        if label.toolTip() != tip:
+            label.setToolTip(tip)
+        label.tip_stale = False

@@ -40,6 +40,10 @@ class PlainLabel(pg.GraphicsObject):
         self._box = QtCore.QRectF()
         self.setText(text)
 
+    def data_pos(self) -> tuple[float, float]:
+        """The data point the label is at."""
+        return self._data_pos.x(), self._data_pos.y()
+
     def set_data_pos(self, x: float, y: float) -> None:
         """Put the label's point at data ``(x, y)``."""
         self._data_pos = QtCore.QPointF(float(x), float(y))
