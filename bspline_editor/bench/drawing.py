@@ -14,7 +14,10 @@
   window made, the file read and imported (:func:`bspline_editor.io.read_dxf_drawing`, as File ▸
   Import DXF does, without its background thread) and both plots painted; the ratio and the
   difference in seconds. With ``--dxf PATH`` a real drawing is opened the same way too (e.g. QCAD's
-  DIN 7200 template), with its time and curve count.
+  DIN 7200 template), with its time and curve count;
+- with ``--sheet``, **a sheet of DIN 7200's make-up** (:mod:`.sheet`: 1 404 lines, 260 splines, 50
+  circles, written by ezdxf, a stand-in for the template, which is not on this machine) opened to
+  its first paint, and a point drag of its largest spline against that spline alone.
 
 The drags are the ones of :mod:`.drag` (the same 200 steps on a circle, a forced repaint per step).
 """
@@ -133,7 +136,9 @@ def _open(state_or_path) -> tuple[float, int]:
     return seconds, count
 
 
-def run(curves: int = CURVES, n: int = N, rounds: int = ROUNDS, steps: int = STEPS, dxf: str | None = None) -> dict:
+def run(
+    curves: int = CURVES, n: int = N, rounds: int = ROUNDS, steps: int = STEPS, dxf: str | None = None, sheet: bool = False
+) -> dict:
     """The figures of the module docstring, as a dict (milliseconds, seconds and ratios)."""
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6 import QtWidgets
@@ -188,6 +193,10 @@ def run(curves: int = CURVES, n: int = N, rounds: int = ROUNDS, steps: int = STE
     if dxf:
         seconds, count = min((_open(dxf) for _ in range(rounds)), key=lambda r: r[0])
         out["dxf"] = {"path": os.path.basename(dxf), "curves": count, "open_s": round(seconds, 3)}
+    if sheet:
+        from .sheet import sheet_figures
+
+        out["sheet"] = sheet_figures(rounds, steps)
     return out
 
 
@@ -201,12 +210,13 @@ def main(argv=None) -> int:
     parser.add_argument("--rounds", type=int, default=ROUNDS, help=f"turns of the two windows (default {ROUNDS})")
     parser.add_argument("--steps", type=int, default=STEPS, help=f"mouse-move steps per drag (default {STEPS})")
     parser.add_argument("--dxf", default=None, help="also open this DXF drawing (e.g. QCAD's DIN 7200 template)")
+    parser.add_argument("--sheet", action="store_true", help="also open and drag in a sheet of DIN 7200's make-up")
     args = parser.parse_args(argv)
     if args.curves < 1 or args.n < 4 or args.rounds < 1 or args.steps < 1:
         parser.error("need --curves >= 1, --n >= 4, --rounds >= 1 and --steps >= 1")
     if args.dxf and not os.path.isfile(args.dxf):
         parser.error(f"no such file: {args.dxf}")
-    out = run(args.curves, args.n, args.rounds, args.steps, args.dxf)
+    out = run(args.curves, args.n, args.rounds, args.steps, args.dxf, args.sheet)
     if args.json:
         print(json.dumps(out))
         return 0
@@ -224,6 +234,11 @@ def main(argv=None) -> int:
     if "dxf" in out:
         d = out["dxf"]
         print(f"  {d['path']}: {d['curves']} curves, open to first paint {d['open_s']:.3f} s")
+    if "sheet" in out:
+        d = out["sheet"]
+        print(f"  a sheet of DIN 7200's make-up, {d['curves']} curves: open to first paint {d['open_s']:.3f} s "
+              f"(CPU {d['open_cpu_s']:.3f} s); point drag p95 {d['point_drag_p95_ms']:.2f} ms, alone "
+              f"{d['point_drag_alone_p95_ms']:.2f} ms: {d['point_drag_ratio']:.2f}x")  # fmt: skip
     return 0
 
 

@@ -35,3 +35,12 @@ def test_bad_options_are_refused():
     for args in (["--curves", "0"], ["--n", "2"], ["--dxf", "/no/such.dxf"]):
         result = bench("--drawing", *args)
         assert result.returncode == 2 and "error" in result.stderr, args
+
+
+def test_the_sheet_of_din_7200_s_make_up_is_opened_and_dragged_in():
+    result = bench("--drawing", "--json", "--sheet", "--curves", "2", "--n", "8", "--rounds", "1", "--steps", "3")
+    assert result.returncode == 0, result.stderr
+    sheet = json.loads(result.stdout)["sheet"]
+    assert sheet["curves"] == 1714 and (sheet["lines"], sheet["splines"], sheet["circles"]) == (1404, 260, 50)
+    for key in ("open_s", "open_cpu_s", "point_drag_p95_ms", "point_drag_alone_p95_ms", "point_drag_ratio"):
+        assert sheet[key] > 0, key
