@@ -13,15 +13,6 @@ from construction_window import cursor_point, t_to_viewport_x
 from test_window_erbs_views import lonely_point
 
 
-@pytest.fixture
-def blend_window(make_window):
-    """The page's curve made a blending spline of local cubics, in a window large enough for both plots."""
-    w = make_window(size=(1300, 900), active=True)
-    w.erbs_actions.make_erbs(3)
-    settle(w)
-    return w
-
-
 def _shown(w, qtbot):
     """The panel's numbers once its deferred update is done."""
     qtbot.waitUntil(lambda: not w.math_panel.pending)

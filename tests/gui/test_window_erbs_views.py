@@ -4,7 +4,6 @@ on the two spans around its knot only, bit for bit elsewhere, one undo step; Esc
 shows as before."""
 
 import numpy as np
-import pytest
 from PySide6 import QtCore
 from PySide6.QtTest import QTest
 
@@ -12,14 +11,6 @@ from bspline_editor.app.drive import move, press, release, settle, viewport_poin
 from bspline_editor.app.plots.erbs_view import SPAN_SAMPLES
 from bspline_editor.core import erbs_basis
 from bspline_editor.core.erbs.approximation import RELATIVE_TOLERANCE, erbs_size
-
-
-@pytest.fixture
-def blend_window(make_window):
-    w = make_window(size=(1300, 900), active=True)
-    w.erbs_actions.make_erbs(3)
-    settle(w)
-    return w
 
 
 def lonely_point(erbs, j):
