@@ -5,7 +5,7 @@ of travel. The construction is the sample-trim-fit one of Tiller & Hanson ("Offs
 two-dimensional profiles", *IEEE CG&A* 4(9), 1984) and Piegl & Tiller ("Computing offsets of
 NURBS curves and surfaces", *CAD* 31(2), 1999): the exact offset is sampled as a fine polyline,
 its self-intersections cut it and the pieces closer to the curve than ``|d|`` are dropped
-(:mod:`.offset_path`), and each piece that is left is fitted by least squares to the tolerance
+(:mod:`.offset_path`, :mod:`.offset_trim`), and each piece that is left is fitted by least squares to the tolerance
 (:func:`~bspline_editor.core.fitting.approximate`, Piegl & Tiller, *The NURBS Book*, §9.4.1).
 The pieces of one outline are joined end to end with knots of multiplicity 3 where the
 trimming left a corner (:func:`~bspline_editor.core.joins.merge`).
@@ -32,7 +32,8 @@ from ..curve.segments import segment_distance
 from ..fitting.approximation import _check_tolerance
 from ..fitting.fitting import approximate
 from .length import check_curve
-from .offset_path import Piece, other_boundary, raw_path, trimmed_pieces
+from .offset_path import raw_path
+from .offset_trim import Piece, other_boundary, trimmed_pieces
 
 __all__ = ["SAG", "offset"]
 
