@@ -273,3 +273,11 @@ def exact_piece_bezier(knots: np.ndarray, degree: int, span: int, r: int = 0) ->
             poly = [j * poly[j] / h for j in range(1, len(poly))]
         out[:, column] = [float(sum(Fraction(math.comb(j, q), math.comb(m, q)) * poly[q] for q in range(j + 1))) for j in range(m + 1)]
     return out
+
+
+def figure_eight() -> Curve:
+    """A closed cubic through 32 points of ``(3 sin a, sin 2a)``: it crosses itself at the origin, the
+    lobe at ``x > 0`` clockwise, the one at ``x < 0`` counter-clockwise (so its left is the one lobe's
+    outside and the other's inside)."""
+    a = np.linspace(0.0, 2.0 * np.pi, 32, endpoint=False)
+    return Curve(np.column_stack([3.0 * np.sin(a), np.sin(2.0 * a)]), 3, closed=True)

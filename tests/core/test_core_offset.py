@@ -2,8 +2,9 @@
 
 The checks here sample on their own: the exact offset at many parameters (``N`` the unit tangent
 turned by +90°), its trimmed part (the points at least ``|d|`` from the curve, by a k-d tree of the
-curve's samples), and the results densely; distances by scipy's ``cKDTree``. A closed curve's
-outline at a large distance is checked against shapely's buffer of a fine polyline.
+curve's samples), and the results densely; distances by scipy's ``cKDTree``. Outlines at large
+distances are checked against shapely's buffer of a fine polyline: the offset at ``d`` is the side of
+the buffer's boundary to the left (``d > 0``) or right of the curve.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from scipy.spatial import cKDTree
 from bspline_editor.core import Curve, approximate, offset
 from bspline_editor.core.fitting import curve_size
 from bspline_editor.examples import circle, figure_6_7, wave
-from oracles_core import raises
+from oracles_core import figure_eight, raises
 
 SAMPLES = 100_000
 
@@ -248,3 +249,78 @@ def test_an_open_curve_that_winds_back_keeps_all_of_its_outline(curve, d):
     boundary = shapely.LineString(fine).buffer(abs(d), quad_segs=256).boundary
     on_boundary = shapely.distance(shapely.points(ours[::20]), boundary)
     assert on_boundary.max() <= tol + 1e-5
+
+
+def _u_turn() -> Curve:
+    """Down an arm at x = -0.5, round a bulb 4 wide and up an arm at x = 0.5: to the left of travel is
+    the inside, where the arms are 1 apart."""
+    return Curve([(-0.5, 4), (-0.5, 2), (-0.5, 1), (-2, -0.5), (-1, -2.5), (1, -2.5), (2, -0.5), (0.5, 1), (0.5, 2),
+                  (0.5, 4)], 3)  # fmt: skip
+
+
+def _waist() -> Curve:
+    a = np.linspace(0.0, 2 * np.pi, 24, endpoint=False)
+    r = 3.0 + 2.2 * np.cos(2 * a)  # a peanut: its polygon 1.6 wide at the waist
+    return Curve(np.column_stack([r * np.cos(a), r * np.sin(a)]), 3, closed=True)
+
+
+def buffer_side(curve: Curve, d: float, count: int = 40_000) -> np.ndarray:
+    """Points of the boundary of shapely's buffer of radius ``|d|`` of a fine polyline of the curve, every
+    ``|d| / 400``, on the side of the offset at ``d``: to the left of the curve's nearest point when
+    ``d > 0`` (an open curve's round caps about its ends left out)."""
+    import shapely
+
+    fine = dense(curve, count)
+    line = shapely.LineString(np.concatenate([fine, fine[:1]]) if curve.closed else fine)
+    boundary = shapely.segmentize(line.buffer(abs(d), quad_segs=256).boundary, abs(d) / 400)
+    p = shapely.get_coordinates(boundary)
+    _, k = cKDTree(fine).query(p)
+    ahead, behind = (k + 1) % count, (k - 1) % count
+    if not curve.closed:
+        ahead, behind = np.minimum(k + 1, count - 1), np.maximum(k - 1, 0)
+    g = fine[ahead] - fine[behind]
+    side = g[:, 0] * (p - fine[k])[:, 1] - g[:, 1] * (p - fine[k])[:, 0]
+    keep = side * d > 0
+    if not curve.closed:
+        keep &= (k > 0) & (k < count - 1)
+    return p[keep]
+
+
+FIGURE_EIGHT = figure_eight()
+
+
+@pytest.mark.parametrize("curve,d,closed", [(FIGURE_EIGHT, 0.3, [True, False]), (FIGURE_EIGHT, -0.3, [True, False]),
+                                            (FIGURE_EIGHT, 0.6, [True, False]), (_u_turn(), 0.7, [True]),
+                                            (_waist(), 1.0, [True, True]), (_waist(), -1.0, [True])],
+                         ids=["eight left", "eight right", "eight 0.6", "U inside", "waist inside", "waist outside"])
+def test_offsets_are_the_side_of_the_buffer_boundary_at_the_distance(curve, d, closed):
+    """Trimmed against the whole curve: a figure eight's offset to one side is one lobe's inside
+    (closed) and the other lobe's outside up to the notches at the crossing (open: the rest of the
+    outline is the offset to the other side); the inside of a U whose arms are nearer than ``2 |d|``
+    is the bulb's alone, a closed pocket with a corner where the arms' offsets cross; a narrow waist splits the inside in two. The results and shapely's buffer
+    boundary on that side within the tolerance of each other both ways (plus the buffer's arcs'
+    error), and the exact offset's trimmed points too."""
+    pytest.importorskip("shapely")
+    tol = 1e-3
+    results = offset(curve, d, tol)
+    assert sorted(x.closed for x in results) == sorted(closed)
+    ours = np.concatenate([dense(x, 20_000) for x in results])
+    fine = dense(curve, 40_000)
+    assert to_polyline(ours, np.concatenate([fine, fine[:1]])).min() >= abs(d) - tol  # nothing nearer
+    side = buffer_side(curve, d)
+    forward = max(to_polyline(dense(x, 20_000), side).max() for x in results)
+    backward = np.min([to_polyline(side, dense(x, 20_000)) for x in results], axis=0).max()
+    # the buffer's arcs: 256 chords a quarter circle sag 2e-5 |d|; the polyline of the curve far less
+    assert forward <= tol + 2e-5 and backward <= tol + 2e-5, (forward, backward)
+    forward, backward = two_way(curve, d, results)
+    assert forward <= tol and backward <= tol, (forward, backward)
+
+
+def test_a_figure_eight_far_inside_leaves_only_the_outside_of_the_other_lobe():
+    """Beyond the lobes' inner radius to the left only the clockwise lobe's outside is left (open, from
+    notch to notch); to the right the other lobe's."""
+    for d, lobe in ((1.5, 1.0), (-1.5, -1.0)):
+        (result,) = offset(FIGURE_EIGHT, d, 1e-3)
+        assert not result.closed
+        p = dense(result)
+        assert np.all(p[:, 0] * lobe > -1e-9)  # round the lobe on that side from the notches at x = 0

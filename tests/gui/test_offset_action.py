@@ -59,3 +59,24 @@ def test_the_dialog_gives_its_options(qtbot):
     dialog = OffsetDialog(parent, 0.25, 1e-3)
     dialog.side.setCurrentText("right")
     assert dialog.options() == OffsetOptions(0.25, "right", 1e-3)
+
+
+def test_a_figure_eight_offsets_to_the_pieces_at_the_distance(window):
+    """A curve that crosses itself: the offset to its left is one lobe's inside (closed) and the other
+    lobe's outside (open), what the core computes, every point at the distance or more from the curve."""
+    from oracles_core import figure_eight
+
+    eight = figure_eight()
+    window.document.add_curve(eight, "eight")
+    window.offset_action.ask_offset_options = lambda: OffsetOptions(0.3, "left", 1e-3)
+    _offset_menu_action(window).trigger()
+    drawing = window.document.drawing
+    assert len(drawing.names) == 4 and all(name.startswith("eight offset +0.3") for name in drawing.names[2:])
+    added = [entry.curve for entry in drawing.curves[2:]]
+    assert sorted(c.closed for c in added) == [False, True]
+    source = eight.evaluate(np.linspace(*eight.domain, 5000))
+    for c in added:
+        p = c.evaluate(np.linspace(*c.domain, 2000))
+        nearest = np.hypot(*(p[:, None] - source[None]).transpose(2, 0, 1)).min(axis=1)
+        assert nearest.min() >= 0.3 - 2e-3  # the fit within 1e-3 (the samples only make it farther)
+    assert "2 curves added" in window.statusBar().currentMessage()

@@ -212,8 +212,11 @@ def offset(curve: Curve, distance, tolerance) -> list[Curve]:
     """The offset of ``curve`` at ``distance`` (to the left of travel when positive) as non-rational cubic
     B-splines within ``tolerance`` of the exact offset both ways, loops trimmed (see the module).
 
-    An open curve gives its outline at that distance (usually one curve; more where the curve's other
-    parts cut it), a closed curve closed outlines (possibly several). A rational curve works too.
+    What is kept is every part of the offset at ``|d|`` or more from the whole curve. An open curve gives
+    its outline at that distance (usually one curve; more where the curve's other parts cut it), a
+    closed curve closed outlines (possibly several); a closed curve that crosses itself can give open
+    pieces too (a figure eight: one lobe's outside, from notch to notch at the crossing, where the
+    outline goes on along the offset to the other side). A rational curve works too.
     ``ValueError`` for a non-curve, a tolerance that is not a positive finite number (or is below
     ``1e-12`` of the curve's size), a distance that is not a finite number, a curve that is a point,
     or an offset that leaves nothing (a distance beyond a closed curve's inner radius on its inside).
@@ -224,7 +227,7 @@ def offset(curve: Curve, distance, tolerance) -> list[Curve]:
     if np.all(curve.points == curve.points[0]):
         raise ValueError("the curve is a single point (all its control points coincide): it has no offset")
     path = raw_path(curve, d, SAG * tol)
-    others = other_boundary(path, curve, d, SAG * tol) if d and not curve.closed else ()
+    others = other_boundary(path, curve, d, SAG * tol)
     pieces = trimmed_pieces(path, d, tol, others)
     pieces = [p for p in pieces if p.loop or float(np.hypot(*np.ptp(p.points, axis=0))) > tol]
     if not pieces:

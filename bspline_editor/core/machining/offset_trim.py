@@ -131,14 +131,20 @@ def _crossings_with(points: np.ndarray, closed: bool, others) -> tuple[np.ndarra
 
 
 def other_boundary(path: Path, curve: Curve, d: float, sag: float) -> list[np.ndarray]:
-    """What bounds the points within ``|d|`` of an open curve besides ``path`` (its offset at ``d``): the
-    offset at ``-d`` and the round caps of radius ``|d|`` about the curve's ends, from the one side
-    to the other (the boundary of the curve's buffer lies on them and on ``path``)."""
+    """What bounds the points within ``|d|`` of the curve besides ``path`` (its offset at ``d``), as open
+    polylines: the offset at ``-d`` (closed up for a closed curve) and, for an open curve, the round caps
+    of radius ``|d|`` about its ends, from the one side to the other (the boundary of the curve's buffer
+    lies on them and on ``path``). Nothing at ``d = 0``."""
+    if not d:
+        return []
+    other = raw_path(curve, -d, sag).points
+    if curve.closed:
+        return [np.concatenate([other, other[:1]])]
     caps = []
     for k, turn in ((0, math.pi), (-1, -math.pi)):
         v = (path.points[k] - path.base[k]) / d  # the normal N = rot(g): the tangent g is rot^-1(N)
         caps.append(corner_arc(path.base[k], np.array([v[1], -v[0]]), turn * math.copysign(1.0, d), d, sag))
-    return [raw_path(curve, -d, sag).points, *caps]
+    return [other, *caps]
 
 
 def _distance_to(points: np.ndarray, polyline: np.ndarray, closed: bool) -> np.ndarray:
@@ -158,7 +164,7 @@ def _distance_to(points: np.ndarray, polyline: np.ndarray, closed: bool) -> np.n
 
 def trimmed_pieces(path: Path, d: float, tol: float, others=()) -> list[Piece]:
     """The path cut at its self-intersections, at its crossings with the polylines ``others``
-    (:func:`other_boundary`: where it enters or leaves the points within ``|d|`` of an open curve
+    (:func:`other_boundary`: where it enters or leaves the points within ``|d|`` of the curve
     without crossing itself) and at its joints, the pieces closer than ``|d| - tol / 2`` to the
     curve left out (see the module)."""
     pts, V, closed = path.points, len(path.points), path.closed
