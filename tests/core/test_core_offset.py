@@ -264,15 +264,17 @@ def _waist() -> Curve:
     return Curve(np.column_stack([r * np.cos(a), r * np.sin(a)]), 3, closed=True)
 
 
-def buffer_side(curve: Curve, d: float, count: int = 40_000) -> np.ndarray:
+def buffer_side(curve: Curve, d: float, count: int = 40_000, quad_segs: int = 256) -> np.ndarray:
     """Points of the boundary of shapely's buffer of radius ``|d|`` of a fine polyline of the curve, every
     ``|d| / 400``, on the side of the offset at ``d``: to the left of the curve's nearest point when
-    ``d > 0`` (an open curve's round caps about its ends left out)."""
+    ``d > 0`` (an open curve's round caps about its ends left out). The polyline is noded first (split
+    where it crosses itself): GEOS's buffer of a line that crosses itself many times can put boundary
+    points well inside the buffer (seen on a random closed cubic)."""
     import shapely
 
     fine = dense(curve, count)
-    line = shapely.LineString(np.concatenate([fine, fine[:1]]) if curve.closed else fine)
-    boundary = shapely.segmentize(line.buffer(abs(d), quad_segs=256).boundary, abs(d) / 400)
+    line = shapely.node(shapely.LineString(np.concatenate([fine, fine[:1]]) if curve.closed else fine))
+    boundary = shapely.segmentize(line.buffer(abs(d), quad_segs=quad_segs).boundary, abs(d) / 400)
     p = shapely.get_coordinates(boundary)
     _, k = cKDTree(fine).query(p)
     ahead, behind = (k + 1) % count, (k - 1) % count
@@ -324,3 +326,21 @@ def test_a_figure_eight_far_inside_leaves_only_the_outside_of_the_other_lobe():
         assert not result.closed
         p = dense(result)
         assert np.all(p[:, 0] * lobe > -1e-9)  # round the lobe on that side from the notches at x = 0
+
+
+def test_a_tangle_keeps_no_short_piece_inside_and_closes_a_one_span_pocket():
+    """A random closed cubic that crosses itself many times: a short piece of the offset between a cut
+    where it crosses the other side's offset and one where it crosses itself lies within ``|d|`` (its
+    only vertices are its ends, on the boundary), and a tiny pocket is one span closed on itself."""
+    pytest.importorskip("shapely")
+    points = [(1.8583, 0.3629), (-1.2695, -0.5226), (1.9087, 0.759), (2.7545, -0.7836), (0.3157, 0.5635),
+              (2.0897, -2.1272), (-0.5609, 2.4598), (-2.7416, 1.9362), (-0.5077, 1.9788), (-2.9403, -0.8097)]  # fmt: skip
+    curve = Curve(points, 3, closed=True)
+    d, tol = 0.25, 0.0073
+    results = offset(curve, d, tol)
+    fine = dense(curve, 40_000)
+    ours = [dense(x, 20_000) for x in results]
+    assert to_polyline(np.concatenate(ours), np.concatenate([fine, fine[:1]])).min() >= abs(d) - tol
+    side = buffer_side(curve, d)
+    assert max(to_polyline(p, side).max() for p in ours) <= tol + 2e-5
+    assert np.min([to_polyline(side, p) for p in ours], axis=0).max() <= tol + 2e-5

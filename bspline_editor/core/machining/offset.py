@@ -160,9 +160,12 @@ def _joined(curves: list[Curve]) -> Curve:
 
 
 def _closed_from_open(curve: Curve) -> Curve:
-    """The clamped curve whose ends meet as a closed curve, ``C^0`` at the seam (the same points)."""
+    """The clamped curve whose ends meet as a closed curve, ``C^0`` at the seam (the same points). A
+    single Bézier piece gets a knot in its middle first (Boehm's insertion: the same curve), as a closed
+    curve of degree ``d`` needs ``d + 1`` points besides the seam's copy."""
+    if curve.n < curve.degree + 2:
+        curve = curve.insert_knot(0.5 * (curve.knots[0] + curve.knots[-1]))
     d, k = curve.degree, curve.knots
-    n = curve.n - 1
     one_period = np.concatenate([[k[0]] * d, k[d + 1 : -d - 1], [k[-1]]])  # t_d .. t_{n+d}: the seam d-fold
     points = np.roll(curve.points[:-1], d - 1, axis=0)
     return Curve(points, d, period_knots(one_period, d), closed=True)

@@ -162,6 +162,17 @@ def _distance_to(points: np.ndarray, polyline: np.ndarray, closed: bool) -> np.n
     return out
 
 
+def _probes(points: np.ndarray, loop: bool) -> np.ndarray:
+    """Points at 1/6 .. 5/6 of the length along a piece (of a loop: round it): inside it, away from the
+    cuts at its ends, which lie on the boundary of the points within ``|d|`` (a short piece between two
+    cuts close together can lie within ``|d|`` all along while its vertices are only its ends)."""
+    if loop:
+        points = np.concatenate([points, points[:1]])
+    length = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
+    at = np.linspace(0.0, 1.0, 7)[1:-1] * length[-1]
+    return np.column_stack([np.interp(at, length, points[:, 0]), np.interp(at, length, points[:, 1])])
+
+
 def trimmed_pieces(path: Path, d: float, tol: float, others=()) -> list[Piece]:
     """The path cut at its self-intersections, at its crossings with the polylines ``others``
     (:func:`other_boundary`: where it enters or leaves the points within ``|d|`` of the curve
@@ -208,8 +219,7 @@ def trimmed_pieces(path: Path, d: float, tol: float, others=()) -> list[Piece]:
         if np.all(np.ptp(points, axis=0) <= 0.25 * tol) and not loop:
             continue  # a sliver between two cuts: its ends are one point to the tolerance
         pieces.append(Piece(points, int(s), int(e), float(a), float(b_at), loop))
-        k = np.unique(np.linspace(0, len(points) - 1, 7).round().astype(int)[1:-1]) if len(points) > 2 else np.array([0])
-        probes.append(points[k] if len(points) > 2 else 0.5 * (points[:1] + points[-1:]))
+        probes.append(_probes(points, loop))
         owner.append(np.full(len(probes[-1]), len(pieces) - 1))
     if not pieces:
         return []
