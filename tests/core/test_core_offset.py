@@ -328,15 +328,26 @@ def test_a_figure_eight_far_inside_leaves_only_the_outside_of_the_other_lobe():
         assert np.all(p[:, 0] * lobe > -1e-9)  # round the lobe on that side from the notches at x = 0
 
 
-def test_a_tangle_keeps_no_short_piece_inside_and_closes_a_one_span_pocket():
-    """A random closed cubic that crosses itself many times: a short piece of the offset between a cut
-    where it crosses the other side's offset and one where it crosses itself lies within ``|d|`` (its
-    only vertices are its ends, on the boundary), and a tiny pocket is one span closed on itself."""
+TANGLES = {
+    # a short piece of the offset between a cut where it crosses the other side's offset and one where
+    # it crosses itself lies within |d| (its only vertices are its ends, on the boundary); a tiny
+    # pocket is one span closed on itself
+    "short piece": ([(1.8583, 0.3629), (-1.2695, -0.5226), (1.9087, 0.759), (2.7545, -0.7836), (0.3157, 0.5635),
+                     (2.0897, -2.1272), (-0.5609, 2.4598), (-2.7416, 1.9362), (-0.5077, 1.9788),
+                     (-2.9403, -0.8097)], 0.25, 0.0073),
+    # pieces that graze the boundary from inside, less than the tolerance deep
+    "grazing": ([(2.54385, 0.88771), (-2.43487, -1.84136), (1.97492, -0.76558), (-1.43938, -2.86009),
+                 (1.0513, 0.42199), (2.04237, -1.98162), (1.51377, 1.96241), (1.94473, 1.47819),
+                 (-0.3458, -2.71556), (0.86569, -2.84585), (-2.48495, -0.54526)], -0.29082, 0.0069674),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("name", list(TANGLES))
+def test_a_tangle_keeps_only_the_side_of_the_buffer_boundary(name):
+    """Random closed cubics that cross themselves many times, against shapely's buffer both ways."""
     pytest.importorskip("shapely")
-    points = [(1.8583, 0.3629), (-1.2695, -0.5226), (1.9087, 0.759), (2.7545, -0.7836), (0.3157, 0.5635),
-              (2.0897, -2.1272), (-0.5609, 2.4598), (-2.7416, 1.9362), (-0.5077, 1.9788), (-2.9403, -0.8097)]  # fmt: skip
+    points, d, tol = TANGLES[name]
     curve = Curve(points, 3, closed=True)
-    d, tol = 0.25, 0.0073
     results = offset(curve, d, tol)
     fine = dense(curve, 40_000)
     ours = [dense(x, 20_000) for x in results]

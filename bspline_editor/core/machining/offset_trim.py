@@ -3,7 +3,7 @@
 :func:`trimmed_pieces` finds the path's self-intersections (segment pairs whose bounding boxes
 overlap, blocks of :data:`BLOCK` segments at a time, then the exact crossing of the segments),
 cuts the path at them, and keeps the pieces whose points are at least ``|d|`` from the whole curve
-(less the tolerance): the classic validity test of offset trimming (W. Tiller and E. G. Hanson,
+(less a quarter of the tolerance, the median of points inside each piece): the classic validity test of offset trimming (W. Tiller and E. G. Hanson,
 "Offsets of two-dimensional profiles", *IEEE CG&A* 4(9), 1984; L. Piegl and W. Tiller,
 "Computing offsets of NURBS curves and surfaces", *CAD* 31(2), 1999, §3). The loops a distance
 above the radius of curvature makes are within ``|d|`` of the curve, and so are the parts of
@@ -176,7 +176,7 @@ def _probes(points: np.ndarray, loop: bool) -> np.ndarray:
 def trimmed_pieces(path: Path, d: float, tol: float, others=()) -> list[Piece]:
     """The path cut at its self-intersections, at its crossings with the polylines ``others``
     (:func:`other_boundary`: where it enters or leaves the points within ``|d|`` of the curve
-    without crossing itself) and at its joints, the pieces closer than ``|d| - tol / 2`` to the
+    without crossing itself) and at its joints, the pieces closer than ``|d| - tol / 4`` to the
     curve left out (see the module)."""
     pts, V, closed = path.points, len(path.points), path.closed
     i, j, f, g = _crossings(pts, closed)
@@ -226,4 +226,4 @@ def trimmed_pieces(path: Path, d: float, tol: float, others=()) -> list[Piece]:
     dist = _distance_to(np.concatenate(probes), path.base, closed)
     owner = np.concatenate(owner)
     median = np.array([np.median(dist[owner == k]) for k in range(len(pieces))])
-    return [p for p, m in zip(pieces, median) if m >= abs(d) - 0.5 * tol]
+    return [p for p, m in zip(pieces, median) if m >= abs(d) - 0.25 * tol]
