@@ -5,7 +5,7 @@ of travel. The construction is the sample-trim-fit one of Tiller & Hanson ("Offs
 two-dimensional profiles", *IEEE CG&A* 4(9), 1984) and Piegl & Tiller ("Computing offsets of
 NURBS curves and surfaces", *CAD* 31(2), 1999): the exact offset is sampled as a fine polyline,
 its self-intersections cut it and the pieces closer to the curve than ``|d|`` are dropped
-(:mod:`.offset_path`), and each piece that is left is fitted by least squares to the tolerance
+(:mod:`.offset_path`, :mod:`.offset_trim`), and each piece that is left is fitted by least squares to the tolerance
 (:func:`~bspline_editor.core.fitting.approximate`, Piegl & Tiller, *The NURBS Book*, §9.4.1).
 The pieces of one outline are joined end to end with knots of multiplicity 3 where the
 trimming left a corner (:func:`~bspline_editor.core.joins.merge`).
@@ -32,7 +32,8 @@ from ..curve.segments import segment_distance
 from ..fitting.approximation import _check_tolerance
 from ..fitting.fitting import approximate
 from .length import check_curve
-from .offset_path import Piece, other_boundary, raw_path, trimmed_pieces
+from .offset_path import raw_path
+from .offset_trim import Piece, other_boundary, trimmed_pieces
 
 __all__ = ["SAG", "offset"]
 
@@ -159,9 +160,12 @@ def _joined(curves: list[Curve]) -> Curve:
 
 
 def _closed_from_open(curve: Curve) -> Curve:
-    """The clamped curve whose ends meet as a closed curve, ``C^0`` at the seam (the same points)."""
+    """The clamped curve whose ends meet as a closed curve, ``C^0`` at the seam (the same points). A
+    single Bézier piece gets a knot in its middle first (Boehm's insertion: the same curve), as a closed
+    curve of degree ``d`` needs ``d + 1`` points besides the seam's copy."""
+    if curve.n < curve.degree + 2:
+        curve = curve.insert_knot(0.5 * (curve.knots[0] + curve.knots[-1]))
     d, k = curve.degree, curve.knots
-    n = curve.n - 1
     one_period = np.concatenate([[k[0]] * d, k[d + 1 : -d - 1], [k[-1]]])  # t_d .. t_{n+d}: the seam d-fold
     points = np.roll(curve.points[:-1], d - 1, axis=0)
     return Curve(points, d, period_knots(one_period, d), closed=True)
@@ -211,8 +215,11 @@ def offset(curve: Curve, distance, tolerance) -> list[Curve]:
     """The offset of ``curve`` at ``distance`` (to the left of travel when positive) as non-rational cubic
     B-splines within ``tolerance`` of the exact offset both ways, loops trimmed (see the module).
 
-    An open curve gives its outline at that distance (usually one curve; more where the curve's other
-    parts cut it), a closed curve closed outlines (possibly several). A rational curve works too.
+    What is kept is every part of the offset at ``|d|`` or more from the whole curve. An open curve gives
+    its outline at that distance (usually one curve; more where the curve's other parts cut it), a
+    closed curve closed outlines (possibly several); a closed curve that crosses itself can give open
+    pieces too (a figure eight: one lobe's outside, from notch to notch at the crossing, where the
+    outline goes on along the offset to the other side). A rational curve works too.
     ``ValueError`` for a non-curve, a tolerance that is not a positive finite number (or is below
     ``1e-12`` of the curve's size), a distance that is not a finite number, a curve that is a point,
     or an offset that leaves nothing (a distance beyond a closed curve's inner radius on its inside).
@@ -223,7 +230,7 @@ def offset(curve: Curve, distance, tolerance) -> list[Curve]:
     if np.all(curve.points == curve.points[0]):
         raise ValueError("the curve is a single point (all its control points coincide): it has no offset")
     path = raw_path(curve, d, SAG * tol)
-    others = other_boundary(path, curve, d, SAG * tol) if d and not curve.closed else ()
+    others = other_boundary(path, curve, d, SAG * tol)
     pieces = trimmed_pieces(path, d, tol, others)
     pieces = [p for p in pieces if p.loop or float(np.hypot(*np.ptp(p.points, axis=0))) > tol]
     if not pieces:
