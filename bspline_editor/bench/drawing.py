@@ -194,10 +194,46 @@ def run(
         seconds, count = min((_open(dxf) for _ in range(rounds)), key=lambda r: r[0])
         out["dxf"] = {"path": os.path.basename(dxf), "curves": count, "open_s": round(seconds, 3)}
     if sheet:
-        from .sheet import sheet_figures
-
-        out["sheet"] = sheet_figures(rounds, steps)
+        out["sheet"] = _sheet_figures(rounds, steps)
     return out
+
+
+def _sheet_figures(rounds: int, steps: int) -> dict:
+    """The sheet opened to its first paint (the fastest of ``rounds``, wall and process CPU seconds) and the
+    point drag of its largest spline against that spline alone (p95s and their ratio)."""
+    from .. import io
+    from ..drawing import CurveEntry, Drawing
+    from .sheet import CIRCLES, LINES, SPLINES, write_sheet
+
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "din7200-like.dxf")
+        write_sheet(path)
+        opened = []
+        for _ in range(rounds):
+            cpu = time.process_time()
+            seconds, count = _open(path)
+            opened.append((seconds, time.process_time() - cpu, count))
+        read = io.read_dxf_drawing(path)
+    entries = [CurveEntry(e.curve, e.name) for e in read.entries]
+    largest = max(range(len(entries)), key=lambda i: entries[i].curve.n)
+    drawing = Drawing(curves=entries, active=largest)
+    many, one = _window(drawing), _window(entries[largest].curve)
+    times = {"sheet": [], "alone": []}
+    for _ in range(rounds):
+        for name, window in (("sheet", many), ("alone", one)):
+            times[name] += _point_drag(window, False, steps)[0]
+    for window in (many, one):
+        window.document.mark_saved()
+        window.close()
+        window.deleteLater()
+    seconds, cpu, count = min(opened)
+    sheet_p95, alone_p95 = _stats(times["sheet"])[1], _stats(times["alone"])[1]
+    return {
+        "curves": count, "lines": LINES, "splines": SPLINES, "circles": CIRCLES,
+        "open_s": round(seconds, 3), "open_cpu_s": round(cpu, 3),
+        "point_drag_p95_ms": round(sheet_p95, 3), "point_drag_alone_p95_ms": round(alone_p95, 3),
+        "point_drag_ratio": round(sheet_p95 / alone_p95, 3),
+    }  # fmt: skip
 
 
 def main(argv=None) -> int:

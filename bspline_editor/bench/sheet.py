@@ -7,18 +7,13 @@ short LINEs, 260 open cubic SPLINEs of 6 to 12 control points (smooth random pro
 contours), and 50 CIRCLEs. It is a stand-in of the same counts and kinds, not the template: the
 figures it gives are said as such.
 
-:func:`sheet_figures` opens it as File ▸ Import DXF does (:func:`.drawing._open`: a new window to
-its first paint) and drags a control point of its largest spline, side by side with that spline
-alone (the drag benchmark's circle of 200 moves, a forced repaint each).
+The drawing benchmark (``--sheet``) opens it as File ▸ Import DXF does (a new window to its first
+paint) and drags a control point of its largest spline, side by side with that spline alone.
 """
 
 from __future__ import annotations
 
-import os
-import tempfile
-import time
-
-__all__ = ["LINES", "SPLINES", "CIRCLES", "sheet_figures", "write_sheet"]
+__all__ = ["LINES", "SPLINES", "CIRCLES", "write_sheet"]
 
 LINES, SPLINES, CIRCLES = 1404, 260, 50
 #: The sheet's size (A0 landscape, millimetres).
@@ -47,42 +42,3 @@ def write_sheet(path: str) -> int:
         msp.add_circle(centre, float(rng.uniform(3.0, 30.0)))
     doc.saveas(path)
     return LINES + SPLINES + CIRCLES
-
-
-def sheet_figures(rounds: int, steps: int) -> dict:
-    """The sheet opened to its first paint (the fastest of ``rounds``, wall and process CPU seconds) and the
-    point drag of its largest spline against that spline alone (p95s and their ratio)."""
-    from .. import io
-    from ..drawing import CurveEntry, Drawing
-    from .drag import _point_drag, _stats
-    from .drawing import _open, _window
-
-    with tempfile.TemporaryDirectory() as folder:
-        path = os.path.join(folder, "din7200-like.dxf")
-        write_sheet(path)
-        opened = []
-        for _ in range(rounds):
-            cpu = time.process_time()
-            seconds, count = _open(path)
-            opened.append((seconds, time.process_time() - cpu, count))
-        read = io.read_dxf_drawing(path)
-    entries = [CurveEntry(e.curve, e.name) for e in read.entries]
-    largest = max(range(len(entries)), key=lambda i: entries[i].curve.n)
-    drawing = Drawing(curves=entries, active=largest)
-    many, one = _window(drawing), _window(entries[largest].curve)
-    times = {"sheet": [], "alone": []}
-    for _ in range(rounds):
-        for name, window in (("sheet", many), ("alone", one)):
-            times[name] += _point_drag(window, False, steps)[0]
-    for window in (many, one):
-        window.document.mark_saved()
-        window.close()
-        window.deleteLater()
-    seconds, cpu, count = min(opened)
-    sheet_p95, alone_p95 = _stats(times["sheet"])[1], _stats(times["alone"])[1]
-    return {
-        "curves": count, "lines": LINES, "splines": SPLINES, "circles": CIRCLES,
-        "open_s": round(seconds, 3), "open_cpu_s": round(cpu, 3),
-        "point_drag_p95_ms": round(sheet_p95, 3), "point_drag_alone_p95_ms": round(alone_p95, 3),
-        "point_drag_ratio": round(sheet_p95 / alone_p95, 3),
-    }  # fmt: skip
