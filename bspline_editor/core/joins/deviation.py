@@ -2,7 +2,7 @@
 points of ``a`` to the curve ``b``, and where they are.
 
 For each of ``samples`` parameters ``t_a`` of ``a`` the nearest point of ``b`` is found by a
-dense search over samples of ``b`` (exact, on grids of cells: :mod:`.nearest_samples`) and refined by
+dense search over samples of ``b`` (exact, by a tree of bounding boxes: :mod:`.nearest_samples`) and refined by
 Newton's method on the closest-point equation ``(b(u) − p) · b'(u) = 0`` (Piegl & Tiller §6.1,
 eq. 6.3), kept inside ``b``'s domain and never accepted where it is farther than the sample it started
 from. The largest and the smallest of these distances are then refined over ``t_a``: the few largest
