@@ -33,6 +33,10 @@ REFINE_SAMPLES = 17
 REFINE_ROUNDS = 7
 #: The largest and the smallest local extremes of the samples that are refined.
 EXTREMES = 64
+#: Newton steps at most; a point stops once the next step its last two foretell is below ``FORETOLD``
+#: times rounding.
+NEWTON_STEPS = 6
+FORETOLD = 1 / 16
 
 
 @dataclass(frozen=True)
@@ -49,7 +53,7 @@ class Deviation:
 def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each point, the parameter of ``b``'s nearest point and the distance to it: the nearest sample, then
     Newton's method on the closest-point equation (Piegl & Tiller eq. 6.3), each point iterated until its step
-    is down to rounding (at most six steps)."""
+    is down to rounding, or the next step is foretold to be (at most :data:`NEWTON_STEPS` steps)."""
     b, grid, values = samples.b, samples.grid, samples.values
     best = nearest_samples(points, samples) if points.ndim == 2 else nearest_in_groups(points, samples)
     points = points.reshape(-1, 2)
@@ -62,17 +66,27 @@ def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarr
         low, high = np.maximum(low, lo_b), np.minimum(high, hi_b)
     u = u0.copy()
     active = np.arange(len(u))
+    previous = np.zeros(len(u))
     tiny = 4 * np.finfo(float).eps * max(abs(lo_b), abs(hi_b), hi_b - lo_b)
-    for _ in range(6):
+    stall = np.sqrt(tiny * samples.span)
+    for _ in range(NEWTON_STEPS):
         now = u[active]
-        c, c1, c2 = b.derivatives(b.reduce_parameters(now), 2)
+        c, c1, c2 = b.derivatives(now, 2)
         rx, ry = c[:, 0] - points[active, 0], c[:, 1] - points[active, 1]
         f = rx * c1[:, 0] + ry * c1[:, 1]
         df = c1[:, 0] * c1[:, 0] + c1[:, 1] * c1[:, 1] + rx * c2[:, 0] + ry * c2[:, 1]
         ok = df > 0
         new = np.clip(now - np.where(ok, f / np.where(ok, df, 1.0), 0.0), low[active], high[active])
         u[active] = new
-        active = active[np.abs(new - now) > tiny]
+        step, last = np.abs(new - now), previous[active]
+        # a point stops once its step is down to rounding, or the next one Newton's quadratic convergence
+        # foretells is (|s_{k+1}| ~ C s_k^2, C ~ |s_k| / s_{k-1}^2), or its steps, already small, no longer
+        # shrink (rounding in a flat distance function: a nearest point far from unique)
+        foretold = step**3 <= FORETOLD * tiny * last**2
+        stalled = (2 * step >= last) & (step < stall) & (last > 0)
+        on = (step > tiny) & ~foretold & ~stalled
+        previous[active] = step
+        active = active[on]
         if not len(active):
             break
     u = b.reduce_parameters(u)

@@ -1,7 +1,10 @@
 """The nearest of many samples of a curve to each of many points, exactly (the dense search of
 :func:`~.deviation.deviation`), without comparing every point with every sample.
 
-The samples, in the curve's order, are cut into leaves of :data:`LEAF` consecutive samples, and
+A point whose nearest sample is within ``h`` (twice the samples' median spacing) finds it among the
+samples in its own cell of a grid of side ``h`` and the eight around it (the samples sorted by cell once).
+For the others (far from the curve, where such cells would hold too many samples) the samples, in the
+curve's order, are cut into leaves of :data:`LEAF` consecutive samples, and
 :data:`BRANCH` consecutive leaves (or nodes) make a node a level up: a tree of bounding boxes, built once
 for all the searches on one curve (a bounding-volume hierarchy; consecutive samples of a curve lie close
 together, so the boxes are small). The points come in groups that lie close together (consecutive samples
@@ -24,15 +27,17 @@ from ..curve.curve import Curve
 
 __all__ = ["Samples", "nearest_in_groups", "nearest_samples", "parameter_grid"]
 
-#: Point-sample pairs compared at once (memory: about 24 bytes a pair).
+#: Point-sample pairs compared at once in the tree's leaves (small enough to stay in the caches).
 CHUNK = 65536
+#: Point-sample pairs the grid compares at most (more: the tree serves the points).
+GRID_PAIRS = 4_000_000
 #: Up to this many pairs every point is compared with every sample (no tree).
 BRUTE = 50_000
 #: Consecutive samples a leaf of the tree, leaves (or nodes) a node a level up.
 LEAF = 8
 BRANCH = 8
 #: Consecutive points searched together by :func:`nearest_samples`.
-GROUP = 4
+GROUP = 8
 
 
 def parameter_grid(curve: Curve, per_span: int) -> np.ndarray:
@@ -57,6 +62,64 @@ def _brute(points: np.ndarray, values: np.ndarray) -> np.ndarray:
         dx += dy
         best[lo : lo + step] = dx.argmin(axis=1)
     return best
+
+
+def _first_least(owner: np.ndarray, d2: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """For pairs sorted by ``owner`` (in ``0 .. count - 1``), the position of each owner's first least
+    ``d2`` and which owners have any pair: one ``minimum.reduceat`` and one comparison."""
+    per = np.bincount(owner, minlength=count)
+    has = per > 0
+    low = np.minimum.reduceat(d2, (np.cumsum(per) - per)[has])
+    hit = np.flatnonzero(d2 == np.repeat(low, per[has]))
+    return hit[np.r_[True, owner[hit][1:] != owner[hit][:-1]]], has
+
+
+class _Cells:
+    """``values`` sorted by the cell of a uniform grid of side ``h`` they fall in (row-major keys, a cell's
+    samples in their own order), with their coordinates in that order."""
+
+    def __init__(self, values: np.ndarray, h: float):
+        self.h = h
+        self.origin = values.min(axis=0) - 2 * h
+        cell = np.floor((values - self.origin) / h).astype(np.int64)
+        self.width = int(cell[:, 1].max()) + 4
+        keys = cell[:, 0] * self.width + cell[:, 1]
+        self.order = np.argsort(keys, kind="stable")
+        self.keys = keys[self.order]
+        self.x, self.y = values[self.order, 0], values[self.order, 1]
+
+    def pairs(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """Each point with each sample in its cell and the eight around it: the point's index (ascending),
+        the sample's place in the sorted samples and their squared distance; ``None`` past :data:`GRID_PAIRS`
+        pairs. The three cells of a row round the point's have consecutive keys: one range a row."""
+        width = self.width
+        q = np.floor((points - self.origin) / self.h).astype(np.int64)
+        q[:, 1] = np.clip(q[:, 1], -1, width - 2)  # a row outside the grid: its neighbours hold no samples anyway
+        row_keys = ((q[:, 0, None] + np.arange(-1, 2)) * width + q[:, 1, None]).ravel()
+        starts = np.searchsorted(self.keys, row_keys - 1, side="left")
+        counts = np.searchsorted(self.keys, row_keys + 1, side="right") - starts
+        total = int(counts.sum())
+        if total > GRID_PAIRS:
+            return None
+        query = np.repeat(np.arange(len(points)), counts.reshape(-1, 3).sum(axis=1))
+        at = np.arange(total) - np.repeat(np.cumsum(counts) - counts - starts, counts)
+        dx, dy = points[:, 0][query] - self.x[at], points[:, 1][query] - self.y[at]
+        return query, at, dx * dx + dy * dy
+
+    def nearest(self, points: np.ndarray) -> np.ndarray | None:
+        """The index of the nearest sample to each point where the grid finds it for sure (within ``h``),
+        else -1; the first of equals in the cells' order. ``None`` for too many pairs."""
+        best = np.full(len(points), -1, dtype=int)
+        found = self.pairs(points)
+        if found is None:
+            return None
+        if not len(found[0]):
+            return best
+        query, at, d2 = found
+        hit, _ = _first_least(query, d2, len(points))
+        inside = d2[hit] <= self.h * self.h
+        best[query[hit][inside]] = self.order[at[hit][inside]]
+        return best
 
 
 class _Tree:
@@ -176,7 +239,18 @@ class Samples:
         self.grid = parameter_grid(b, per_span)
         self.values = b.evaluate(self.grid)
         self.span = float(np.diff(self.grid).max()) if len(self.grid) > 1 else 0.0
+        values = self.values
+        spacing = float(np.median(np.hypot(*np.diff(values, axis=0).T))) if len(values) > 1 else 0.0
+        extent = float(np.hypot(*np.ptp(values, axis=0)))
+        self.h = max(2.0 * spacing, 1e-12 * extent, 1e-300)
         self._tree: _Tree | None = None
+        self._cells: _Cells | None = None
+
+    def cells(self) -> _Cells:
+        """The samples in the cells of a grid of side twice their median spacing."""
+        if self._cells is None:
+            self._cells = _Cells(self.values, self.h)
+        return self._cells
 
     def tree(self) -> _Tree:
         if self._tree is None:
@@ -185,14 +259,21 @@ class Samples:
 
 
 def nearest_samples(points: np.ndarray, samples: Samples) -> np.ndarray:
-    """The index of the nearest of the samples to each of ``points`` ``(m, 2)``: groups of :data:`GROUP`
-    consecutive points searched together (fastest for points in a curve's order, exact for any)."""
+    """The index of the nearest of the samples to each of ``points`` ``(m, 2)``: on the grid where it is
+    within ``h``, else on the tree, groups of :data:`GROUP` consecutive points together (fastest for points
+    in a curve's order, exact for any)."""
     m = len(points)
     if m * len(samples.values) <= BRUTE:
         return _brute(points, samples.values)
-    groups = -(-m // GROUP)
-    padded = np.concatenate([points, np.repeat(points[-1:], groups * GROUP - m, axis=0)])
-    return samples.tree().nearest(padded.reshape(groups, GROUP, 2))[:m]
+    best = samples.cells().nearest(points)
+    rest = np.flatnonzero(best < 0) if best is not None else np.arange(m)
+    if len(rest):
+        groups = -(-len(rest) // GROUP)
+        far = points[rest]
+        padded = np.concatenate([far, np.repeat(far[-1:], groups * GROUP - len(rest), axis=0)])
+        best = np.empty(m, dtype=np.int64) if best is None else best
+        best[rest] = samples.tree().nearest(padded.reshape(groups, GROUP, 2))[: len(rest)]
+    return best
 
 
 def nearest_in_groups(points: np.ndarray, samples: Samples) -> np.ndarray:
