@@ -50,6 +50,16 @@ class Deviation:
     smallest_at: tuple[float, float]
 
 
+def _speed_bound(a: Curve) -> float:
+    """A bound of ``|a'(t)|`` over the whole domain: the largest of the Bezier control points of the
+    derivative's pieces (the convex hull property of each piece, Piegl & Tiller eq. 3.4 and §5.1);
+    infinite for a rational curve (whose derivative is a quotient)."""
+    if a.rational:
+        return np.inf
+    Q = a.pieces.bezier(1)
+    return float(np.hypot(Q[..., 0], Q[..., 1]).max()) if Q.size else 0.0
+
+
 def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each point, the parameter of ``b``'s nearest point and the distance to it: the nearest sample, then
     Newton's method on the closest-point equation (Piegl & Tiller eq. 6.3), each point iterated until its step
@@ -127,19 +137,28 @@ def deviation(a: Curve, b: Curve, samples: int | None = None) -> Deviation:
     hi = t_a[np.minimum(index + 1, len(t_a) - 1)]
     best_t, best_d, best_u = t_a[index], dist[index], u[index]
     steps = np.linspace(0.0, 1.0, REFINE_SAMPLES)
+    speed = _speed_bound(a)
+    live = np.arange(len(index))  # the brackets that may still hold the largest or the smallest
     for _ in range(REFINE_ROUNDS):  # sample each bracket, keep the best, shrink the bracket round it
-        t = lo[:, None] + (hi - lo)[:, None] * steps
+        t = lo[live, None] + (hi[live] - lo[live])[:, None] * steps
         uu, dd = _nearest(samples, a.evaluate(t.ravel()).reshape(*t.shape, 2))
         dd, uu = dd.reshape(t.shape), uu.reshape(t.shape)
-        pick = np.argmax(sign[:, None] * dd, axis=1)
-        rows = np.arange(len(index))
-        better = sign * dd[rows, pick] > sign * best_d
-        best_t = np.where(better, t[rows, pick], best_t)
-        best_d = np.where(better, dd[rows, pick], best_d)
-        best_u = np.where(better, uu[rows, pick], best_u)
-        width = (hi - lo) / (REFINE_SAMPLES - 1)
-        lo = np.maximum(best_t - width, a.domain[0])
-        hi = np.minimum(best_t + width, a.domain[1])
+        s = sign[live]
+        pick = np.argmax(s[:, None] * dd, axis=1)
+        rows = np.arange(len(live))
+        better = s * dd[rows, pick] > s * best_d[live]
+        best_t[live] = np.where(better, t[rows, pick], best_t[live])
+        best_d[live] = np.where(better, dd[rows, pick], best_d[live])
+        best_u[live] = np.where(better, uu[rows, pick], best_u[live])
+        width = (hi[live] - lo[live]) / (REFINE_SAMPLES - 1)
+        lo[live] = np.maximum(best_t[live] - width, a.domain[0])
+        hi[live] = np.minimum(best_t[live] + width, a.domain[1])
+        # every later point of a bracket is within 8/7 of a step of one of its samples (the brackets
+        # shrink 8 times a round), so its distance within speed * 8/7 * step of that sample's: a
+        # bracket that cannot reach the best found so far is done
+        reach = speed * width * (8 / 7) if np.isfinite(speed) else np.full(len(live), np.inf)
+        top, bottom = best_d[sign > 0].max(initial=-np.inf), best_d[sign < 0].min(initial=np.inf)
+        live = live[np.where(s > 0, dd.max(axis=1) + reach >= top, dd.min(axis=1) - reach <= bottom)]
     top = int(np.argmax(np.where(sign > 0, best_d, -np.inf)))
     bottom = int(np.argmin(np.where(sign < 0, best_d, np.inf)))
     largest = (float(best_d[top]), float(best_t[top]), float(best_u[top]))
