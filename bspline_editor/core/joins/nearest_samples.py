@@ -64,16 +64,6 @@ def _brute(points: np.ndarray, values: np.ndarray) -> np.ndarray:
     return best
 
 
-def _first_least(owner: np.ndarray, d2: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
-    """For pairs sorted by ``owner`` (in ``0 .. count - 1``), the position of each owner's first least
-    ``d2`` and which owners have any pair: one ``minimum.reduceat`` and one comparison."""
-    per = np.bincount(owner, minlength=count)
-    has = per > 0
-    low = np.minimum.reduceat(d2, (np.cumsum(per) - per)[has])
-    hit = np.flatnonzero(d2 == np.repeat(low, per[has]))
-    return hit[np.r_[True, owner[hit][1:] != owner[hit][:-1]]], has
-
-
 class _Cells:
     """``values`` sorted by the cell of a uniform grid of side ``h`` they fall in (row-major keys, a cell's
     samples in their own order), with their coordinates in that order."""
@@ -108,17 +98,21 @@ class _Cells:
 
     def nearest(self, points: np.ndarray) -> np.ndarray | None:
         """The index of the nearest sample to each point where the grid finds it for sure (within ``h``),
-        else -1; the first of equals in the cells' order. ``None`` for too many pairs."""
+        else -1; the first of equals in the curve's order. ``None`` for too many pairs."""
         best = np.full(len(points), -1, dtype=int)
         found = self.pairs(points)
         if found is None:
             return None
-        if not len(found[0]):
-            return best
         query, at, d2 = found
-        hit, _ = _first_least(query, d2, len(points))
-        inside = d2[hit] <= self.h * self.h
-        best[query[hit][inside]] = self.order[at[hit][inside]]
+        per = np.bincount(query, minlength=len(points))
+        has = np.flatnonzero(per)
+        if not len(has):
+            return best
+        starts = (np.cumsum(per) - per)[has]
+        low = np.minimum.reduceat(d2, starts)
+        first = np.minimum.reduceat(np.where(d2 == np.repeat(low, per[has]), self.order[at], len(self.order)), starts)
+        inside = low <= self.h * self.h
+        best[has[inside]] = first[inside]
         return best
 
 
