@@ -105,3 +105,40 @@ def test_the_default_picker_lists_the_other_curves(two_curves, qtbot):
     assert w.deviation_view.ask_curve(["A", "B"], 0) == 1
     shown.check()
     assert seen == [["B"]]
+
+
+def test_during_a_drag_one_search_runs_at_a_time_and_each_answer_is_drawn(two_curves, qtbot, monkeypatch):
+    import threading
+
+    import bspline_editor.app.edit.deviation_view as deviation_view
+
+    w = two_curves
+    view = w.deviation_view
+    view.pick_curve = lambda names, active: 1
+    gate, started, running, most = threading.Event(), [], [0], [0]
+    lock = threading.Lock()
+
+    def slow(a, b):  # a search slower than the drag's moves: it waits for the gate
+        with lock:
+            started.append(a)
+            running[0] += 1
+            most[0] = max(most[0], running[0])
+        gate.wait(30)
+        with lock:
+            running[0] -= 1
+        return deviation(a, b)
+
+    monkeypatch.setattr(deviation_view, "deviation", slow)
+    answers = []
+    view.worker.ready.connect(lambda payload, error: answers.append(payload[1]))
+    menu_action(w).trigger()
+    qtbot.waitUntil(lambda: len(started) == 1)
+    start = viewport_point(w.curve_plot, w.curve_view.point_scene_position(2))
+    drag(w.curve_plot, start, start + QtCore.QPoint(0, 60), steps=5)
+    assert len(started) == 1 and view.result is None  # the first search still runs; the drag's edits wait as one
+    gate.set()
+    first = started[0]
+    # the first answer is drawn although the curve has moved on, then the latest one's
+    a, b = (entry.curve for entry in w.document.drawing.curves)
+    qtbot.waitUntil(lambda: shown_matches(view, a, b))
+    assert answers == [first, a] and started == [first, a] and most[0] == 1

@@ -8,9 +8,10 @@ status bar says both numbers. The pair is kept by the curves' keys, so it stays 
 curves while either is edited (make the other active and drag it), renamed or moved in the list;
 a curve deleted (or a new document) turns the deviation off, with a message.
 
-The search costs tens to hundreds of milliseconds, so it runs in a worker thread
-(:class:`~bspline_editor.app.files.fit_worker.FitWorker`, the latest request only): a drag never
-waits for it, and the lines catch up with the curves as fast as the machine allows.
+The search costs tens of milliseconds, so it runs in a worker thread
+(:class:`~bspline_editor.app.files.fit_worker.FitWorker`, one search at a time, the latest request
+waiting): a drag never waits for it, each answer is drawn as it comes (on the curves it was computed
+for) and the lines catch up with the curves as fast as one thread allows.
 """
 
 from __future__ import annotations
@@ -58,7 +59,7 @@ class DeviationView(QtCore.QObject):
         self.lines.setZValue(LINES_Z)
         self.lines.setVisible(False)
         curve_view.add_item(self.lines, ignore_bounds=True)
-        self.worker = FitWorker(self, fit=_deviation)
+        self.worker = FitWorker(self, fit=_deviation, running=1, stale=True)
         self.worker.ready.connect(self._show)
         self.action = QtGui.QAction("Deviation from\u2026", self)
         self.action.setObjectName("deviationAction")

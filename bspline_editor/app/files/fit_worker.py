@@ -16,7 +16,10 @@ ten times in a row start a few fits, not ten). A result of a request that was
 superseded or cancelled is dropped: ``ready`` is emitted for the latest
 request only, and :meth:`FitWorker.cancel` drops them all. The thread is
 a daemon (not a ``QThreadPool`` task) so that quitting the editor does not wait
-for a fit nobody will see.
+for a fit nobody will see. A live view (``running=1, stale=True``: Edit ▸ Deviation from… during a
+drag) runs one at a time and shows each answer as it comes, a superseded one too (the one newer
+request waiting starts at once): it follows the edits as fast as one thread computes, rather than
+dropping every answer that a newer edit overtook while it ran.
 """
 
 from __future__ import annotations
@@ -45,10 +48,12 @@ class FitWorker(QtCore.QObject):
     ready = QtCore.Signal(object, object)
     _finished = QtCore.Signal(int, object, object)  # emitted in the worker thread, received on the GUI thread
 
-    def __init__(self, parent=None, fit=None):
+    def __init__(self, parent=None, fit=None, running: int = RUNNING, stale: bool = False):
         super().__init__(parent)
         self.fit_function = import_fit if fit is None else fit  # (looked up now: tests may replace the module's)
+        self.running, self.stale = max(1, int(running)), bool(stale)
         self._latest = 0  # the token of the latest request
+        self._cancelled = 0  # requests up to this token were cancelled
         self._running: set[int] = set()  # the tokens of the fits running in threads
         self._pending: tuple | None = None  # (token, points, choice) to run when the running fit ends
         self._finished.connect(self._on_finished, QtCore.Qt.ConnectionType.QueuedConnection)
@@ -63,7 +68,7 @@ class FitWorker(QtCore.QObject):
         self._latest += 1
         job = (self._latest, points, choice)
         self._pending = None
-        if len(self._running) < RUNNING:
+        if len(self._running) < self.running:
             self._start(job)
         else:
             self._pending = job  # replaces an older pending request: it never runs
@@ -72,6 +77,7 @@ class FitWorker(QtCore.QObject):
         """Drop every request: no ``ready`` comes for them (a running fit ends unseen)."""
         self._pending = None
         self._latest += 1  # no running fit's token equals it any more
+        self._cancelled = self._latest
 
     def _start(self, job) -> None:
         token, points, choice = job
@@ -94,5 +100,7 @@ class FitWorker(QtCore.QObject):
         job, self._pending = self._pending, None
         if job is not None:
             self._start(job)  # a newer request waited: the finished fit is stale
+            if self.stale and token > self._cancelled:
+                self.ready.emit(fit, error)  # shown all the same until the newer one's comes
         elif token == self._latest:
             self.ready.emit(fit, error)
