@@ -62,9 +62,8 @@ def test_equal_distances_give_the_first_sample_in_the_curves_order():
     points = np.concatenate([points, points[:, ::-1] * [1.0, -1.0] + [0.0, 4.0]])
     middles = np.arange(0.125, 4.0, 0.25)  # between two samples of an edge, just off it (on the grid)
     for edge in (0.1, 3.9):
-        points = np.concatenate(
-            [points, np.column_stack([middles, np.full_like(middles, edge)]), np.column_stack([np.full_like(middles, edge), middles])]
-        )
+        level = np.full_like(middles, edge)
+        points = np.concatenate([points, np.column_stack([middles, level]), np.column_stack([level, middles])])
     expected = _brute_index(points, samples.values)
     assert np.array_equal(nearest_samples(points, samples), expected)
     grouped = points[: len(points) // 8 * 8].reshape(-1, 8, 2)

@@ -2,15 +2,19 @@
 points of ``a`` to the curve ``b``, and where they are.
 
 For each of ``samples`` parameters ``t_a`` of ``a`` the nearest point of ``b`` is found by a
-dense search over samples of ``b`` (exact, by a tree of bounding boxes: :mod:`.nearest_samples`) and refined by
-Newton's method on the closest-point equation ``(b(u) − p) · b'(u) = 0`` (Piegl & Tiller §6.1,
-eq. 6.3), kept inside ``b``'s domain and never accepted where it is farther than the sample it started
-from. The largest and the smallest of these distances are then refined over ``t_a``: the few largest
-and smallest local extremes of the samples, each by rounds of sampling its bracket between the
-neighbouring samples and shrinking the bracket round the best (a grid search; each round narrows it
-8 times; a bracket's points are searched together, :func:`.nearest_samples.nearest_in_groups`).
-Everything is done for all points at once (numpy); the two 1000-point curves of
-``python -m bspline_editor.bench.joins`` take a few tens of milliseconds.
+dense search over samples of ``b`` (exact: a grid of cells for points near ``b``, a tree of bounding
+boxes for the others, :mod:`.nearest_samples`) and refined by Newton's method on the closest-point
+equation ``(b(u) − p) · b'(u) = 0`` (Piegl & Tiller §6.1, eq. 6.3), kept inside ``b``'s domain, each
+point stopped once its step, or the next one its quadratic convergence foretells, is down to rounding,
+and never accepted where it is farther than the sample it started from. The largest and the smallest
+of these distances are then refined over ``t_a``: the few largest and smallest local extremes of the
+samples, each by rounds of sampling its bracket between the neighbouring samples and shrinking the
+bracket round the best (a grid search; each round narrows it 8 times; a bracket's points are searched
+together, :func:`.nearest_samples.nearest_in_groups`). A bracket stops early once it cannot reach the
+best found so far: its later points lie within 8/7 of a step of its samples, and the distance to ``b``
+changes by at most ``|a'|`` times the change in ``t_a`` (``|a'|`` bounded by the Bezier points of the
+derivative's pieces, the convex hull property). Everything is done for all points at once (numpy); the
+two 1000-point curves of ``python -m bspline_editor.bench.joins`` take 30–35 ms of CPU.
 """
 
 from __future__ import annotations
@@ -125,7 +129,7 @@ def deviation(a: Curve, b: Curve, samples: int | None = None) -> Deviation:
     samples = Samples(b, SEARCH_SAMPLES)
     u, dist = _nearest(samples, a.evaluate(t_a))
 
-    # the largest and smallest few local extremes, refined all at once by golden-section search
+    # the largest and smallest few local extremes, refined all at once by a shrinking grid search
     interior = np.arange(len(dist))
     peaks = interior[(dist >= np.roll(dist, 1)) & (dist >= np.roll(dist, -1))]
     dips = interior[(dist <= np.roll(dist, 1)) & (dist <= np.roll(dist, -1))]

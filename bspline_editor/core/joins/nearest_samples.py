@@ -9,7 +9,8 @@ curve's order, are cut into leaves of :data:`LEAF` consecutive samples, and
 for all the searches on one curve (a bounding-volume hierarchy; consecutive samples of a curve lie close
 together, so the boxes are small). The points come in groups that lie close together (consecutive samples
 of the other curve, or the brackets a refinement samples), and each group descends the tree at once
-(branch and bound): the squared distance from the group's box to a node's box is a lower bound for every
+(branch and bound, as the nearest-neighbour search of Roussopoulos, Kelley & Vincent, "Nearest neighbor
+queries", SIGMOD 1995, with boxes for points): the squared distance from the group's box to a node's box is a lower bound for every
 pair of a point and a sample in them, the distance from the group's farthest corner to a sample of a node
 (its middle one) an upper bound for every point's nearest; a node whose lower bound exceeds the group's
 least upper bound holds no point's nearest sample and is dropped. The leaves left are compared with the
@@ -220,7 +221,8 @@ class _Tree:
         best[:, own] = np.minimum(f * LEAF + at, self.n - 1)
         if len(own) < groups:  # never with finite numbers (each point's nearest leaf is kept): plain search
             rest = np.setdiff1d(np.arange(groups), own)
-            best[:, rest] = _brute(np.column_stack([px[:, rest].ravel(), py[:, rest].ravel()]), self.values).reshape(k, -1)
+            lost = np.column_stack([px[:, rest].ravel(), py[:, rest].ravel()])
+            best[:, rest] = _brute(lost, self.values).reshape(k, -1)
         return best.T.ravel()
 
 
@@ -247,6 +249,7 @@ class Samples:
         return self._cells
 
     def tree(self) -> _Tree:
+        """The samples' tree of bounding boxes."""
         if self._tree is None:
             self._tree = _Tree(self.values)
         return self._tree
