@@ -2,15 +2,19 @@
 points of ``a`` to the curve ``b``, and where they are.
 
 For each of ``samples`` parameters ``t_a`` of ``a`` the nearest point of ``b`` is found by a
-dense search over samples of ``b`` (exact, on grids of cells: :mod:`.nearest_samples`) and refined by
-Newton's method on the closest-point equation ``(b(u) − p) · b'(u) = 0`` (Piegl & Tiller §6.1,
-eq. 6.3), kept inside ``b``'s domain and never accepted where it is farther than the sample it started
-from. The largest and the smallest of these distances are then refined over ``t_a``: the few largest
-and smallest local extremes of the samples, each by rounds of sampling its bracket between the
-neighbouring samples and shrinking the bracket round the best (a grid search; each round narrows it
-8 times; a bracket's points are searched together, :func:`.nearest_samples.nearest_in_groups`).
-Everything is done for all points at once (numpy); the two 1000-point curves of
-``python -m bspline_editor.bench.joins`` take a few tens of milliseconds.
+dense search over samples of ``b`` (exact: a grid of cells for points near ``b``, a tree of bounding
+boxes for the others, :mod:`.nearest_samples`) and refined by Newton's method on the closest-point
+equation ``(b(u) − p) · b'(u) = 0`` (Piegl & Tiller §6.1, eq. 6.3), kept inside ``b``'s domain, each
+point stopped once its step, or the next one its quadratic convergence foretells, is down to rounding,
+and never accepted where it is farther than the sample it started from. The largest and the smallest
+of these distances are then refined over ``t_a``: the few largest and smallest local extremes of the
+samples, each by rounds of sampling its bracket between the neighbouring samples and shrinking the
+bracket round the best (a grid search; each round narrows it 8 times; a bracket's points are searched
+together, :func:`.nearest_samples.nearest_in_groups`). A bracket stops early once it cannot reach the
+best found so far: its later points lie within 8/7 of a step of its samples, and the distance to ``b``
+changes by at most ``|a'|`` times the change in ``t_a`` (``|a'|`` bounded by the Bezier points of the
+derivative's pieces, the convex hull property). Everything is done for all points at once (numpy); the
+two 1000-point curves of ``python -m bspline_editor.bench.joins`` take 30–35 ms of CPU.
 """
 
 from __future__ import annotations
@@ -33,6 +37,10 @@ REFINE_SAMPLES = 17
 REFINE_ROUNDS = 7
 #: The largest and the smallest local extremes of the samples that are refined.
 EXTREMES = 64
+#: Newton steps at most; a point stops once the next step its last two foretell is below ``FORETOLD``
+#: times rounding.
+NEWTON_STEPS = 6
+FORETOLD = 1 / 16
 
 
 @dataclass(frozen=True)
@@ -46,10 +54,20 @@ class Deviation:
     smallest_at: tuple[float, float]
 
 
+def _speed_bound(a: Curve) -> float:
+    """A bound of ``|a'(t)|`` over the whole domain: the largest of the Bezier control points of the
+    derivative's pieces (the convex hull property of each piece, Piegl & Tiller eq. 3.4 and §5.1);
+    infinite for a rational curve (whose derivative is a quotient)."""
+    if a.rational:
+        return np.inf
+    Q = a.pieces.bezier(1)
+    return float(np.hypot(Q[..., 0], Q[..., 1]).max()) if Q.size else 0.0
+
+
 def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each point, the parameter of ``b``'s nearest point and the distance to it: the nearest sample, then
     Newton's method on the closest-point equation (Piegl & Tiller eq. 6.3), each point iterated until its step
-    is down to rounding (at most six steps)."""
+    is down to rounding, or the next step is foretold to be (at most :data:`NEWTON_STEPS` steps)."""
     b, grid, values = samples.b, samples.grid, samples.values
     best = nearest_samples(points, samples) if points.ndim == 2 else nearest_in_groups(points, samples)
     points = points.reshape(-1, 2)
@@ -62,17 +80,27 @@ def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarr
         low, high = np.maximum(low, lo_b), np.minimum(high, hi_b)
     u = u0.copy()
     active = np.arange(len(u))
+    previous = np.zeros(len(u))
     tiny = 4 * np.finfo(float).eps * max(abs(lo_b), abs(hi_b), hi_b - lo_b)
-    for _ in range(6):
+    stall = np.sqrt(tiny * samples.span)
+    for _ in range(NEWTON_STEPS):
         now = u[active]
-        c, c1, c2 = b.derivatives(b.reduce_parameters(now), 2)
+        c, c1, c2 = b.derivatives(now, 2)
         rx, ry = c[:, 0] - points[active, 0], c[:, 1] - points[active, 1]
         f = rx * c1[:, 0] + ry * c1[:, 1]
         df = c1[:, 0] * c1[:, 0] + c1[:, 1] * c1[:, 1] + rx * c2[:, 0] + ry * c2[:, 1]
         ok = df > 0
         new = np.clip(now - np.where(ok, f / np.where(ok, df, 1.0), 0.0), low[active], high[active])
         u[active] = new
-        active = active[np.abs(new - now) > tiny]
+        step, last = np.abs(new - now), previous[active]
+        # a point stops once its step is down to rounding, or the next one Newton's quadratic convergence
+        # foretells is (|s_{k+1}| ~ C s_k^2, C ~ |s_k| / s_{k-1}^2), or its steps, already small, no longer
+        # shrink (rounding in a flat distance function: a nearest point far from unique)
+        foretold = step**3 <= FORETOLD * tiny * last**2
+        stalled = (2 * step >= last) & (step < stall) & (last > 0)
+        on = (step > tiny) & ~foretold & ~stalled
+        previous[active] = step
+        active = active[on]
         if not len(active):
             break
     u = b.reduce_parameters(u)
@@ -101,7 +129,7 @@ def deviation(a: Curve, b: Curve, samples: int | None = None) -> Deviation:
     samples = Samples(b, SEARCH_SAMPLES)
     u, dist = _nearest(samples, a.evaluate(t_a))
 
-    # the largest and smallest few local extremes, refined all at once by golden-section search
+    # the largest and smallest few local extremes, refined all at once by a shrinking grid search
     interior = np.arange(len(dist))
     peaks = interior[(dist >= np.roll(dist, 1)) & (dist >= np.roll(dist, -1))]
     dips = interior[(dist <= np.roll(dist, 1)) & (dist <= np.roll(dist, -1))]
@@ -113,19 +141,28 @@ def deviation(a: Curve, b: Curve, samples: int | None = None) -> Deviation:
     hi = t_a[np.minimum(index + 1, len(t_a) - 1)]
     best_t, best_d, best_u = t_a[index], dist[index], u[index]
     steps = np.linspace(0.0, 1.0, REFINE_SAMPLES)
+    speed = _speed_bound(a)
+    live = np.arange(len(index))  # the brackets that may still hold the largest or the smallest
     for _ in range(REFINE_ROUNDS):  # sample each bracket, keep the best, shrink the bracket round it
-        t = lo[:, None] + (hi - lo)[:, None] * steps
+        t = lo[live, None] + (hi[live] - lo[live])[:, None] * steps
         uu, dd = _nearest(samples, a.evaluate(t.ravel()).reshape(*t.shape, 2))
         dd, uu = dd.reshape(t.shape), uu.reshape(t.shape)
-        pick = np.argmax(sign[:, None] * dd, axis=1)
-        rows = np.arange(len(index))
-        better = sign * dd[rows, pick] > sign * best_d
-        best_t = np.where(better, t[rows, pick], best_t)
-        best_d = np.where(better, dd[rows, pick], best_d)
-        best_u = np.where(better, uu[rows, pick], best_u)
-        width = (hi - lo) / (REFINE_SAMPLES - 1)
-        lo = np.maximum(best_t - width, a.domain[0])
-        hi = np.minimum(best_t + width, a.domain[1])
+        s = sign[live]
+        pick = np.argmax(s[:, None] * dd, axis=1)
+        rows = np.arange(len(live))
+        better = s * dd[rows, pick] > s * best_d[live]
+        best_t[live] = np.where(better, t[rows, pick], best_t[live])
+        best_d[live] = np.where(better, dd[rows, pick], best_d[live])
+        best_u[live] = np.where(better, uu[rows, pick], best_u[live])
+        width = (hi[live] - lo[live]) / (REFINE_SAMPLES - 1)
+        lo[live] = np.maximum(best_t[live] - width, a.domain[0])
+        hi[live] = np.minimum(best_t[live] + width, a.domain[1])
+        # every later point of a bracket is within 8/7 of a step of one of its samples (the brackets
+        # shrink 8 times a round), so its distance within speed * 8/7 * step of that sample's: a
+        # bracket that cannot reach the best found so far is done
+        reach = speed * width * (8 / 7) if np.isfinite(speed) else np.full(len(live), np.inf)
+        top, bottom = best_d[sign > 0].max(initial=-np.inf), best_d[sign < 0].min(initial=np.inf)
+        live = live[np.where(s > 0, dd.max(axis=1) + reach >= top, dd.min(axis=1) - reach <= bottom)]
     top = int(np.argmax(np.where(sign > 0, best_d, -np.inf)))
     bottom = int(np.argmin(np.where(sign < 0, best_d, np.inf)))
     largest = (float(best_d[top]), float(best_t[top]), float(best_u[top]))
