@@ -1,7 +1,6 @@
 """What a drag of a blending spline leaves as it is is blitted from its device cache, not painted again at
-every move: a local-point drag leaves the ERBS basis (its functions and knot dots) and the other local curves'
-handles; a knot drag changes the functions, so they are drawn directly. The picture from the cache is the one
-the items paint themselves."""
+every move: a local-point drag leaves the ERBS basis (its functions and knot dots); a knot drag changes the
+functions, so they are drawn directly. The picture from the cache is the one the items paint themselves."""
 
 import numpy as np
 from PySide6 import QtCore, QtWidgets
@@ -42,9 +41,7 @@ def test_a_local_point_drag_does_not_paint_the_erbs_basis_again(make_window, mon
     assert w.document.drawing.entry.erbs is not erbs  # the drag is live
     assert all(item.cacheMode() == CACHED for item in items)
     assert painted and not any(item is basis.curves for item in painted)  # blitted, not painted
-    assert all(handle.cacheMode() == CACHED for handle in w.erbs_view.handles)
     assert _drawn_the_same_without_cache(w.basis_plot, items)
-    assert _drawn_the_same_without_cache(w.curve_plot, w.erbs_view.handles)
     release(w.curve_plot, QtCore.QPoint(start.x() + 40, start.y() - 20))
     settle(w)
     # a knot drag moves the functions: drawn directly

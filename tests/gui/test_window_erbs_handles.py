@@ -24,11 +24,11 @@ def blend_window(make_window):
 
 def handle_point(w, j, kind):
     """Where a press grabs part ``kind`` of local curve ``j``'s handle (the square on its outline)."""
-    return viewport_point(w.curve_plot, w.erbs_view.handles[j].grab_position(kind))
+    return viewport_point(w.curve_plot, w.erbs_view.handles.grab_position(j, kind))
 
 
 def handle_centre(w, j):
-    return viewport_point(w.curve_plot, w.erbs_view.handles[j].scene_position("move"))
+    return viewport_point(w.curve_plot, w.erbs_view.handles.scene_position(j, "move"))
 
 
 def clear_handle(w, kinds, among=range(1, 7)):
@@ -39,7 +39,7 @@ def clear_handle(w, kinds, among=range(1, 7)):
                        for j, c in enumerate(erbs.local_curves) for i in range(c.n))])  # fmt: skip
 
     def room(j):
-        parts = [w.erbs_view.handles[j].scene_position(kind) for kind in kinds]
+        parts = [w.erbs_view.handles.scene_position(j, kind) for kind in kinds]
         return min(np.hypot(*(points - (p.x(), p.y())).T).min() for p in parts)
 
     return max(among, key=room)
@@ -54,11 +54,10 @@ def data_point(w, pixel):
 def test_every_local_curve_has_a_handle_at_its_knot_point(blend_window):
     w = blend_window
     erbs = w.document.drawing.entry.erbs
-    assert len(w.erbs_view.handles) == len(erbs.local_curves)
-    for j, handle in enumerate(w.erbs_view.handles):
-        assert handle.isVisible()
+    handles = w.erbs_view.handles
+    assert len(handles) == len(erbs.local_curves) and handles.isVisible()
+    for j in range(len(handles)):
         assert np.allclose(data_point(w, handle_centre(w, j)), knot_point(erbs, j), atol=0.05)
-        assert "turn" in handle.toolTip() and "scale" in handle.toolTip()
 
 
 def test_dragging_a_handle_moves_the_local_curve_and_changes_two_spans_only(blend_window):

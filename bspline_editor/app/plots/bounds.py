@@ -48,10 +48,8 @@ class PaddedBounds(pg.GraphicsObject):
             self._padded = self._pad()
         return self._padded
 
-    def _pad(self) -> QtCore.QRectF:
-        if self._box is None:
-            return QtCore.QRectF()
-        x0, x1, y0, y1 = self._box
+    def pad_data(self) -> tuple[float, float]:
+        """``pad_px`` pixels in data units along x and y in the current view (0 without a view)."""
         px, py = self.pixelVectors()
         dx = dy = 0.0
         if px is not None and py is not None:
@@ -59,6 +57,13 @@ class PaddedBounds(pg.GraphicsObject):
             dy = self.pad_px * math.hypot(py.x(), py.y())
         if not (math.isfinite(dx) and math.isfinite(dy)):
             dx = dy = 0.0
+        return dx, dy
+
+    def _pad(self) -> QtCore.QRectF:
+        if self._box is None:
+            return QtCore.QRectF()
+        x0, x1, y0, y1 = self._box
+        dx, dy = self.pad_data()
         return QtCore.QRectF(x0 - dx, y0 - dy, (x1 - x0) + 2 * dx, (y1 - y0) + 2 * dy)
 
     def dataBounds(self, ax, frac=1.0, orthoRange=None):

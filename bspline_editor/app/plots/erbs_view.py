@@ -11,10 +11,11 @@ for an ERBS entry) and this layer draws instead:
   (the basis plot's colours, :data:`~bspline_editor.colours.BASIS_COLOURS`, round),
   with its control polygon and its control points (squares, in its colour);
 * the red dots ``c(t_k)`` at the knots;
-* at each knot point the local curve's handle (:mod:`.local_curve_handles`): its square moves the
-  whole local curve, the circle on its tangent arm turns it about the knot point, the diamond
-  scales it about the knot point (a :class:`~bspline_editor.editing.erbs_drag.LocalCurveDrag`,
-  what it does said in the status bar during the drag).
+* at each knot point the local curve's handle (:mod:`.local_curve_handles`, all handles one item):
+  its square moves the whole local curve, the circle on its tangent arm turns it about the knot
+  point, the diamond scales it about the knot point (a
+  :class:`~bspline_editor.editing.erbs_drag.LocalCurveDrag`, what it does said in the status bar
+  during the drag).
 
 A left-button drag of a local control point is a
 :class:`~bspline_editor.editing.erbs_drag.LocalPointDrag`: one undo step, Esc puts it back;
@@ -36,10 +37,9 @@ from ...document import Change
 from ...editing.erbs_drag import LocalCurveDrag, LocalPointDrag
 from ...editing.erbs_moves import knot_points
 from .chunked_items import ChunkedLines, joined
-from .local_curve_handles import CACHE_KB, LocalCurveHandle
+from .local_curve_handles import LocalCurveHandles
 from .markers import Markers
 from .palette import ANTIALIAS_LIMIT, KNOT_RED, cosmetic_pen
-from .plot_view import cache_still
 
 __all__ = ["ErbsView", "LOCAL_SAMPLES", "SPAN_SAMPLES", "local_curve_points"]
 
@@ -98,9 +98,7 @@ class ErbsView(QtCore.QObject):
         self.view = curve_view
         self.status_bar = status_bar
         self.gesture = None
-        self.handles: list[LocalCurveHandle] = []  #: one per local curve, at its knot point
         self._placed = None  # the ErbsCurve the handles were placed for
-        self._handles_cached = False  # the handles are drawn from their device cache
         self.drawn = None  #: the ErbsCurve drawn, or None
         self._samples = np.zeros((0, SPAN_SAMPLES, 2))  # the blend drawn, span by span
         dashed = [cosmetic_pen(lighter(c, 0.35), style=QtCore.Qt.PenStyle.DashLine) for c in BASIS_COLOURS]
@@ -112,12 +110,18 @@ class ErbsView(QtCore.QObject):
         self.knot_markers = Markers("o", 8, brush=KNOT_RED)
         self.point_markers = [Markers("s", 9, brush=c, pen="k", draggable=True) for c in BASIS_COLOURS]
         self._owners: list[np.ndarray] = [np.zeros((0, 2), dtype=int)] * _GROUPS  # (j, i) of each marker
-        items = [self.knot_markers, *self.point_markers]
+        #: one handle per local curve, at its knot point: over the local curves' items (a nearer control point
+        #: takes a press)
+        self.handles = LocalCurveHandles(BASIS_COLOURS)
+        self.handles.competitor = self._point_distance
+        items = [self.knot_markers, *self.point_markers, self.handles]
         for z, item in enumerate(items, start=3):
             item.setZValue(3.5 + 0.01 * z)
             item.hide()
-            curve_view.add_item(item)
-        self._handle_z = 3.5 + 0.01 * (len(items) + 3)  # the handles over all of them
+            curve_view.add_item(item, ignore_bounds=item is self.handles)
+        self.handles.dragStarted.connect(self._handle_started)
+        self.handles.dragMoved.connect(self._drag_moved)
+        self.handles.dragFinished.connect(self._drag_finished)
         for group, markers in enumerate(self.point_markers):
             markers.dragStarted.connect(lambda index, x, y, g=group: self._drag_started(g, index, x, y))
             markers.dragMoved.connect(self._drag_moved)
@@ -155,19 +159,10 @@ class ErbsView(QtCore.QObject):
     def _on_change(self, change: Change) -> None:
         if change.kind != "saved":
             self._follow(change.drawing)
-            # the handles are blitted from their device cache: a thousand handles painted one by one cost
-            # some 90 ms a repaint; a drag re-renders only the few it moves or turns (and the hovered one)
-            self._cache_handles(True)
 
     def _view_changed(self, *args) -> None:
-        self._cache_handles(False)  # a zoom or pan would render every cache anew at every step
         for chunks in self._chunks:
-            chunks.uncache()
-
-    def _cache_handles(self, cached: bool) -> None:
-        if cached != self._handles_cached:
-            self._handles_cached = cached
-            cache_still(self.handles, cached)
+            chunks.uncache()  # a zoom or pan would render every cache anew at every step
 
     def _follow(self, drawing) -> None:
         entry = drawing.entry
@@ -190,7 +185,7 @@ class ErbsView(QtCore.QObject):
     def _set_shown(self, shown: bool) -> None:
         for chunks in self._chunks:
             chunks.set_visible(shown)
-        for item in (self.knot_markers, *self.point_markers, *self.handles):
+        for item in (self.knot_markers, *self.point_markers, self.handles):
             item.setVisible(shown)
 
     def _place_handles(self, erbs) -> None:
@@ -198,38 +193,25 @@ class ErbsView(QtCore.QObject):
         local curves that are other objects or whose knot or interval moved are placed again (the knot point
         ``c_j(t_j)`` depends on nothing else: every derivative of ``B`` vanishes at the knots)."""
         count = len(erbs.local_curves)
-        while len(self.handles) < count:
-            handle = LocalCurveHandle(len(self.handles), BASIS_COLOURS[len(self.handles) % _GROUPS])
-            handle.setZValue(self._handle_z)  # over the local curves' items; a nearer control point takes a press
-            handle.competitor = self._point_distance
-            handle.setVisible(self.shown)
-            cache_still([handle], self._handles_cached)
-            handle.dragStarted.connect(self._handle_started)
-            handle.dragMoved.connect(self._drag_moved)
-            handle.dragFinished.connect(self._drag_finished)
-            self.view.add_item(handle, ignore_bounds=True)
-            self.handles.append(handle)
-        while len(self.handles) > count:
-            self.view.plot_widget.removeItem(self.handles.pop())
-        # room in Qt's pixmap cache (10 MB by default) for every handle's device cache and the chunks' of the
-        # blend, the local curves and their polygons (about the plot's area each), or they evict each other
+        self._make_cache_room()
+        old, self._placed = self._placed, erbs
+        if old is None or len(self.handles) != count or old.knots.shape != erbs.knots.shape:
+            self.handles.set_handles(*knot_points(erbs))
+            return
+        other = np.array([a is not b for a, b in zip(old.local_curves, erbs.local_curves)])
+        moved = old.knots != erbs.knots
+        changed = np.flatnonzero(other | moved[:count] | moved[1 : count + 1] | moved[2 : count + 2])
+        if changed.size:
+            self.handles.move_handles(changed, *knot_points(erbs, changed))
+
+    def _make_cache_room(self) -> None:
+        """Room in Qt's pixmap cache (10 MB by default) for the device caches of the blend's, the local curves'
+        and their polygons' chunks (about the plot's area each), or they evict each other."""
         ratio = self.view.plot_widget.devicePixelRatioF()
         viewport = self.view.plot_widget.viewport()
-        area_kb = 4 * viewport.width() * viewport.height() / 1024
-        needed = int(10240 + (count * CACHE_KB + 3 * area_kb) * ratio * ratio)
+        needed = int(10240 + 3 * 4 * viewport.width() * viewport.height() / 1024 * ratio * ratio)
         if QtGui.QPixmapCache.cacheLimit() < needed:
             QtGui.QPixmapCache.setCacheLimit(needed)
-        old, self._placed = self._placed, erbs
-        if old is None or len(old.local_curves) != count or old.knots.shape != erbs.knots.shape:
-            changed = np.arange(count)
-        else:
-            other = np.array([a is not b for a, b in zip(old.local_curves, erbs.local_curves)])
-            moved = old.knots != erbs.knots
-            changed = np.flatnonzero(other | moved[:count] | moved[1 : count + 1] | moved[2 : count + 2])
-        if changed.size:
-            points, tangents = knot_points(erbs, changed)
-            for j, p, d in zip(changed, points, tangents):  # a loop over the handles that move
-                self.handles[j].place(p, d)
 
     def _draw(self, erbs) -> None:
         """Draw ``erbs``; of the blend only the items of the spans whose samples changed since the last one,

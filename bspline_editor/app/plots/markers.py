@@ -25,11 +25,12 @@ from PySide6 import QtCore, QtGui
 
 from .bounds import PaddedBounds
 
-__all__ = ["Markers", "symbol_path"]
+__all__ = ["Markers", "VECTOR_ENGINES", "symbol_path"]
 
 #: Device coordinates are clipped to this range before Qt sees them (Qt misbehaves beyond).
 _DEVICE_LIMIT = 2.0**30
-_VECTOR_ENGINES = (QtGui.QPaintEngine.Type.SVG, QtGui.QPaintEngine.Type.Pdf, QtGui.QPaintEngine.Type.Picture)
+#: Paint engines of vector devices (the SVG export): they get each symbol as a path.
+VECTOR_ENGINES = (QtGui.QPaintEngine.Type.SVG, QtGui.QPaintEngine.Type.Pdf, QtGui.QPaintEngine.Type.Picture)
 
 
 def symbol_path(symbol: str, size: float) -> QtGui.QPainterPath:
@@ -154,7 +155,7 @@ class Markers(PaddedBounds):
             return
         tr = painter.transform()
         engine = painter.paintEngine()
-        vector = engine is not None and engine.type() in _VECTOR_ENGINES
+        vector = engine is not None and engine.type() in VECTOR_ENGINES
         if widget is not None and not vector:
             self._paint_fragments(painter, tr, widget)
             return
