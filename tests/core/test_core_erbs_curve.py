@@ -126,6 +126,25 @@ def test_the_sampler_agrees_with_evaluate(mixed, closed):
         assert np.allclose(samples.flat_xy(r), expected, rtol=1e-10, atol=1e-10 * np.abs(expected).max()), r
 
 
+@pytest.mark.parametrize("mixed", [False, True])
+@pytest.mark.parametrize("closed", [False, True])
+def test_sampling_some_spans_gives_their_numbers_of_every_span(mixed, closed):
+    erbs = _random_erbs(7, closed=closed, mixed=mixed)
+    every = sample_erbs(erbs, 9, 3)
+    for spans in ([0], [2, 3], [erbs.span_count - 1, 0], [], np.arange(erbs.span_count)):
+        some = sample_erbs(erbs, 9, 3, spans=spans)
+        assert some.xy.shape == (4, len(spans), 9, 2)
+        assert np.array_equal(some.t, every.t[np.asarray(spans, dtype=int)])
+        assert np.array_equal(some.xy, every.xy[:, np.asarray(spans, dtype=int)])  # bit for bit
+
+
+@pytest.mark.parametrize("spans", [[-1], [7], [1.5], [[0], [9]]])
+def test_spans_out_of_range_are_refused(spans):
+    erbs = ErbsCurve([0, 1, 2, 3, 4], _curves(3))
+    with pytest.raises(ValueError, match=r"spans must be indices from 0 to 1"):
+        sample_erbs(erbs, 4, spans=spans)
+
+
 def test_derivatives_against_finite_differences():
     erbs = _random_erbs(5, mixed=True)
     lo, hi = erbs.domain

@@ -51,21 +51,23 @@ CHUNK = 32
 _GROUPS = len(BASIS_COLOURS)
 
 
-def local_curve_points(erbs, samples: int = LOCAL_SAMPLES) -> np.ndarray:
-    """``(K, samples, 2)``: each local curve at ``samples`` even parameters of its own domain.
+def local_curve_points(erbs, samples: int = LOCAL_SAMPLES, which=None) -> np.ndarray:
+    """``(K, samples, 2)``: each local curve (or each of the local curves ``which``, indices) at ``samples`` even
+    parameters of its own domain.
 
     Bézier local curves of one degree (what ``from_curve`` makes) in one product with the
     Bernstein matrix; others curve by curve (a loop over curves, never over samples)."""
     curves = erbs.local_curves
+    which = np.arange(len(curves)) if which is None else np.asarray(which, dtype=int)
     s = np.linspace(0.0, 1.0, samples)
     stack = erbs.bezier_stack()
     if stack is not None:
         d, points = stack  # (K, d + 1, 2)
-        return np.matmul(bernstein_matrix(d, s)[None], points)  # (K, samples, 2)
-    out = np.empty((len(curves), samples, 2))
-    for j, c in enumerate(curves):
-        lo, hi = c.domain
-        out[j] = c.evaluate(lo + s * (hi - lo))
+        return np.matmul(bernstein_matrix(d, s)[None], points[which])  # (len(which), samples, 2), curve by curve
+    out = np.empty((len(which), samples, 2))
+    for row, j in enumerate(which.tolist()):
+        lo, hi = curves[j].domain
+        out[row] = curves[j].evaluate(lo + s * (hi - lo))
     return out
 
 
@@ -101,6 +103,7 @@ class ErbsView(QtCore.QObject):
         self._placed = None  # the ErbsCurve the handles were placed for
         self.drawn = None  #: the ErbsCurve drawn, or None
         self._samples = np.zeros((0, SPAN_SAMPLES, 2))  # the blend drawn, span by span
+        self._lines = np.zeros((0, LOCAL_SAMPLES, 2))  # the local curves drawn
         dashed = [cosmetic_pen(lighter(c, 0.35), style=QtCore.Qt.PenStyle.DashLine) for c in BASIS_COLOURS]
         # over the B-spline items (hidden meanwhile), under the selection ring
         self.polygon_chunks = ChunkedLines(curve_view, dashed, 3.5, CHUNK)
@@ -221,10 +224,7 @@ class ErbsView(QtCore.QObject):
         changed = None
         if old is not None and len(old.local_curves) == len(curves):  # e.g. a drag: one local curve is another
             changed = [j for j, (a, b) in enumerate(zip(old.local_curves, curves)) if a is not b]
-        samples = sample_erbs(erbs, SPAN_SAMPLES).flat_xy().reshape(-1, SPAN_SAMPLES, 2)
-        spans = None
-        if changed is not None and samples.shape == self._samples.shape:  # the same parameters: bit for bit elsewhere
-            spans = np.flatnonzero((samples != self._samples).any(axis=(1, 2)))
+        samples, spans = self._sampled(old, erbs, changed)
         self._samples = samples
         self.blend_chunks.antialias = samples.size <= 2 * ANTIALIAS_LIMIT
         if spans is None or spans.size:
@@ -235,7 +235,12 @@ class ErbsView(QtCore.QObject):
         self._place_handles(erbs)
         if changed is not None and not changed:
             return
-        lines = local_curve_points(erbs)
+        if changed is None or self._lines.shape[0] != len(curves):
+            self._lines = local_curve_points(erbs)
+        else:
+            self._lines = self._lines.copy()
+            self._lines[changed] = local_curve_points(erbs, which=changed)
+        lines = self._lines
         colours = np.arange(len(curves)) % _GROUPS
         self.local_chunks.antialias = self.polygon_chunks.antialias = lines.size <= ANTIALIAS_LIMIT
         self.local_chunks.draw(lines, colours, changed)
@@ -246,6 +251,26 @@ class ErbsView(QtCore.QObject):
             xy, _ = joined([curves[j].points for j in mine])
             self.point_markers[group].set_positions(xy[:, 0], xy[:, 1])
             self._owners[group] = _owners(np.asarray(mine), np.array([curves[j].n for j in mine], dtype=int))
+
+    def _sampled(self, old, erbs, changed) -> tuple[np.ndarray, np.ndarray | None]:
+        """The blend's samples ``(S, SPAN_SAMPLES, 2)`` and the spans whose samples are not the drawn ones (``None``:
+        draw all). When only local curves ``changed`` are other objects (the knots and ``B`` the same) only their
+        spans ``j - 1`` and ``j`` are sampled again (each span is sampled alone, so the others are the same bit for
+        bit); else every span, compared with the drawn samples when there are as many."""
+        S = erbs.span_count
+        same = changed is not None and len(self._samples) == S and old.closed == erbs.closed
+        if same and np.array_equal(old.knots, erbs.knots) and old.parameters == erbs.parameters:
+            around = np.array(changed, dtype=int)
+            around = np.concatenate([around - 1, around])
+            around = np.unique(around % S if erbs.closed else around[(around >= 0) & (around < S)])
+            samples = self._samples.copy()
+            if around.size:
+                samples[around] = sample_erbs(erbs, SPAN_SAMPLES, spans=around).xy[0]
+            return samples, around[(samples[around] != self._samples[around]).any(axis=(1, 2))]
+        samples = sample_erbs(erbs, SPAN_SAMPLES).flat_xy().reshape(-1, SPAN_SAMPLES, 2)
+        if changed is not None and samples.shape == self._samples.shape:  # the same parameters: bit for bit elsewhere
+            return samples, np.flatnonzero((samples != self._samples).any(axis=(1, 2)))
+        return samples, None
 
     # -- mouse -> gesture -----------------------------------------------------
     def _drag_started(self, group: int, index: int, x: float, y: float) -> None:

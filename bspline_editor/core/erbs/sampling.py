@@ -44,13 +44,17 @@ class ErbsSamples(NamedTuple):
         return self.xy[derivative].reshape(-1, 2)
 
 
-def sample_erbs(curve: ErbsCurve, samples_per_span: int = 32, derivatives: int = 0) -> ErbsSamples:
-    """``c`` (and its first ``derivatives`` derivatives, up to 3) at ``samples_per_span`` even parameters of every span.
+def sample_erbs(curve: ErbsCurve, samples_per_span: int = 32, derivatives: int = 0, spans=None) -> ErbsSamples:
+    """``c`` (and its first ``derivatives`` derivatives, up to 3) at ``samples_per_span`` even parameters of every span,
+    or of the spans ``spans`` only (indices, in that order): what a change of local curve ``j`` changes is spans
+    ``j - 1`` and ``j``, the same numbers as sampling every span gives there.
 
     >>> from bspline_editor.core import Curve, ErbsCurve
     >>> erbs = ErbsCurve.from_curve(Curve([[0, 0], [1, 2], [3, 2], [4, 0], [5, 1]], 3), 3)
     >>> sample_erbs(erbs, 8).xy.shape
     (1, 2, 8, 2)
+    >>> sample_erbs(erbs, 8, spans=[1]).xy.shape
+    (1, 1, 8, 2)
     """
     if not isinstance(curve, ErbsCurve):
         raise ValueError(f"expected an ErbsCurve, got {type(curve).__name__}")
@@ -58,26 +62,36 @@ def sample_erbs(curve: ErbsCurve, samples_per_span: int = 32, derivatives: int =
     r = check_integer("derivatives", derivatives, 0)
     if r > 3:
         raise ValueError(f"an ERBS curve's derivatives go up to 3, asked for {r}")
-    S = curve.span_count
+    spans = _checked_spans(spans, curve.span_count)
+    S = len(spans)
     w, B = _shared(P, r, tuple(curve.parameters.values()))  # B: (r + 1, P), the same in every span
     k = curve.domain_knots
-    t = k[:-1, None] + w * (k[1:] - k[:-1])[:, None]  # (S, P)
-    t[:, -1] = k[1:]  # each span ends exactly on its knot
+    t = k[spans, None] + w * (k[spans + 1] - k[spans])[:, None]  # (S, P)
+    t[:, -1] = k[spans + 1]  # each span ends exactly on its knot
     stack = curve._local.bezier_stack()
     if stack is not None:
-        return ErbsSamples(t, _bezier_samples(curve, stack, w, B, r))
-    s = np.repeat(np.arange(S), P)
+        return ErbsSamples(t, _bezier_samples(curve, stack, w, B, r, spans))
+    s = np.repeat(spans, P)
     planes = np.stack(curve.blend(s, t.reshape(-1), np.tile(B, (1, S)), r))  # (r + 1, 2, S * P)
     return ErbsSamples(t, planes.reshape(r + 1, 2, S, P).transpose(0, 2, 3, 1))
 
 
-def _bezier_samples(curve: ErbsCurve, stack, w: np.ndarray, B: np.ndarray, r: int) -> np.ndarray:
-    """``(r + 1, S, P, 2)`` (a view of x and y planes): the matrix form of the module docstring, for local
-    Bézier curves of one degree."""
+def _checked_spans(spans, count: int) -> np.ndarray:
+    """``spans`` as an index array of spans of a curve of ``count`` spans (``None``: all of them)."""
+    if spans is None:
+        return np.arange(count)
+    out = np.asarray(spans).reshape(-1)
+    if out.size and (out.dtype.kind not in "iu" or out.min() < 0 or out.max() >= count):
+        raise ValueError(f"spans must be indices from 0 to {count - 1}, got {np.asarray(spans).tolist()!r}")
+    return out.astype(int)
+
+
+def _bezier_samples(curve: ErbsCurve, stack, w: np.ndarray, B: np.ndarray, r: int, s: np.ndarray) -> np.ndarray:
+    """``(r + 1, S, P, 2)`` (a view of x and y planes) of the spans ``s``: the matrix form of the module docstring,
+    for local Bézier curves of one degree."""
     d, points = stack
     k = curve.knots
-    S = curve.span_count
-    s = np.arange(S)
+    S = len(s)
     right = (s + 1) % len(points) if curve.closed else s + 1
     # the two local curves' parts over each span, as Bézier curves in w
     L = _subdivided(points[s], (k[s + 1] - k[s]) / (k[s + 2] - k[s]), right_part=True)  # (S, d + 1, 2)
