@@ -4,7 +4,8 @@ The real window offscreen, the drag benchmark's circle of mouse moves (:mod:`.dr
 the move and a forced repaint of both plots and the knot vector text, or the move and one turn of
 the event loop), on blending splines made by Edit ▸ Make blending spline (local cubics,
 :meth:`~bspline_editor.core.ErbsCurve.from_curve`) of the page's curve and of ``wave(n, 3)``
-for each ``--sizes`` ``n``: a control point of the middle local curve is dragged. In the same
+for each ``--sizes`` ``n``: a control point of the middle local curve is dragged (or of the nearest local curve
+whose point a press takes as a point: the handles' squares cover most points at n = 1000). In the same
 rounds the drag benchmark's control-point drag runs on the B-spline ``wave(n, 3)``; the ratios
 are ERBS p95 over B-spline p95 at the same ``n``. The windows take turns, ``--rounds`` times.
 
@@ -50,21 +51,44 @@ def _erbs_window(n: int | None):
     return window
 
 
-def _local_drag(window, event_loop: bool, steps: int):
-    """Drag point 1 of the middle local curve along the circle; ``changed`` counts the moves that changed the blend."""
+def _pressed_point(window) -> tuple[int, int, object]:
+    """``(j, i, pixel)``: the local point nearest the middle of the curve whose pixel a press takes as a point, not
+    as a handle's part (at n = 1000 the handles' squares cover most points within a pixel); point 1 of the middle
+    local curve first, then the points of the local curves next to it."""
     from ..app.drive import viewport_point
 
+    view = window.erbs_view
+    curves = view.drawn.local_curves
+    middle = len(curves) // 2
+    order = sorted(range(len(curves)), key=lambda j: abs(j - middle))
+    for j in order:
+        for i in (1, 2, 0, 3)[: curves[j].n]:
+            pixel = viewport_point(window.curve_plot, view.local_point_scene_position(j, i))
+            if view.handles.part_at(window.curve_plot.mapToScene(pixel)) is None:
+                return j, i, pixel
+    return middle, 1, viewport_point(window.curve_plot, view.local_point_scene_position(middle, 1))
+
+
+def _local_drag(window, event_loop: bool, steps: int):
+    """Drag a local point of the middle local curve, or of one near it, along the circle (:func:`_pressed_point`);
+    ``changed`` counts the moves that changed the blend. The window's ``bench_dragged`` says what was dragged."""
+    from ..editing.erbs_drag import LocalPointDrag
+
+    j, i, start = _pressed_point(window)
     erbs = window.document.drawing.entry.erbs
-    j = len(erbs.local_curves) // 2
     lo, hi = erbs.interval(j)
     window.math.set_t(0.5 * (lo + hi))  # the panel's blend uses local curve j: every move changes its numbers
     _settle(15)
-    start = viewport_point(window.curve_plot, window.erbs_view.local_point_scene_position(j, 1))
     seen = []
 
     def count(change):
         if change.kind == "preview" and change.drawing.entry.erbs is not change.previous_drawing.entry.erbs:
             seen.append(1)
+            gesture = window.erbs_view.gesture
+            if isinstance(gesture, LocalPointDrag):
+                window.bench_dragged = f"point {gesture.i} of local curve {gesture.j}"
+            else:
+                window.bench_dragged = f"{type(gesture).__name__} {getattr(gesture, 'kind', '')}".strip()
 
     window.document.subscribe(count)
     try:
@@ -93,7 +117,8 @@ def _point_drag(window, event_loop: bool, steps: int):
 
 def run(sizes=SIZES, steps: int = STEPS, rounds: int = ROUNDS) -> dict:
     """``{"erbs": {name: figures}, "bspline": {name: figures}}`` with ``name`` ``"page"`` or ``str(n)`` and
-    figures ``{"median_ms", "p95_ms", "steps_changed"}`` and the same under ``"event_loop"``."""
+    figures ``{"median_ms", "p95_ms", "steps_changed"}`` and the same under ``"event_loop"``; an ERBS curve's also
+    ``"dragged"``, what the press took (``"point i of local curve j"``)."""
     os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
     from PySide6 import QtWidgets
 
@@ -109,6 +134,7 @@ def run(sizes=SIZES, steps: int = STEPS, rounds: int = ROUNDS) -> dict:
                 times, changed = drag(window, event_loop, steps)
                 old = pooled.get((key, event_loop), ([], 0))
                 pooled[(key, event_loop)] = (old[0] + times, old[1] + changed)
+    dragged = {name: getattr(window, "bench_dragged", "point") for (kind, name), (window, _) in windows.items() if kind == "erbs"}
     for window, _ in windows.values():
         window.document.mark_saved()
         window.close()
@@ -119,6 +145,8 @@ def run(sizes=SIZES, steps: int = STEPS, rounds: int = ROUNDS) -> dict:
         median, p95 = _stats(times)
         figures = {"median_ms": round(median, 3), "p95_ms": round(p95, 3), "steps_changed": changed}
         slot = out[kind].setdefault(name, {})
+        if kind == "erbs":
+            slot["dragged"] = dragged[name]
         if event_loop:
             slot["event_loop"] = figures
         else:

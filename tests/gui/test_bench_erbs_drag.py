@@ -28,5 +28,6 @@ def test_the_erbs_drag_benchmark_runs_and_reports_both_drags():
     for figures in (*out["erbs"].values(), *out["bspline"].values()):
         assert figures["p95_ms"] > 0 and figures["event_loop"]["p95_ms"] > 0
         assert figures["steps_changed"] == 2 * 4 and figures["event_loop"]["steps_changed"] == 2 * 4
+    assert all(figures["dragged"].startswith("point ") for figures in out["erbs"].values())  # a local point, no handle
     assert out["erbs_vs_bspline"]["20"]["p95"] > 0 and out["target_p95_ms"] == 10.0
     assert out["local_point_drag_p95_ms"] == max(f["p95_ms"] for f in out["erbs"].values())
