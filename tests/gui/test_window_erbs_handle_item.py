@@ -155,3 +155,40 @@ def test_a_vector_device_gets_the_same_handles(make_window):
         for kind in ("turn", "scale", "move"):
             p = viewport_point(w.curve_plot, handles.scene_position(j, kind) + QtCore.QPointF(0, FRAME if kind == "move" else 0))
             assert colour_near(played, p, colour, 4) and colour_near(screen, p, colour, 4), (j, kind)
+
+
+@pytest.mark.parametrize("closed", [False, True])
+def test_a_local_point_drag_resamples_the_two_spans_around_it_as_sampling_every_span_gives(make_window, closed):
+    """Only spans ``j - 1`` and ``j`` of the moved local curve ``j`` are sampled again, the same numbers bit for bit
+    as sampling every span; on a closed curve local curve 0 reaches the last span across the seam."""
+    from bspline_editor.app.plots.erbs_view import SPAN_SAMPLES, local_curve_points
+    from bspline_editor.core import sample_erbs
+    from test_window_erbs_views import lonely_point
+
+    w = make_window(examples.wave(12, 3, closed=closed), size=(1300, 900))
+    assert w.erbs_actions.make_erbs(3)
+    w.erbs_view.fit()
+    settle(w)
+    erbs = w.document.drawing.entry.erbs
+    j = 0 if closed else 5
+    before = w.erbs_view.blend_samples().copy()
+    i = lonely_point(erbs, j)
+    start = viewport_point(w.curve_plot, w.erbs_view.local_point_scene_position(j, i))
+    assert w.erbs_view.handles.part_at(w.curve_plot.mapToScene(start)) is None
+    seen = []
+
+    def check(step):
+        drawn = w.erbs_view.blend_samples()
+        now = w.document.drawing.entry.erbs
+        seen.append(np.array_equal(drawn, sample_erbs(now, SPAN_SAMPLES).xy[0]))
+        assert np.array_equal(w.erbs_view._lines, local_curve_points(now))
+
+    drag(w.curve_plot, start, QtCore.QPoint(start.x() + 40, start.y() - 30), during=check)
+    assert w.document.undo_label() == f"Move point {i} of local curve {j}"
+    assert seen and all(seen)
+    drawn = w.erbs_view.blend_samples()
+    S = len(drawn)
+    changed = [s for s in range(S) if not np.array_equal(drawn[s], before[s])]
+    assert changed == ([0, S - 1] if closed else [j - 1, j])
+    w.document.undo()
+    assert np.array_equal(w.erbs_view.blend_samples(), before)
