@@ -122,3 +122,35 @@ def test_knots_piled_at_the_end_of_a_closed_domain():
         fresh = LodSampler(c, s.counts)
         assert np.allclose(s.values, fresh.values, atol=1e-14) and np.allclose(s.xy, fresh.xy, atol=1e-12)
     check_against_scipy(s)
+
+
+def test_refresh_recomputes_only_the_blocks_it_is_given():
+    # a new interpolant moves every knot and point: refresh redoes the blocks named, keeps the others as they were
+    from bspline_editor.core import interpolation
+
+    q = examples.wave(40, 3).points
+    old = interpolation(q, 3).curve
+    moved = q.copy()
+    moved[20] += (0.3, -0.2)
+    new = interpolation(moved, 3).curve
+    s = LodSampler(old, np.full(old.span_count, 5))
+    before_t, before_xy, before_values = s.t.copy(), s.xy.copy(), s.values.copy()
+    s.refresh(new, [(15, 22), (30, 31)])
+    assert s.curve is new
+    fresh = LodSampler(new, s.counts)
+    inside = np.isin(s.block, np.r_[15:22, 30])
+    assert np.array_equal(s.t[inside], fresh.t[inside]) and np.allclose(s.xy[inside], fresh.xy[inside], atol=1e-12)
+    assert np.allclose(s.values[inside], fresh.values[inside], atol=1e-14)
+    assert np.array_equal(s.t[~inside], before_t[~inside]) and np.array_equal(s.xy[~inside], before_xy[~inside])
+    assert np.array_equal(s.values[~inside], before_values[~inside])
+    s.refresh(new, [(0, s.span_count)])
+    check_against_scipy(s)
+
+
+def test_refresh_refuses_another_layout_or_weights():
+    c = examples.wave(12, 3)
+    s = LodSampler(c, np.full(c.span_count, 4))
+    for other in (examples.wave(13, 3), c.with_weights(np.linspace(1.0, 2.0, 12))):
+        with pytest.raises(ValueError, match="same layout"):
+            s.refresh(other, [(0, 2)])
+    assert s.curve is c

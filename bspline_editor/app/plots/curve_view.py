@@ -13,6 +13,16 @@ while the number of drawn points stays set by the screen; a point or knot move
 recomputes only the spans it reaches. While changes leave the control points
 where they are (a knot drag), the pentagons and the polygon are blitted from
 their device cache (:meth:`PlotView._cache_still`).
+
+A drag that moves every knot and control point (a data point dragged in the
+through-points mode re-interpolates the whole curve) barely moves the pieces far
+from the mouse: there the Bezier points of a span move by 10^-10 pixel. During
+such a drag a span whose Bezier points all lie within :data:`STILL_PX` pixels of
+those it was drawn from is left as drawn (the curve lies in the convex hull of
+its Bezier points, so no drawn sample is farther from the curve than that, plus
+the chords' own tolerance); only the other spans are evaluated, planned and
+rebuilt. The first change that is not a drag's move (the release, a cancel)
+lays everything out again exactly.
 """
 
 from __future__ import annotations
@@ -22,6 +32,8 @@ from PySide6 import QtCore
 
 from ...colours import ACTIVE_CURVE
 from ...core import Curve, LodSampler
+from ...core.basis_functions.knots import merged_ranges
+from ...core.curve.pieces import LOCAL_LIMIT
 from ...core.sampling.level_of_detail import Plan, curve_plan
 from ...document import Change, Document
 from ...editing.gestures import PointDrag
@@ -30,12 +42,15 @@ from .palette import ANTIALIAS_LIMIT, KNOT_RED, cosmetic_pen
 from .plot_view import PlotView
 from .polylines import ChunkedLine, Polylines
 
-__all__ = ["CurveView", "CURVE_COLOUR"]
+__all__ = ["CurveView", "CURVE_COLOUR", "STILL_PX"]
 
 CURVE_COLOUR = ACTIVE_CURVE
 #: Control points and polygon: black and draggable, or light grey while the curve follows data points.
 POINT_LOOK = {True: dict(brush="k", size=13), False: dict(brush=(165, 165, 165), size=11)}
 POLYGON_COLOUR = {True: "k", False: (185, 185, 185)}
+#: During a drag that moves the whole curve, a span whose Bezier points moved by less than this many pixels
+#: since it was drawn stays as drawn until the drag ends.
+STILL_PX = 0.05
 
 
 class CurveView(PlotView):
@@ -63,6 +78,7 @@ class CurveView(PlotView):
 
         self.sampler = LodSampler(document.curve, with_points=True)
         self._drawn_planes = None  # the sampler arrays whose samples the curve line shows
+        self._drawn_pieces = None  # during a drag: (S, d+1, 2) the Bezier points each span was drawn from (None: all exact)
         self._follow_mode(document.drawing)
         self._draw_points(document.curve)
         self._set_title(document.curve)
@@ -98,9 +114,16 @@ class CurveView(PlotView):
             self._follow_visibility(change.drawing)
         super()._on_change(change)
 
+    def shows(self, curve) -> bool:
+        """Whether the plot draws ``curve`` to the last bit (not while a drag leaves spans as drawn)."""
+        return self._drawn_pieces is None and super().shows(curve)
+
     def _follow(self, change: Change) -> None:
         diff, curve = change.diff, change.curve
-        if diff.empty:
+        if change.kind == "preview" and self._follow_visible_spans(change):
+            return
+        exact = self._drawn_pieces is not None  # a drag left spans as drawn: every span exactly now
+        if diff.empty and not exact:
             return
         lo, hi = self.sampler.update(curve, diff)
         if diff.layout or diff.weights.size:
@@ -110,9 +133,50 @@ class CurveView(PlotView):
         if change.kind == "replace":
             self.fit()
         # without a new layout only the pieces of blocks lo .. hi-1 changed: plan those again
-        laid_out = self._relayout(force=diff.layout, changed=None if diff.layout else (lo, hi))
+        laid_out = self._relayout(force=diff.layout or exact, changed=None if diff.layout else (lo, hi))
+        if not laid_out and exact:
+            self._resample()
+        elif not laid_out:
+            self._draw_curve([(lo, hi)])
+
+    def _resample(self) -> None:
+        """Every sample anew from the sampler's curve in the same layout, and drawn."""
+        sampler = self.sampler
+        sampler.set_counts(sampler.counts.copy(), sampler.windows.copy(), sampler.drawn.copy())
+        self._laid_out()
+
+    def _view_changed(self, *args) -> None:
+        super()._view_changed(*args)
+        if self._drawn_pieces is not None and self.pixel_size() is not None:
+            self._resample()  # spans left as drawn are within STILL_PX of the old view's pixels only
+
+    def _follow_visible_spans(self, change: Change) -> bool:
+        """A drag's move that reaches the whole curve: recompute only the spans whose Bezier points moved by
+        :data:`STILL_PX` pixels or more since they were drawn. False (nothing done) for any other change."""
+        diff, curve, sampler = change.diff, change.curve, self.sampler
+        pixel = self.pixel_size()
+        drawn = self._drawn_pieces
+        if (
+            diff.layout or diff.weights.size or curve.rational or sampler.curve.rational or pixel is None
+            or max(diff.knots.size, diff.points.size) <= LOCAL_LIMIT  # a local change costs little as it is
+        ):  # fmt: skip
+            return False
+        Q = curve.pieces.bezier(0)
+        if drawn is None:
+            drawn = sampler.curve.pieces.bezier(0).copy()  # the sampler's curve is drawn exactly
+        if drawn.shape != Q.shape:
+            return False
+        moved = np.flatnonzero(np.max(np.hypot((Q[..., 0] - drawn[..., 0]) / pixel[0], (Q[..., 1] - drawn[..., 1]) / pixel[1]), axis=1) >= STILL_PX)
+        self._drawn_pieces = drawn
+        drawn[moved] = Q[moved]
+        ranges = merged_ranges(moved, moved + 1, len(Q))
+        sampler.refresh(curve, ranges)
+        if diff.points_moved:
+            self._draw_points(curve)
+        laid_out = bool(ranges) and self._relayout(changed=(ranges[0][0], ranges[-1][1]))
         if not laid_out:
-            self._draw_curve(lo, hi)
+            self._draw_curve(ranges)
+        return True
 
     def _follow_mode(self, drawing) -> None:
         """Control points draggable (black) unless the drawing is in the through-points mode (grey, fixed)."""
@@ -159,11 +223,12 @@ class CurveView(PlotView):
         self.polygon_item.antialias = len(polygon) <= ANTIALIAS_LIMIT // 4
         self.polygon_item.set_data(polygon[:, 0], polygon[:, 1])
 
-    def _draw_curve(self, lo: int | None = None, hi: int | None = None) -> None:
-        """The curve line and the knot markers; with ``lo, hi`` only blocks ``lo .. hi-1`` changed (same layout)."""
+    def _draw_curve(self, ranges=None) -> None:
+        """The curve line and the knot markers; with ``ranges`` (``(lo, hi)`` pairs) only those blocks changed (same layout)."""
         sampler = self.sampler
-        if lo is not None and self._drawn_planes is sampler.planes:  # the line holds views of the same samples
-            self.curve_item.samples_changed(int(sampler.offsets[lo]), int(sampler.offsets[hi]))
+        if ranges is not None and self._drawn_planes is sampler.planes:  # the line holds views of the same samples
+            for lo, hi in ranges:
+                self.curve_item.samples_changed(int(sampler.offsets[lo]), int(sampler.offsets[hi]))
         else:
             xy = sampler.xy
             self.curve_item.antialias = len(xy) <= ANTIALIAS_LIMIT
@@ -179,6 +244,7 @@ class CurveView(PlotView):
         return curve_plan(self.sampler.curve, view, pixel, previous=previous, blocks=blocks)
 
     def _laid_out(self) -> None:
+        self._drawn_pieces = None  # every span sampled from the sampler's curve
         self._draw_curve()
 
     # -- mouse -> gesture -----------------------------------------------------

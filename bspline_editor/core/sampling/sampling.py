@@ -250,6 +250,29 @@ class LodSampler:
             return 0, 0
         return ranges[0][0], ranges[-1][1]
 
+    def refresh(self, curve: Curve, ranges) -> None:
+        """Follow ``curve`` (the same layout, polynomial like the sampler's) recomputing only the blocks of
+        ``ranges`` (``(lo, hi)`` pairs); every other block keeps the samples of the curve it was computed from.
+
+        For a view that knows those blocks' pieces moved by less than it can show
+        (a drag that moves every knot and point by a fraction of a pixel far away);
+        it must recompute them later (``refresh(curve, [(0, span_count)])``).
+        """
+        curve = check_curve(curve)
+        old = self._curve
+        same = (old.degree, old.closed, old.n, old.knots.shape) == (curve.degree, curve.closed, curve.n, curve.knots.shape)
+        if not same or curve.rational or old.rational:
+            raise ValueError("refresh needs two polynomial curves of the same layout")
+        self._curve = curve
+        S = self.span_count
+        ranges = [(max(0, int(lo)), min(S, int(hi))) for lo, hi in ranges if hi > lo]
+        for lo, hi in ranges:
+            self._parameters(lo, hi)
+            if self.with_points:
+                self._points(lo, hi, weights=False)
+        if ranges and self._values is not None:
+            self._values_dirty = _union(self._values_dirty, ranges, S)
+
     def _coefficient_blocks(self, curve: Curve, points: np.ndarray):
         """The blocks that the coefficients of points ``points`` (with their wrapped copies) reach."""
         moved = CurveChange(False, points=points).coefficients(curve)
