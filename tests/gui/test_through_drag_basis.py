@@ -96,3 +96,29 @@ def test_a_connect_array_changed_in_place_gives_new_pieces(qtbot):
     line.set_line(0, x, np.sin(x), connect)
     assert np.array_equal(path_points(line._paths[0]), path_points(polyline_path(x, np.sin(x), connect)))
     assert line._paths[0].elementCount() == 120
+
+
+def test_lines_set_together_equal_lines_set_one_by_one(qtbot):
+    rng = np.random.default_rng(3)
+    sizes = [40, 0, 1, 75, 120]  # an empty line and a lone point among them
+    starts = np.concatenate([[0], np.cumsum(sizes)]).tolist()
+    x, y = rng.normal(size=starts[-1]), rng.normal(size=starts[-1])
+    connects = []
+    for m in sizes:
+        c = np.ones(m, dtype=bool)
+        c[np.arange(29, m, 30)] = False
+        connects.append(c)
+    for bad in (False, True):
+        if bad:
+            y[50] = np.nan  # not finite: drawn as set_line draws it
+        one, together = (Polylines([cosmetic_pen("k")] * len(sizes)) for _ in range(2))
+        for k in range(len(sizes)):
+            one.set_line(k, x[starts[k] : starts[k + 1]], y[starts[k] : starts[k + 1]], connects[k])
+        together.set_lines(range(len(sizes)), x, y, starts, connects)
+        for k in range(len(sizes)):
+            assert np.array_equal(path_points(one._paths[k]), path_points(together._paths[k]), equal_nan=True)
+            assert one._bounds[k] == together._bounds[k] or bad
+            assert np.array_equal(one.connections(k), together.connections(k))
+    together.set_lines([3], 2 * x, y, starts, connects)  # only line 3 changes
+    assert np.array_equal(together.line(3)[0], 2 * x[starts[3] : starts[4]])
+    assert np.array_equal(together.line(0)[0], x[: starts[1]])

@@ -250,10 +250,7 @@ class BasisView(PlotView):
         values = self.drawn_values().reshape(-1)
         self.curves.antialias = values.size <= 2 * ANTIALIAS_LIMIT  # all colours together
         x, y = self.sampler.t[self._all_samples], values[self._all_values]  # every colour's points in one go
-        starts = self._colour_starts
-        for c in colours:
-            a, b = starts[c], starts[c + 1]
-            self.curves.set_line(c, x[a:b], y[a:b], self._groups[c][2])
+        self.curves.set_lines(colours, x, y, self._colour_starts, [group[2] for group in self._groups])
         self.curves.finish()
 
     def _draw_knots(self, curve: Curve) -> None:

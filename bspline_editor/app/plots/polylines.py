@@ -84,10 +84,12 @@ class _Pieces:
     def matches(self, connect: np.ndarray) -> bool:
         return len(connect) == len(self.connect) and np.array_equal(connect, self.connect)
 
-    def path(self, x: np.ndarray, y: np.ndarray) -> QtGui.QPainterPath:
-        xy = np.empty((len(x), 2))
-        xy[:, 0] = x
-        xy[:, 1] = y
+    def path(self, x: np.ndarray, y: np.ndarray, xy: np.ndarray | None = None) -> QtGui.QPainterPath:
+        """The path through ``(x, y)`` (``xy``: the same points as one ``(m, 2)`` array, if the caller has it)."""
+        if xy is None:
+            xy = np.empty((len(x), 2))
+            xy[:, 0] = x
+            xy[:, 1] = y
         path = QtGui.QPainterPath()
         path.reserve(len(x))
         for (lo, hi), (polygon, points) in zip(self.bounds, self.buffers):
@@ -126,10 +128,41 @@ class Polylines(PaddedBounds):
         self._paths[k] = self._path(k, x, y, self._connect[k])
         self._bounds[k] = (float(x.min()), float(x.max()), float(y.min()), float(y.max()))
 
-    def _path(self, k: int, x: np.ndarray, y: np.ndarray, connect: np.ndarray | None) -> QtGui.QPainterPath:
-        """Line ``k``'s path, from its kept pieces when the connect array is the one of the last call."""
+    def set_lines(self, lines, x, y, starts, connects) -> None:
+        """:meth:`set_line` for each line ``k`` of ``lines``: points ``starts[k] .. starts[k+1]-1`` of ``x, y``,
+        joined as ``connects[k]`` says. One finiteness check and one pass for the bounds of all of them
+        (the basis plot sets its twelve colours so at every move of a drag). Call :meth:`finish` after."""
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        if not (np.isfinite(x).all() and np.isfinite(y).all()):
+            for k in lines:
+                self.set_line(k, x[starts[k] : starts[k + 1]], y[starts[k] : starts[k + 1]], connects[k])
+            return
+        heads = [a for a, b in zip(starts[:-1], starts[1:]) if b > a]  # the lines' points are back to back
+        if heads:
+            bx, by = x[: starts[-1]], y[: starts[-1]]
+            low_x, high_x = np.minimum.reduceat(bx, heads).tolist(), np.maximum.reduceat(bx, heads).tolist()
+            low_y, high_y = np.minimum.reduceat(by, heads).tolist(), np.maximum.reduceat(by, heads).tolist()
+            box = dict(zip(heads, zip(low_x, high_x, low_y, high_y)))
+        xy = np.empty((len(x), 2))
+        xy[:, 0] = x
+        xy[:, 1] = y
+        for k in lines:
+            a, b = starts[k], starts[k + 1]
+            xs, ys = x[a:b], y[a:b]
+            connect = None if connects[k] is None else np.asarray(connects[k], dtype=bool)
+            self._data[k], self._connect[k] = (xs, ys), connect
+            if b == a:
+                self._paths[k], self._bounds[k] = QtGui.QPainterPath(), None
+                continue
+            self._paths[k] = self._path(k, xs, ys, connect, xy[a:b])
+            self._bounds[k] = box[a]
+
+    def _path(self, k: int, x: np.ndarray, y: np.ndarray, connect: np.ndarray | None, xy=None) -> QtGui.QPainterPath:
+        """Line ``k``'s path, from its kept pieces when the connect array is the one of the last call
+        (``xy``: the points as one ``(m, 2)`` array, known to be finite)."""
         kept = self._pieces[k]
-        if connect is None or len(x) < 2 or not (np.isfinite(x).all() and np.isfinite(y).all()):
+        if connect is None or len(x) < 2 or not (xy is not None or (np.isfinite(x).all() and np.isfinite(y).all())):
             return polyline_path(x, y, connect)
         if kept is None or not kept.matches(connect):
             bounds = piece_bounds(connect)
@@ -137,7 +170,7 @@ class Polylines(PaddedBounds):
                 self._pieces[k] = None
                 return polyline_path(x, y, connect)
             kept = self._pieces[k] = _Pieces(connect, bounds)
-        return kept.path(x, y)
+        return kept.path(x, y, xy)
 
     def set_data(self, x, y, connect=None) -> None:
         """One-line items: set line 0 and finish."""
