@@ -166,7 +166,8 @@ class CurveView(PlotView):
             drawn = sampler.curve.pieces.bezier(0).copy()  # the sampler's curve is drawn exactly
         if drawn.shape != Q.shape:
             return False
-        moved = np.flatnonzero(np.max(np.hypot((Q[..., 0] - drawn[..., 0]) / pixel[0], (Q[..., 1] - drawn[..., 1]) / pixel[1]), axis=1) >= STILL_PX)
+        shift = np.hypot((Q[..., 0] - drawn[..., 0]) / pixel[0], (Q[..., 1] - drawn[..., 1]) / pixel[1])  # pixels
+        moved = np.flatnonzero(shift.max(axis=1) >= STILL_PX)
         self._drawn_pieces = drawn
         drawn[moved] = Q[moved]
         ranges = merged_ranges(moved, moved + 1, len(Q))
