@@ -14,14 +14,6 @@ from bspline_editor.app.drive import drag, move, press, release, settle, viewpor
 from bspline_editor.editing.erbs_moves import knot_point
 
 
-@pytest.fixture
-def blend_window(make_window):
-    w = make_window(size=(1300, 900), active=True)
-    w.erbs_actions.make_erbs(3)
-    settle(w)
-    return w
-
-
 def handle_point(w, j, kind):
     """Where a press grabs part ``kind`` of local curve ``j``'s handle (the square on its outline)."""
     return viewport_point(w.curve_plot, w.erbs_view.handles.grab_position(j, kind))
