@@ -33,7 +33,8 @@ def row_summary(entry) -> tuple:
     if entry.erbs is None:
         curve = entry.curve
         return entry.name, entry.visible, f"degree {curve.degree}, n = {curve.n}, {closed}"
-    degrees = sorted({c.degree for c in entry.erbs.local_curves})
+    stack = entry.erbs.bezier_stack()  # one degree for all, known without a look at each local curve
+    degrees = [stack[0]] if stack is not None else sorted({c.degree for c in entry.erbs.local_curves})
     degree = "/".join(str(d) for d in degrees)
     count = len(entry.erbs.local_curves)
     return entry.name, entry.visible, f"blending spline, {count} local curves of degree {degree}, {closed}"
