@@ -30,6 +30,11 @@ __all__ = ["SideMenu", "format_knots"]
 LIVE_TEXT_LIMIT = 120
 #: How often the curve's length follows a drag, in milliseconds.
 LENGTH_INTERVAL_MS = 200
+#: A drag move that changes more knots than this (the through-points mode moves them all) leaves the
+#: knot vector text until the mouse rests this many milliseconds, or until the release: a text of
+#: a hundred numbers all changing at every move cannot be read, and setting it costs a millisecond.
+MANY_KNOTS = 16
+TEXT_REST_MS = 120
 
 MOUSE_HELP = (
     "<b>Mouse</b> (left button): drag a red knot dot left or right; drag a black "
@@ -142,6 +147,10 @@ class SideMenu(QtWidgets.QDockWidget):
         self._length_timer.setSingleShot(True)
         self._length_timer.setInterval(LENGTH_INTERVAL_MS)
         self._length_timer.timeout.connect(lambda: self._update_length(self.document.curve))
+        self._text_timer = QtCore.QTimer(self)
+        self._text_timer.setSingleShot(True)
+        self._text_timer.setInterval(TEXT_REST_MS)
+        self._text_timer.timeout.connect(lambda: self._follow(self.document.curve, layout=False))
         self._show_length()
         self._follow(document.curve, force=True)
         self._follow_mode(document.fit is not None)
@@ -188,6 +197,10 @@ class SideMenu(QtWidgets.QDockWidget):
         self._follow_length(change)
         if change.kind == "preview" and len(change.curve.knots) > LIVE_TEXT_LIMIT:
             return  # a long knot vector's text follows on release (the plot shows the dragged value)
+        if change.kind == "preview" and not change.diff.layout and change.diff.knots.size > MANY_KNOTS:
+            self._text_timer.start()  # (again: it waits for the mouse to rest)
+            return
+        self._text_timer.stop()
         self._follow(change.curve, layout=change.diff.layout, knots=change.diff.knots_moved)
 
     def _follow_length(self, change: Change) -> None:
