@@ -87,3 +87,26 @@ def test_the_page_s_few_knots_follow_a_through_points_drag_live(window):
          during=lambda i: seen.append((_text(window), window.curve.knots.copy())))
     assert len(window.curve.knots) - 2 * (window.curve.degree + 1) <= MANY_KNOTS
     assert all(text == format_knots(knots) for text, knots in seen)
+
+
+def test_the_mode_s_widgets_follow_the_mode_and_undo_not_each_move(window, monkeypatch):
+    """Uniform knots is off in the through-points mode and on again after it (also by Undo); a drag sets the
+    tooltips of the degree and the kind once for the mode, not at every move."""
+    from bspline_editor.app.window.side_menu import CLOSED_TIPS, DEGREE_TIPS
+
+    menu = window.side_menu
+    assert menu.uniform_button.isEnabled() and menu.degree_spin.toolTip() == DEGREE_TIPS[False]
+    _through(window)
+    assert not menu.uniform_button.isEnabled()
+    assert menu.degree_spin.toolTip() == DEGREE_TIPS[True] and menu.closed_toggle.toolTip() == CLOSED_TIPS[True]
+    set_tips = []
+    real = type(menu.degree_spin).setToolTip
+    monkeypatch.setattr(type(menu.degree_spin), "setToolTip", lambda box, text: set_tips.append(text) or real(box, text))
+    start = _data_point(window)
+    drag(window.curve_plot, start, QtCore.QPoint(start.x() + 20, start.y() - 20), steps=4)
+    assert set_tips == []
+    monkeypatch.undo()
+    while window.document.fit is not None and window.document.can_undo():
+        window.document.undo()
+    settle(window)
+    assert menu.uniform_button.isEnabled() and menu.degree_spin.toolTip() == DEGREE_TIPS[False]

@@ -153,6 +153,7 @@ class SideMenu(QtWidgets.QDockWidget):
         self._text_timer.timeout.connect(lambda: self._follow(self.document.curve, layout=False))
         self._show_length()
         self._follow(document.curve, force=True)
+        self._mode_shown: bool | None = None  # the mode the widgets were last set for
         self._follow_mode(document.fit is not None)
         document.subscribe(self._on_change)
 
@@ -224,7 +225,11 @@ class SideMenu(QtWidgets.QDockWidget):
             self.length_label.setText(text)
 
     def _follow_mode(self, through_points: bool) -> None:
-        """In the through-points mode the knots come from the data: no uniform knots; degree and kind re-interpolate."""
+        """In the through-points mode the knots come from the data: no uniform knots; degree and kind re-interpolate.
+        (Set when the mode changes only: three widgets' tooltips set at every move of a drag cost 0.15 ms.)"""
+        if self._mode_shown == through_points:
+            return
+        self._mode_shown = through_points
         self.uniform_button.setEnabled(not through_points)
         self.degree_spin.setToolTip(DEGREE_TIPS[through_points])
         self.closed_toggle.setToolTip(CLOSED_TIPS[through_points])
