@@ -17,19 +17,24 @@ from bspline_editor.core.joins import deviation
 module = importlib.import_module("bspline_editor.core.joins.deviation")
 
 
-def _oracle(b):
-    """The distance from each point to the nearest of 10^5 points of ``b``, and how much above the
-    distance to ``b`` itself it may be: the sag of the spacing ``h``, ``h^2 / 8 (1 / d + kappa)``."""
-    B = b.evaluate(np.linspace(*b.domain, 100_001))
-    step = np.diff(B, axis=0)
-    h = np.hypot(*step.T)
-    turn = np.abs(np.angle(np.exp(1j * np.diff(np.arctan2(step[:, 1], step[:, 0])))))
-    kappa = (turn / np.minimum(h[1:], h[:-1])).max()  # the largest curvature, from the turning angles
-    tree = cKDTree(B)
+def _oracle(*curves):
+    """The distance from each point to the nearest of 10^5 points of each of ``curves`` (``b``, or its
+    smooth pieces), and how much above the distance to them it may be: the sag of the spacing ``h``,
+    ``h^2 / 8 (1 / d + kappa)``."""
+    samples, h_max, kappa = [], 0.0, 0.0
+    for b in curves:
+        B = b.evaluate(np.linspace(*b.domain, 100_001))
+        step = np.diff(B, axis=0)
+        h = np.hypot(*step.T)
+        turn = np.abs(np.angle(np.exp(1j * np.diff(np.arctan2(step[:, 1], step[:, 0])))))
+        kappa = max(kappa, (turn / np.minimum(h[1:], h[:-1])).max())  # the largest curvature, from the turning angles
+        samples.append(B)
+        h_max = max(h_max, h.max())
+    tree = cKDTree(np.concatenate(samples))
 
     def near(points):
         d = tree.query(points)[0]
-        return d, h.max() ** 2 / 8 * (1 / d + 2 * kappa) + 1e-12
+        return d, h_max**2 / 8 * (1 / d + 2 * kappa) + 1e-12
 
     return near
 

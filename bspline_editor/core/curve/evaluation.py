@@ -35,12 +35,17 @@ __all__ = ["TABLE_FROM", "spline_derivatives"]
 TABLE_FROM = 1024
 
 
-def spline_derivatives(pieces: CurvePieces, t: np.ndarray, orders) -> list[np.ndarray]:
-    """``[sum_i c_i b^(r)_{d,i}(t) for r in orders]``, each ``(len(t), D)``; ``t`` checked, every order ``<= d``."""
+def spline_derivatives(pieces: CurvePieces, t: np.ndarray, orders, spans=None) -> list[np.ndarray]:
+    """``[sum_i c_i b^(r)_{d,i}(t) for r in orders]``, each ``(len(t), D)``; ``t`` checked, every order ``<= d``.
+
+    ``spans``: the span index of each parameter's piece (default the span holding it); another span's
+    polynomial continues that piece past its knots (one side of a corner, evaluated at the corner); given,
+    the Taylor tables serve any number of parameters (a value never depends on how many go together)."""
     basis = pieces.basis
     knots, d = basis.knots, basis.degree
-    spans = find_spans(knots, d, t)
-    if len(t) >= TABLE_FROM:
+    table = spans is not None or len(t) >= TABLE_FROM
+    spans = find_spans(knots, d, t) if spans is None else spans
+    if table:
         tables = [pieces.taylor(r) for r in orders]
         if all(T is not None for T in tables):
             blocks = spans - d

@@ -4,9 +4,13 @@ points of ``a`` to the curve ``b``, and where they are.
 For each of ``samples`` parameters ``t_a`` of ``a`` the nearest point of ``b`` is found by a
 dense search over samples of ``b`` (exact: a grid of cells for points near ``b``, a tree of bounding
 boxes for the others, :mod:`.nearest_samples`) and refined by Newton's method on the closest-point
-equation ``(b(u) − p) · b'(u) = 0`` (Piegl & Tiller §6.1, eq. 6.3), kept inside ``b``'s domain, each
-point stopped once its step, or the next one its quadratic convergence foretells, is down to rounding,
-and never accepted where it is farther than the sample it started from. The largest and the smallest
+equation ``(b(u) − p) · b'(u) = 0`` (Piegl & Tiller §6.1, eq. 6.3) on each of the two steps of the
+samples beside it, each on the polynomial piece of its own knot span and clamped to the step (a corner
+of ``b``, a knot where ``b`` is only C0, is reached from either side; on a polyline's segment one step
+is the exact foot of the perpendicular), the nearer kept, each point stopped once its step, or the next
+one its quadratic convergence foretells, is down to rounding, and never accepted where it is farther
+than the sample it started from. The samples of ``a`` include its corners (the distance can have its
+largest or smallest value at a kink of ``a``). The largest and the smallest
 of these distances are then refined over ``t_a``: the few largest and smallest local extremes of the
 samples, each by rounds of sampling its bracket between the neighbouring samples and shrinking the
 bracket round the best (a grid search; each round narrows it 8 times; a bracket's points are searched
@@ -23,7 +27,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..basis_functions.knots import find_spans
+from ..basis_functions.rational import project_derivatives
 from ..curve.curve import Curve, check_curve
+from ..curve.evaluation import spline_derivatives
 from .nearest_samples import Samples, nearest_in_groups, nearest_samples, parameter_grid
 
 __all__ = ["Deviation", "deviation"]
@@ -64,29 +71,57 @@ def _speed_bound(a: Curve) -> float:
     return float(np.hypot(Q[..., 0], Q[..., 1]).max()) if Q.size else 0.0
 
 
+def _on_spans(b: Curve, u: np.ndarray, spans: np.ndarray, up_to: int) -> list[np.ndarray]:
+    """``[b(u), .., b^(up_to)(u)]`` from the polynomial piece of the knot span ``spans`` at each ``u``
+    (a piece's one-sided derivatives at its own ends, a corner's included): the Bezier/Taylor form of the
+    pieces, a rational curve's by the quotient rule (Piegl & Tiller eq. 4.8)."""
+    d = b.degree
+    H = spline_derivatives(b.pieces, u, list(range(min(up_to, d) + 1)), spans)
+    if b.rational:
+        return list(project_derivatives(H + [np.zeros((len(u), 3))] * (up_to - d))[: up_to + 1])
+    return H + [np.zeros((len(u), 2))] * (up_to - d)
+
+
+def _points(a: Curve, t: np.ndarray) -> np.ndarray:
+    """``a(t)`` for ``t`` in the domain, from the pieces' Taylor tables however many there are (so that a
+    point does not depend on which others are evaluated with it)."""
+    return _on_spans(a, t, find_spans(a.knots, a.degree, t), 0)[0]
+
+
 def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """For each point, the parameter of ``b``'s nearest point and the distance to it: the nearest sample, then
-    Newton's method on the closest-point equation (Piegl & Tiller eq. 6.3), each point iterated until its step
-    is down to rounding, or the next step is foretold to be (at most :data:`NEWTON_STEPS` steps)."""
+    """For each point, the parameter of ``b``'s nearest point and the distance to it: the nearest sample,
+    then Newton's method on the closest-point equation (Piegl & Tiller eq. 6.3) on each of the two steps of
+    the grid beside the sample, each on its own knot span's polynomial and clamped to its step (so a corner
+    of ``b``, a knot where the curve is only C0, is reached from both sides, and a segment of a polyline is
+    solved exactly in one step), the nearer of the two kept; each iterated until its step is down to
+    rounding, or the next step is foretold to be (at most :data:`NEWTON_STEPS` steps)."""
     b, grid, values = samples.b, samples.grid, samples.values
     best = nearest_samples(points, samples) if points.ndim == 2 else nearest_in_groups(points, samples)
     points = points.reshape(-1, 2)
-    u0 = grid[best]
+    m, steps = len(points), len(grid) - 1
     gap = values[best] - points
     start = np.hypot(gap[:, 0], gap[:, 1])
+    # the step before the sample, then the one after (a closed curve's steps run round its seam), each
+    # started from its end at the sample
+    before, after = best - 1, best.copy()
+    if b.closed:
+        before, after = before % steps, after % steps
+    else:
+        before, after = np.maximum(before, 0), np.minimum(after, steps - 1)
+    step_of = np.concatenate([before, after])
+    low, high = grid[step_of], grid[step_of + 1]
+    spans = samples.spans[step_of]
+    u = np.concatenate([high[:m], low[m:]])
+    target = np.concatenate([points, points])
     lo_b, hi_b = b.domain
-    low, high = u0 - samples.span, u0 + samples.span
-    if not b.closed:  # a closed curve's parameter runs on past its ends
-        low, high = np.maximum(low, lo_b), np.minimum(high, hi_b)
-    u = u0.copy()
-    active = np.arange(len(u))
-    previous = np.zeros(len(u))
+    active = np.arange(2 * m)
+    previous = np.zeros(2 * m)
     tiny = 4 * np.finfo(float).eps * max(abs(lo_b), abs(hi_b), hi_b - lo_b)
     stall = np.sqrt(tiny * samples.span)
     for _ in range(NEWTON_STEPS):
         now = u[active]
-        c, c1, c2 = b.derivatives(now, 2)
-        rx, ry = c[:, 0] - points[active, 0], c[:, 1] - points[active, 1]
+        c, c1, c2 = _on_spans(b, now, spans[active], 2)
+        rx, ry = c[:, 0] - target[active, 0], c[:, 1] - target[active, 1]
         f = rx * c1[:, 0] + ry * c1[:, 1]
         df = c1[:, 0] * c1[:, 0] + c1[:, 1] * c1[:, 1] + rx * c2[:, 0] + ry * c2[:, 1]
         ok = df > 0
@@ -103,18 +138,29 @@ def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarr
         active = active[on]
         if not len(active):
             break
-    u = b.reduce_parameters(u)
-    gap = b.evaluate(u) - points
+    gap = _on_spans(b, u, spans, 0)[0] - target
     distance = np.hypot(gap[:, 0], gap[:, 1])
+    second = distance[m:] < distance[:m]  # the step after the sample only where strictly nearer
+    distance = np.where(second, distance[m:], distance[:m])
+    u = np.where(second, u[m:], u[:m])
     worse = distance > start
-    u[worse], distance[worse] = u0[worse], start[worse]
-    return u, distance
+    u[worse], distance[worse] = grid[best][worse], start[worse]
+    return b.reduce_parameters(u), distance
+
+
+def _corners(a: Curve) -> np.ndarray:
+    """The knots inside ``a``'s domain where ``a`` is only C0 (multiplicity at least the degree): where the
+    distance to ``b`` can have its largest or smallest value at a kink of ``a``."""
+    lo, hi = a.domain
+    values, counts = np.unique(a.knots, return_counts=True)
+    return values[(counts >= a.degree) & (values > lo) & (values < hi)]
 
 
 def deviation(a: Curve, b: Curve, samples: int | None = None) -> Deviation:
     """The largest and smallest distance from ``a`` to ``b`` (see the module's docstring).
 
-    ``samples``: parameters of ``a`` to start from (default :data:`A_SAMPLES` a span of ``a``, at least 257).
+    ``samples``: parameters of ``a`` to start from (default :data:`A_SAMPLES` a span of ``a``, at least 257),
+    ``a``'s corners added.
     ``ValueError`` for a ``samples`` below 2.
     """
     a, b = check_curve(a), check_curve(b)
@@ -126,8 +172,9 @@ def deviation(a: Curve, b: Curve, samples: int | None = None) -> Deviation:
         if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 2:
             raise ValueError(f"samples must be an integer >= 2, got {samples!r}")
         t_a = np.linspace(*a.domain, int(samples))
+    t_a = np.union1d(t_a, _corners(a))
     samples = Samples(b, SEARCH_SAMPLES)
-    u, dist = _nearest(samples, a.evaluate(t_a))
+    u, dist = _nearest(samples, _points(a, t_a))
 
     # the largest and smallest few local extremes, refined all at once by a shrinking grid search
     interior = np.arange(len(dist))
@@ -145,7 +192,7 @@ def deviation(a: Curve, b: Curve, samples: int | None = None) -> Deviation:
     live = np.arange(len(index))  # the brackets that may still hold the largest or the smallest
     for _ in range(REFINE_ROUNDS):  # sample each bracket, keep the best, shrink the bracket round it
         t = lo[live, None] + (hi[live] - lo[live])[:, None] * steps
-        uu, dd = _nearest(samples, a.evaluate(t.ravel()).reshape(*t.shape, 2))
+        uu, dd = _nearest(samples, _points(a, t.ravel()).reshape(*t.shape, 2))
         dd, uu = dd.reshape(t.shape), uu.reshape(t.shape)
         s = sign[live]
         pick = np.argmax(s[:, None] * dd, axis=1)

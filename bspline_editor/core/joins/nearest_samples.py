@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..basis_functions.knots import find_spans
 from ..curve.curve import Curve
 
 __all__ = ["Samples", "nearest_in_groups", "nearest_samples", "parameter_grid"]
@@ -228,11 +229,13 @@ class _Tree:
 
 class Samples:
     """Samples of ``b`` at the parameters ``grid`` (``per_span`` a knot span), their points ``values``,
-    the largest step of the grid ``span``, and their tree of boxes, built when first needed and kept."""
+    the largest step of the grid ``span``, the knot span ``spans[i]`` that each step ``grid[i] .. grid[i+1]``
+    lies in, and their tree of boxes, built when first needed and kept."""
 
     def __init__(self, b: Curve, per_span: int):
         self.b = b
         self.grid = parameter_grid(b, per_span)
+        self.spans = find_spans(b.knots, b.degree, (self.grid[:-1] + self.grid[1:]) / 2)
         self.values = b.evaluate(self.grid)
         self.span = float(np.diff(self.grid).max()) if len(self.grid) > 1 else 0.0
         values = self.values
