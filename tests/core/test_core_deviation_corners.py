@@ -53,10 +53,10 @@ def _check(a: Curve, b: Curve, near, smallest: bool = True) -> None:
 
 
 #: Where the nearest sample lies on another arm of ``b`` than the nearest point (a point about equidistant
-#: from two arms, as at the largest distance, with the nearer arm's samples farther apart than the gap):
-#: the projection is searched only on the two steps beside the nearest sample, so it finds the other
-#: arm's nearest point and the largest comes out too large. Not solved yet (it needs a search of the
-#: nearest steps, not samples).
+#: from two arms, as at the largest distance, with the nearer arm's samples farther apart than the gap),
+#: and the nearer arm is neither beside the sample nor past a corner that ends the sample's knot span:
+#: the projection finds the other arm's nearest point and the largest comes out too large. Not solved
+#: yet (it needs a search of the nearest steps, not samples).
 OTHER_ARM = pytest.mark.xfail(strict=True, reason="the nearest sample on another arm of b")
 
 
@@ -75,8 +75,8 @@ def test_a_polyline_and_its_moved_copy_against_the_exact_distance(seed, shift):
 
 @pytest.mark.parametrize(
     "seed, way",
-    [(0, "there"), (3, "there"), (1, "back"), (2, "back"), (3, "back")]
-    + [pytest.param(seed, way, marks=OTHER_ARM) for seed, way in ((1, "there"), (2, "there"), (0, "back"))],
+    [(0, "there"), (1, "there"), (2, "there"), (3, "there"), (1, "back"), (2, "back"), (3, "back")]
+    + [pytest.param(0, "back", marks=OTHER_ARM)],
 )
 def test_polylines_with_other_vertices_against_the_exact_distance(seed, way):
     a, other = _zigzag(seed), _zigzag(seed + 10, 9) * [13 / 8, 1.0]
@@ -90,7 +90,6 @@ def _cornered() -> Curve:
     return Curve(points, 3, [0, 0, 0, 0, 1, 1, 1, 2, 2, 2, 2])
 
 
-@OTHER_ARM
 @pytest.mark.parametrize("shift", [(1e-3, -1e-3), (0.05, 0.2), (0.0, -0.3)])
 def test_a_smooth_curve_against_a_cubic_with_a_corner(shift):
     cornered = _cornered()

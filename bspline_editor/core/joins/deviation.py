@@ -5,9 +5,10 @@ For each of ``samples`` parameters ``t_a`` of ``a`` the nearest point of ``b`` i
 dense search over samples of ``b`` (exact: a grid of cells for points near ``b``, a tree of bounding
 boxes for the others, :mod:`.nearest_samples`) and refined by Newton's method on the closest-point
 equation ``(b(u) − p) · b'(u) = 0`` (Piegl & Tiller §6.1, eq. 6.3) on each of the two steps of the
-samples beside it, each on the polynomial piece of its own knot span and clamped to the step (a corner
-of ``b``, a knot where ``b`` is only C0, is reached from either side; on a polyline's segment one step
-is the exact foot of the perpendicular), the nearer kept, each point stopped once its step, or the next
+samples beside it, and where the sample's knot span ends at a corner of ``b`` (a knot where ``b`` is
+only C0) on the whole knot span past the corner, each on the polynomial piece of its own knot span and
+clamped to its step or span (a corner is reached from either side; on a polyline's segment one step is
+the exact foot of the perpendicular), the nearest kept, each point stopped once its step, or the next
 one its quadratic convergence foretells, is down to rounding, and never accepted where it is farther
 than the sample it started from. The samples of ``a`` include its corners (the distance can have its
 largest or smallest value at a kink of ``a``). The largest and the smallest
@@ -91,9 +92,10 @@ def _points(a: Curve, t: np.ndarray) -> np.ndarray:
 def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each point, the parameter of ``b``'s nearest point and the distance to it: the nearest sample,
     then Newton's method on the closest-point equation (Piegl & Tiller eq. 6.3) on each of the two steps of
-    the grid beside the sample, each on its own knot span's polynomial and clamped to its step (so a corner
-    of ``b``, a knot where the curve is only C0, is reached from both sides, and a segment of a polyline is
-    solved exactly in one step), the nearer of the two kept; each iterated until its step is down to
+    the grid beside the sample and on the knot span past a corner that ends the sample's span, each on its
+    own knot span's polynomial and clamped to its step or span (so a corner of ``b``, a knot where the
+    curve is only C0, is reached from both sides, and a segment of a polyline is solved exactly in one
+    step), the nearest kept; each iterated until its step is down to
     rounding, or the next step is foretold to be (at most :data:`NEWTON_STEPS` steps)."""
     b, grid, values = samples.b, samples.grid, samples.values
     best = nearest_samples(points, samples) if points.ndim == 2 else nearest_in_groups(points, samples)
@@ -102,20 +104,34 @@ def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarr
     gap = values[best] - points
     start = np.hypot(gap[:, 0], gap[:, 1])
     # the step before the sample, then the one after (a closed curve's steps run round its seam), each
-    # started from its end at the sample
+    # started from its end at the sample; and where the sample's knot span ends at a corner, the whole
+    # knot span past the corner, started from the corner
     before, after = best - 1, best.copy()
     if b.closed:
         before, after = before % steps, after % steps
     else:
         before, after = np.maximum(before, 0), np.minimum(after, steps - 1)
-    step_of = np.concatenate([before, after])
-    low, high = grid[step_of], grid[step_of + 1]
-    spans = samples.spans[step_of]
-    u = np.concatenate([high[:m], low[m:]])
-    target = np.concatenate([points, points])
+    per, spans_b = samples.per_span, steps // samples.per_span
+    nxt, prv = after // per + 1, before // per  # the knots at the far ends of the sample's span(s)
+    if b.closed:
+        go_on, go_back = samples.corner[nxt], samples.corner[prv]
+        nxt_span, prv_span = nxt % spans_b, (prv - 1) % spans_b
+    else:
+        go_on = (nxt < spans_b) & samples.corner[nxt]
+        go_back = (prv > 0) & samples.corner[prv]
+        nxt_span, prv_span = np.minimum(nxt, spans_b - 1), np.maximum(prv - 1, 0)
+    ahead, behind = np.flatnonzero(go_on), np.flatnonzero(go_back)
+    owner = np.concatenate([np.arange(m), np.arange(m), ahead, behind])
+    first = np.concatenate([before, after, nxt_span[ahead] * per, prv_span[behind] * per])
+    ends = np.concatenate([before + 1, after + 1, nxt_span[ahead] * per + per, prv_span[behind] * per + per])
+    low, high = grid[first], grid[ends]
+    spans = samples.spans[first]
+    u = np.concatenate([high[:m], low[m : 2 * m + len(ahead)], high[2 * m + len(ahead) :]])
+    target = points[owner]
+    count = len(owner)
     lo_b, hi_b = b.domain
-    active = np.arange(2 * m)
-    previous = np.zeros(2 * m)
+    active = np.arange(count)
+    previous = np.zeros(count)
     tiny = 4 * np.finfo(float).eps * max(abs(lo_b), abs(hi_b), hi_b - lo_b)
     stall = np.sqrt(tiny * samples.span)
     for _ in range(NEWTON_STEPS):
@@ -140,9 +156,14 @@ def _nearest(samples: Samples, points: np.ndarray) -> tuple[np.ndarray, np.ndarr
             break
     gap = _on_spans(b, u, spans, 0)[0] - target
     distance = np.hypot(gap[:, 0], gap[:, 1])
-    second = distance[m:] < distance[:m]  # the step after the sample only where strictly nearer
-    distance = np.where(second, distance[m:], distance[:m])
-    u = np.where(second, u[m:], u[:m])
+    # each point's nearest candidate, the first of equals (each point is at most once among those ahead,
+    # and once among those behind)
+    found, u_found = distance[:m].copy(), u[:m].copy()
+    for at, whose in ((m, np.arange(m)), (2 * m, ahead), (2 * m + len(ahead), behind)):
+        d_at, u_at = distance[at : at + len(whose)], u[at : at + len(whose)]
+        nearer = d_at < found[whose]
+        found[whose[nearer]], u_found[whose[nearer]] = d_at[nearer], u_at[nearer]
+    distance, u = found, u_found
     worse = distance > start
     u[worse], distance[worse] = grid[best][worse], start[worse]
     return b.reduce_parameters(u), distance

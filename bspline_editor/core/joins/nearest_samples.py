@@ -230,12 +230,16 @@ class _Tree:
 class Samples:
     """Samples of ``b`` at the parameters ``grid`` (``per_span`` a knot span), their points ``values``,
     the largest step of the grid ``span``, the knot span ``spans[i]`` that each step ``grid[i] .. grid[i+1]``
-    lies in, and their tree of boxes, built when first needed and kept."""
+    lies in, ``corner[k]`` whether ``b`` is only C0 at the ``k``-th distinct knot, and their tree of boxes, built when first needed and kept."""
 
     def __init__(self, b: Curve, per_span: int):
         self.b = b
         self.grid = parameter_grid(b, per_span)
         self.spans = find_spans(b.knots, b.degree, (self.grid[:-1] + self.grid[1:]) / 2)
+        self.per_span = per_span
+        edges = self.grid[::per_span]  # the distinct knots of the domain
+        count = np.searchsorted(b.knots, edges, "right") - np.searchsorted(b.knots, edges, "left")
+        self.corner = count >= b.degree  # where b is only C0
         self.values = b.evaluate(self.grid)
         self.span = float(np.diff(self.grid).max()) if len(self.grid) > 1 else 0.0
         values = self.values
