@@ -96,6 +96,9 @@ def _drag(window, steps: int, cpu_times: list):
 
 
 def run(n: int = 1000, steps: int = 200, rounds: int = 3) -> dict:
+    import os
+
+    os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")  # as the other window benchmarks: no screen needed
     from PySide6 import QtWidgets
 
     _app = QtWidgets.QApplication.instance() or QtWidgets.QApplication(sys.argv[:1])
