@@ -120,7 +120,10 @@ class Document:
             state = Drawing(state)
         if not isinstance(state, Drawing):
             raise ValueError(f"a document holds a Curve or a Drawing, got {type(state).__name__}")
-        if known is not None and len(known.curves) == len(state.curves):  # the usual edit: compare place by place
+        one = None if known is None else state.edited_from(known)
+        if one is not None:  # one entry replaced (a drag): check it alone
+            new = [state.curves[one]] if state.curves[one].curve is not known.curves[one].curve else []
+        elif known is not None and len(known.curves) == len(state.curves):  # the usual edit: compare place by place
             new = [e for e, k in zip(state.curves, known.curves) if e.curve is not k.curve]
         else:
             held = set() if known is None else {id(entry.curve) for entry in known.curves}

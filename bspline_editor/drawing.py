@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import weakref
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -316,7 +317,16 @@ class Drawing:
         new = object.__new__(Drawing)  # the same names: nothing to check again
         for name, value in (("curves", tuple(curves)), ("active", self.active), ("background", self.background)):
             object.__setattr__(new, name, value)
+        # for the listeners: one entry of ``self`` replaced (a weak reference: no chain of old drawings kept alive)
+        object.__setattr__(new, "_edit", (weakref.ref(self), index))
         return new
+
+    def edited_from(self, old: "Drawing") -> int | None:
+        """The index of the one entry :meth:`with_entry` replaced to make this drawing from ``old``, else ``None``
+        (then compare the two entry by entry). A drag makes its drawings so: what changed is known at once in a
+        drawing of thousands of curves."""
+        edit = getattr(self, "_edit", None)
+        return edit[1] if edit is not None and edit[0]() is old else None
 
     def with_background(self, background: Background | None) -> "Drawing":
         return replace(self, background=background)
@@ -352,6 +362,9 @@ class CurvesChange:
         a, b = old.curves, new.curves
         index = old.active != new.active
         active = a[old.active].key != b[new.active].key
+        one = new.edited_from(old)
+        if one is not None and a[one].key == b[one].key:  # one entry replaced, the same curve: compare it alone
+            return cls(changed=(one,) if _differ(a[one], b[one]) else (), active=active, index=index)
         if len(a) == len(b) and all(x.key == y.key for x, y in zip(a, b)):  # the usual edit: same curves, same order
             changed = tuple(i for i, (x, y) in enumerate(zip(a, b)) if _differ(x, y))
             return cls(changed=changed, active=active, index=index)

@@ -138,3 +138,42 @@ def test_a_finder_kept_through_changes_of_the_drawing_s_size_finds_what_a_new_on
         assert kept == fresh and finder.candidates == fresh_finder.candidates
         seen.add(fresh_finder.candidates)
     assert seen == {0, 1}  # the pair's gap was within the tolerance at some sizes and beyond it at others
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_finder_kept_through_one_entry_edits_finds_what_a_new_one_finds(seed):
+    """Drawings made from the last one by replacing one entry (as a drag makes them: only that entry is looked at
+    again) give the joins and candidates of a new search: points moved, ends moved onto and off other ends,
+    curves hidden, shown, closed and opened, other curves made active."""
+    from dataclasses import replace
+
+    rng = np.random.default_rng(seed)
+    chain = [Curve(np.cumsum(rng.normal(0, 1, (5, 2)), axis=0), 3) for _ in range(6)]
+    for k in range(1, 6):  # each curve starts where the one before ends: five joins
+        chain[k] = chain[k].with_point(0, chain[k - 1].points[-1])
+    drawing = Drawing(curves=[CurveEntry(c, f"C{k}") for k, c in enumerate(chain)])
+    finder = JoinFinder()
+    seen = set()
+    for step in range(60):
+        i = int(rng.integers(6))
+        entry = drawing.curves[i]
+        kind = rng.integers(5)
+        if kind == 0:
+            new = replace(entry, visible=not entry.visible)
+        elif kind == 1:
+            new = entry.with_curve(Curve(entry.curve.points, 3, closed=not entry.curve.closed))
+        elif kind == 2:
+            other = drawing.curves[int(rng.integers(6))].curve
+            new = entry.with_curve(entry.curve.with_point(0, other.points[-1]))  # an end onto another's end
+        else:
+            p = int(rng.integers(entry.curve.n))
+            new = entry.with_curve(entry.curve.with_point(p, entry.curve.points[p] + rng.normal(0, 0.3, 2)))
+        drawing = drawing.with_entry(i, new)
+        if step % 7 == 3:
+            drawing = replace(drawing, active=int(rng.integers(6)))
+        kept = [(j.a, j.a_end, j.b, j.b_end, j.label) for j in finder.joins(drawing)]
+        fresh_finder = JoinFinder()
+        fresh = [(j.a, j.a_end, j.b, j.b_end, j.label) for j in fresh_finder.joins(drawing)]
+        assert kept == fresh and finder.candidates == fresh_finder.candidates, step
+        seen.add(len(fresh))
+    assert len(seen) > 2  # joins were made and lost along the way

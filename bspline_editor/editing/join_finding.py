@@ -111,6 +111,48 @@ class JoinFinder:
         self._pairs: tuple[np.ndarray, float, np.ndarray] | None = None  # the ends, a tolerance, their near pairs
         #: How many candidate joins (ends that meet) the last call found, before ``limit`` kept the active curve's.
         self.candidates = 0
+        self._drawing = None  # the drawing of the last call, and what was gathered of it:
+        self._gather: tuple | None = None  # (entries, points, boxes)
+        self._rows: dict[int, int] = {}  # a drawing index -> its row in entries
+
+    def _gathered(self, drawing) -> tuple[list, np.ndarray, np.ndarray]:
+        """The visible open curves ``(index, entry)``, their ends ``(2m, 2)`` (curve k's at 2k, 2k+1) and their
+        control boxes ``(m, 4)``. After a drawing made from the last one by replacing one entry (a drag) only that
+        entry is looked at again; otherwise every curve is (their ends kept where the curve is the same)."""
+        last, self._drawing = self._drawing, drawing
+        one = drawing.edited_from(last) if last is not None and self._gather is not None else None
+        if one is not None:
+            old, new = last.curves[one], drawing.curves[one]
+            row = self._rows.get(one)
+            if old.key == new.key and old.visible == new.visible and old.curve.closed == new.curve.closed:
+                entries, points, boxes = self._gather
+                if row is not None and old.curve is not new.curve:
+                    entries = list(entries)
+                    entries[row] = (one, new)
+                    end = self._ends[new.key] = _ends_of(new.curve)
+                    points, boxes = points.copy(), boxes.copy()  # (new arrays: the pairs kept compare with the old)
+                    points[2 * row : 2 * row + 2] = end.points
+                    boxes[row] = end.box
+                    self._gather = entries, points, boxes
+                elif row is not None:
+                    entries = list(entries)
+                    entries[row] = (one, new)
+                    self._gather = entries, points, boxes
+                return self._gather
+        entries = [(i, entry) for i, entry in enumerate(drawing.curves) if entry.visible and not entry.curve.closed]
+        ends = {}
+        for _, entry in entries:
+            kept = self._ends.get(entry.key)
+            ends[entry.key] = kept if kept is not None and kept.curve is entry.curve else _ends_of(entry.curve)
+        self._ends = ends
+        self._rows = {i: k for k, (i, _) in enumerate(entries)}
+        if entries:
+            points = np.concatenate([ends[entry.key].points for _, entry in entries])
+            boxes = np.array([ends[entry.key].box for _, entry in entries])
+        else:
+            points, boxes = np.zeros((0, 2)), np.zeros((0, 4))
+        self._gather = entries, points, boxes
+        return self._gather
 
     def joins(self, drawing, limit: int | None = None) -> list[Join]:
         """Every join of ``drawing`` (a :class:`~bspline_editor.drawing.Drawing`), ordered by the ends' places in it.
@@ -118,18 +160,12 @@ class JoinFinder:
         With ``limit``: where the ends of more than ``limit`` pairs meet (a CAD drawing of thousands of lines,
         end to end), only the joins the active curve takes part in are judged and returned (:attr:`candidates`
         says how many there were)."""
-        entries = [(i, entry) for i, entry in enumerate(drawing.curves) if entry.visible and not entry.curve.closed]
-        ends = {}
-        for _, entry in entries:
-            kept = self._ends.get(entry.key)
-            ends[entry.key] = kept if kept is not None and kept.curve is entry.curve else _ends_of(entry.curve)
-        self._ends = ends
+        entries, points, boxes = self._gathered(drawing)
+        ends = self._ends
         if not entries:
             self._judged = {}
             self.candidates = 0
             return []
-        points = np.concatenate([ends[entry.key].points for _, entry in entries])  # curve k's ends are 2k, 2k+1
-        boxes = np.array([ends[entry.key].box for _, entry in entries])
         size = float(np.hypot(*(boxes[:, 2:].max(axis=0) - boxes[:, :2].min(axis=0)))) or 1.0
         judged, found = {}, []
         tolerance = GAP_RELATIVE * size  # (the largest tolerance of any two curves)
@@ -144,8 +180,8 @@ class JoinFinder:
             pairs = pairs[np.hypot(*(points[pairs[:, 0]] - points[pairs[:, 1]]).T) <= tolerance]
         self.candidates = len(pairs)
         if limit is not None and len(pairs) > limit:
-            at = [k for k, (i, _) in enumerate(entries) if i == drawing.active]
-            pairs = pairs[np.any(pairs // 2 == at[0], axis=1)] if at else pairs[:0]
+            at = self._rows.get(drawing.active)
+            pairs = pairs[np.any(pairs // 2 == at, axis=1)] if at is not None else pairs[:0]
         for p, q in pairs:
             (i, a), (j, b) = entries[p // 2], entries[q // 2]
             a_end, b_end = ENDS[p % 2], ENDS[q % 2]

@@ -84,7 +84,7 @@ class JoinLabels(QtCore.QObject):
             label.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
             label.tip_stale = None
             self.labels.append(label)
-        names = drawing.names
+        names = _Names(drawing)  # (only the joined curves' names are read: a drawing may hold thousands)
         for join, label in zip(self.joins, self.labels):
             shows = (join.continuity, join.point, names[join.a], join.a_end, names[join.b], join.b_end)
             if getattr(label, "shows", None) == shows and label.isVisible():
@@ -115,3 +115,13 @@ class JoinLabels(QtCore.QObject):
         if label.toolTip() != tip:
             label.setToolTip(tip)
         label.tip_stale = False
+
+
+class _Names:
+    """``names[i]``: the name of curve ``i`` of a drawing, looked up when asked."""
+
+    def __init__(self, drawing):
+        self._curves = drawing.curves
+
+    def __getitem__(self, i: int) -> str:
+        return self._curves[i].name
