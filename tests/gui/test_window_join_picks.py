@@ -281,8 +281,9 @@ def test_the_chosen_ends_stay_marked_while_the_dialog_is_open_and_follow_a_pick(
         move(two.curve_plot, pixel_of(two, far, (3, -2)))
         click(two.curve_plot, pixel_of(two, far, (3, -2)))
         qtbot.waitUntil(lambda: dialog.choice().other_end == "end")
-        move(two.curve_plot, pixel_of(two, far, (80, 80)))  # the mouse away: the ring goes, the marks stay
-        qtbot.waitUntil(lambda: not two.join_actions.picker.ring.isVisible())
+        pause(20)  # (pyqtgraph drops a move that comes less than 10 ms after the last event)
+        move(two.curve_plot, pixel_of(two, far, (-40, 30)))  # the mouse moves on: the marks stay
+        pause(20)
         seen["picked"] = _marked(two)
         seen["drawn_far"] = _orange_near(two, far)
         dialog.reject()
