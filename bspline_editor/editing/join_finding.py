@@ -125,18 +125,15 @@ class JoinFinder:
             old, new = last.curves[one], drawing.curves[one]
             row = self._rows.get(one)
             if old.key == new.key and old.visible == new.visible and old.curve.closed == new.curve.closed:
-                entries, points, boxes = self._gather
-                if row is not None and old.curve is not new.curve:
+                if row is not None:
+                    entries, points, boxes = self._gather
                     entries = list(entries)
                     entries[row] = (one, new)
-                    end = self._ends[new.key] = _ends_of(new.curve)
-                    points, boxes = points.copy(), boxes.copy()  # (new arrays: the pairs kept compare with the old)
-                    points[2 * row : 2 * row + 2] = end.points
-                    boxes[row] = end.box
-                    self._gather = entries, points, boxes
-                elif row is not None:
-                    entries = list(entries)
-                    entries[row] = (one, new)
+                    if old.curve is not new.curve:
+                        end = self._ends[new.key] = _ends_of(new.curve)
+                        points, boxes = points.copy(), boxes.copy()  # (new arrays: the pairs kept compare with the old)
+                        points[2 * row : 2 * row + 2] = end.points
+                        boxes[row] = end.box
                     self._gather = entries, points, boxes
                 return self._gather
         entries = [(i, entry) for i, entry in enumerate(drawing.curves) if entry.visible and not entry.curve.closed]

@@ -4,12 +4,13 @@ at every move; a drag of one knot still shows it live. The text always ends as t
 
 import numpy as np
 import pytest
-from PySide6 import QtCore, QtWidgets
+from PySide6 import QtCore
 
 from bspline_editor import examples
 
 from bspline_editor.app.drive import drag, move, pause, press, release, settle, viewport_point
 from bspline_editor.app.window.side_menu import MANY_KNOTS, format_knots
+from test_through_drag_basis import through
 
 
 @pytest.fixture
@@ -19,13 +20,6 @@ def wave_window(make_window):
     w.curve_view.fit()
     settle(w)
     return w
-
-
-def _through(window):
-    combo = window.findChild(QtWidgets.QComboBox, "modeCombo")
-    combo.setCurrentIndex(1)
-    settle(window)
-    assert window.document.fit is not None
 
 
 def _text(window):
@@ -39,7 +33,7 @@ def _data_point(window):
 
 def test_the_knot_text_waits_while_every_knot_moves_and_follows_the_release(wave_window):
     window = wave_window
-    _through(window)
+    through(window)
     window.side_menu._text_timer.setInterval(60_000)  # the mouse never rests long enough in this test
     before = _text(window)
     assert before == format_knots(window.curve.knots)
@@ -55,7 +49,7 @@ def test_the_knot_text_waits_while_every_knot_moves_and_follows_the_release(wave
 
 def test_the_knot_text_follows_when_the_mouse_rests_during_the_drag(wave_window, qtbot):
     window = wave_window
-    _through(window)
+    through(window)
     window.side_menu._text_timer.setInterval(40)
     start = _data_point(window)
     press(window.curve_plot, start)
@@ -80,7 +74,7 @@ def test_a_knot_drag_shows_the_knot_text_live(window):
 
 
 def test_the_page_s_few_knots_follow_a_through_points_drag_live(window):
-    _through(window)
+    through(window)
     start = _data_point(window)
     seen = []
     drag(window.curve_plot, start, QtCore.QPoint(start.x() + 30, start.y() - 40), steps=5,
@@ -96,7 +90,7 @@ def test_the_mode_s_widgets_follow_the_mode_and_undo_not_each_move(window, monke
 
     menu = window.side_menu
     assert menu.uniform_button.isEnabled() and menu.degree_spin.toolTip() == DEGREE_TIPS[False]
-    _through(window)
+    through(window)
     assert not menu.uniform_button.isEnabled()
     assert menu.degree_spin.toolTip() == DEGREE_TIPS[True] and menu.closed_toggle.toolTip() == CLOSED_TIPS[True]
     set_tips = []

@@ -84,12 +84,12 @@ class JoinLabels(QtCore.QObject):
             label.setCacheMode(QtWidgets.QGraphicsItem.CacheMode.DeviceCoordinateCache)
             label.tip_stale = None
             self.labels.append(label)
-        names = _Names(drawing)  # (only the joined curves' names are read: a drawing may hold thousands)
+        curves = drawing.curves  # (only the joined curves' names are read: a drawing may hold thousands)
         for join, label in zip(self.joins, self.labels):
-            shows = (join.continuity, join.point, names[join.a], join.a_end, names[join.b], join.b_end)
+            shows = (join.continuity, join.point, curves[join.a].name, join.a_end, curves[join.b].name, join.b_end)
             if getattr(label, "shows", None) == shows and label.isVisible():
                 if tips and label.tip_stale:
-                    self._set_tip(label, join, names)
+                    self._set_tip(label, join, curves)
                 continue  # (the finder kept this join's continuity: a drag of another curve)
             label.shows = shows
             label.setText(join.label)
@@ -100,7 +100,7 @@ class JoinLabels(QtCore.QObject):
             if label.tip_stale is None or label.data_pos() != join.point:  # (None: a new label, never placed)
                 label.set_data_pos(*join.point)
             if tips:
-                self._set_tip(label, join, names)
+                self._set_tip(label, join, curves)
             else:
                 label.tip_stale = True
             if not label.isVisible():
@@ -110,18 +110,8 @@ class JoinLabels(QtCore.QObject):
                 label.hide()
 
     @staticmethod
-    def _set_tip(label: PlainLabel, join: Join, names) -> None:
-        tip = f"{names[join.a]} ({join.a_end}) \u2192 {names[join.b]} ({join.b_end})\n{join.describe()}"
+    def _set_tip(label: PlainLabel, join: Join, curves) -> None:
+        tip = f"{curves[join.a].name} ({join.a_end}) \u2192 {curves[join.b].name} ({join.b_end})\n{join.describe()}"
         if label.toolTip() != tip:
             label.setToolTip(tip)
         label.tip_stale = False
-
-
-class _Names:
-    """``names[i]``: the name of curve ``i`` of a drawing, looked up when asked."""
-
-    def __init__(self, drawing):
-        self._curves = drawing.curves
-
-    def __getitem__(self, i: int) -> str:
-        return self._curves[i].name
